@@ -1,0 +1,127 @@
+// Plugin discovery and loading: dlopen, the one entry symbol, the ABI handshake.
+#include "engine_handle.hpp"
+#include "error_state.hpp"
+#include "parameter_schema.hpp"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <filesystem>
+
+namespace delone {
+
+namespace fs = std::filesystem;
+
+// Loads one plugin file into `engine`; throws Error on refusal (the engine is unchanged).
+void load_plugin_file(delone_engine_t& engine, const std::string& path) {
+  for (const LoadedPlugin& p : engine.plugins)
+    if (std::error_code ec; fs::equivalent(p.path, path, ec)) return; // already loaded
+  void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* e = ::dlerror();
+    fail(DELONE_ERROR_BAD_INPUT, "cannot load plugin '" + path + "': " + (e ? e : "dlopen failed"));
+  }
+  struct Closer {
+    void* h;
+    bool keep = false;
+    ~Closer() {
+      if (!keep) ::dlclose(h);
+    }
+  } closer{handle};
+  auto entry = reinterpret_cast<delone_plugin_entry_fn>(::dlsym(handle, DELONE_PLUGIN_ENTRY_NAME));
+  if (!entry)
+    fail(DELONE_ERROR_BAD_INPUT,
+         "'" + path + "' is not a Delone plugin: it does not export " DELONE_PLUGIN_ENTRY_NAME);
+  const delone_plugin_desc* desc = nullptr;
+  try {
+    desc = entry(&engine_services());
+  } catch (...) {
+    fail(DELONE_ERROR_BAD_INPUT, "plugin '" + path + "' threw from " DELONE_PLUGIN_ENTRY_NAME);
+  }
+  if (!desc) fail(DELONE_ERROR_BAD_INPUT, "plugin '" + path + "' refused to initialise");
+  if (desc->struct_size < sizeof(uint32_t) * 3)
+    fail(DELONE_ERROR_ABI_MISMATCH, "plugin '" + path + "' returned a malformed descriptor");
+  if (desc->abi_major != DELONE_ABI_MAJOR)
+    fail(DELONE_ERROR_ABI_MISMATCH,
+         "plugin '" + path + "' was built for Delone ABI " + std::to_string(desc->abi_major) +
+             "." + std::to_string(desc->abi_minor) + ", but this engine implements ABI " +
+             std::to_string(DELONE_ABI_MAJOR) + "." + std::to_string(DELONE_ABI_MINOR));
+  if (desc->struct_size < sizeof(delone_plugin_desc))
+    fail(DELONE_ERROR_ABI_MISMATCH, "plugin '" + path + "' descriptor is too small");
+  const std::string name = desc->name ? desc->name : fs::path(path).stem().string();
+
+  std::vector<std::unique_ptr<Operation>> ops;
+  for (size_t i = 0; i < desc->operation_count; ++i) {
+    const delone_operation_desc& d = desc->operations[i];
+    if (d.struct_size < sizeof(delone_operation_desc) || !d.id || !d.run || !d.schema_json)
+      fail(DELONE_ERROR_BAD_INPUT, "plugin '" + name + "': operation " + std::to_string(i) +
+                                       " is malformed (missing id, schema or run)");
+    auto op = std::make_unique<Operation>();
+    op->desc = d;
+    op->plugin = name;
+    try {
+      op->schema = nlohmann::json::parse(d.schema_json);
+    } catch (const std::exception& e) {
+      fail(DELONE_ERROR_BAD_INPUT, "plugin '" + name + "': schema of '" + d.id +
+                                       "' is not valid JSON: " + e.what());
+    }
+    check_schema(op->schema, d.id);
+    ops.push_back(std::move(op));
+  }
+  for (auto& op : ops) {
+    if (engine.find(op->desc.id)) {
+      engine.load_log += "plugin '" + name + "': operation '" + op->desc.id +
+                         "' already provided by another plugin; ignored\n";
+      continue;
+    }
+    engine.operations.push_back(std::move(op));
+  }
+  engine.plugins.push_back(LoadedPlugin{handle, path, desc});
+  closer.keep = true;
+  engine.load_log += "loaded '" + path + "' (" + name + " " + (desc->version ? desc->version : "") +
+                     ", " + std::to_string(desc->operation_count) + " operations)\n";
+}
+
+// A file, or every lib*.so / *.so in a folder (sorted, so loading order is reproducible).
+// Returns the first failure's status, after trying every file; messages go to the load log.
+delone_status load_plugin_path(delone_engine_t& engine, const std::string& path,
+                               std::string* first_error) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
+    const std::string msg = "plugin path '" + path + "' does not exist";
+    engine.load_log += msg + "\n";
+    if (first_error) *first_error = msg;
+    return DELONE_ERROR_NOT_FOUND;
+  }
+  std::vector<std::string> files;
+  if (fs::is_directory(path, ec)) {
+    for (const auto& e : fs::directory_iterator(path, ec))
+      if (e.is_regular_file() && e.path().extension() == ".so") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+  } else {
+    files.push_back(path);
+  }
+  delone_status status = DELONE_OK;
+  for (const std::string& f : files) {
+    const delone_status s = guarded([&] { load_plugin_file(engine, f); });
+    if (s != DELONE_OK) {
+      engine.load_log += std::string("refused: ") + delone_last_error() + "\n";
+      if (status == DELONE_OK) {
+        status = s;
+        if (first_error) *first_error = delone_last_error();
+      }
+    }
+  }
+  return status;
+}
+
+std::string default_plugin_dir() {
+  Dl_info info;
+  if (::dladdr(reinterpret_cast<void*>(&delone_engine_create), &info) && info.dli_fname) {
+    const fs::path lib = fs::weakly_canonical(fs::path(info.dli_fname));
+    return (lib.parent_path() / "delone" / "plugins").string();
+  }
+  return {};
+}
+
+} // namespace delone

@@ -1,0 +1,154 @@
+// delone_run: validate, run the plugin under a catch-all, check its output, write the report.
+#include "engine_handle.hpp"
+#include "error_state.hpp"
+#include "mesh_handle.hpp"
+#include "parameter_schema.hpp"
+#include "run_context.hpp"
+
+#include <chrono>
+
+namespace delone {
+Operation& find_operation(const delone_engine_t& engine, const char* id);
+nlohmann::json parse_params(const char* params_json, const std::string& op_id);
+
+namespace {
+
+nlohmann::json describe_mesh(const delone_mesh_t& m) {
+  nlohmann::json j = {{"vertices", m.data.vertex_count()}, {"triangles", m.data.triangle_count()}};
+  nlohmann::json attrs = nlohmann::json::array();
+  for (const auto& a : m.data.attributes) attrs.push_back(a.name);
+  j["attributes"] = attrs;
+  return j;
+}
+
+} // namespace
+} // namespace delone
+
+using namespace delone;
+
+extern "C" {
+
+DELONE_API delone_status delone_job_create(delone_job* out) {
+  return guarded([&] {
+    if (!out) fail(DELONE_ERROR_INVALID_ARGUMENT, "output pointer is null");
+    *out = new delone_job_t();
+  });
+}
+DELONE_API void delone_job_cancel(delone_job job) {
+  if (job) job->cancelled.store(1);
+}
+DELONE_API int delone_job_cancelled(delone_job job) { return job ? job->cancelled.load() : 0; }
+DELONE_API void delone_job_destroy(delone_job job) { delete job; }
+
+DELONE_API const char* delone_report_json(delone_report report) {
+  return report ? report->json.c_str() : "{}";
+}
+DELONE_API delone_status delone_report_status(delone_report report) {
+  return report ? report->status : DELONE_ERROR_INVALID_ARGUMENT;
+}
+DELONE_API const char* delone_report_message(delone_report report) {
+  return report ? report->message.c_str() : "";
+}
+DELONE_API void delone_report_destroy(delone_report report) { delete report; }
+
+DELONE_API delone_status delone_run(delone_engine engine, const char* op_id,
+                                    const char* params_json, const delone_mesh* inputs,
+                                    size_t input_count, delone_mesh* output,
+                                    const delone_run_options* options, delone_report* report) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  if (output) *output = nullptr;
+  if (report) *report = nullptr;
+  delone_context_t ctx;
+  nlohmann::json params;
+  Operation* op = nullptr;
+  delone_mesh produced = nullptr;
+
+  delone_status status = guarded([&] {
+    if (!engine) fail(DELONE_ERROR_INVALID_ARGUMENT, "engine handle is null");
+    if (options && options->struct_size < sizeof(delone_run_options))
+      fail(DELONE_ERROR_INVALID_ARGUMENT, "delone_run_options.struct_size too small");
+    ctx.engine = engine;
+    if (options) ctx.options = *options;
+    op = &find_operation(*engine, op_id);
+    params = validate_params(op->schema, parse_params(params_json, op_id), op_id);
+    if (input_count < op->desc.min_inputs || input_count > op->desc.max_inputs)
+      fail(DELONE_ERROR_INVALID_ARGUMENT,
+           "'" + std::string(op_id) + "' takes " + std::to_string(op->desc.min_inputs) +
+               (op->desc.max_inputs != op->desc.min_inputs ? " to " + std::to_string(op->desc.max_inputs) : "") +
+               " input mesh(es), got " + std::to_string(input_count));
+    for (size_t i = 0; i < input_count; ++i) {
+      if (!inputs || !inputs[i]) fail(DELONE_ERROR_INVALID_ARGUMENT, "input " + std::to_string(i) + " is null");
+      if (inputs[i]->data.vertex_count() == 0)
+        fail(DELONE_ERROR_BAD_INPUT, "input " + std::to_string(i) + " is empty (no vertices)");
+    }
+    if ((op->desc.flags & DELONE_OP_NEEDS_TRIANGLES) && inputs[0]->data.triangles.empty())
+      fail(DELONE_ERROR_BAD_INPUT, "'" + std::string(op_id) +
+                                       "' needs a triangle mesh, but the input is a point set");
+
+    std::unique_lock<std::mutex> serial(op->serial, std::defer_lock);
+    if (!(op->desc.flags & DELONE_OP_CONCURRENT)) serial.lock();
+    const std::string normalized = params.dump();
+    delone_status s;
+    try {
+      s = op->desc.run(&ctx, normalized.c_str(), inputs, input_count, &produced);
+    } catch (const std::exception& e) {
+      fail(DELONE_ERROR_INTERNAL, "operation '" + std::string(op_id) + "' (plugin '" + op->plugin +
+                                      "') failed with an exception: " + e.what());
+    } catch (...) {
+      fail(DELONE_ERROR_INTERNAL, "operation '" + std::string(op_id) + "' (plugin '" + op->plugin +
+                                      "') failed with an unknown exception");
+    }
+    if (ctx.cancelled || s == DELONE_ERROR_CANCELLED)
+      fail(DELONE_ERROR_CANCELLED, "operation '" + std::string(op_id) + "' was cancelled");
+    if (s != DELONE_OK)
+      fail(s, ctx.error.empty() ? "operation '" + std::string(op_id) + "' failed: " + delone_status_name(s)
+                                : ctx.error);
+    if (op->desc.flags & DELONE_OP_PRODUCES_MESH) {
+      if (!produced)
+        fail(DELONE_ERROR_INTERNAL, "operation '" + std::string(op_id) + "' returned no mesh");
+      produced->data.validate("output of '" + std::string(op_id) + "'");
+    }
+  });
+  const std::string message = status == DELONE_OK ? "" : delone_last_error();
+  if (status != DELONE_OK && produced) {
+    delone_mesh_destroy(produced);
+    produced = nullptr;
+  }
+
+  // The report is written whatever happened.
+  const delone_status report_status = guarded([&] {
+    if (!report) return;
+    nlohmann::json j = ctx.report;
+    j["operation"] = op_id ? op_id : "";
+    if (op) j["plugin"] = op->plugin;
+    j["status"] = delone_status_name(status);
+    j["message"] = message;
+    j["params"] = params;
+    nlohmann::json in = nlohmann::json::array();
+    for (size_t i = 0; inputs && i < input_count; ++i)
+      if (inputs[i]) in.push_back(describe_mesh(*inputs[i]));
+    j["inputs"] = in;
+    if (produced) j["output"] = describe_mesh(*produced);
+    nlohmann::json timings = ctx.timings;
+    timings["total"] = std::chrono::duration<double>(clock::now() - start).count();
+    j["timings"] = timings;
+    auto r = std::make_unique<delone_report_t>();
+    r->json = j.dump(2);
+    r->status = status;
+    r->message = message;
+    *report = r.release();
+  });
+  if (report_status != DELONE_OK && status == DELONE_OK) status = report_status;
+
+  if (produced) {
+    if (output)
+      *output = produced;
+    else
+      delone_mesh_destroy(produced);
+  }
+  if (status != DELONE_OK) set_last_error(status, message);
+  return status;
+}
+
+} // extern "C"

@@ -1,0 +1,224 @@
+#include "surface_oracle.hpp"
+
+#include <delone_formats/error.hpp>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace delone {
+namespace {
+
+struct V3 {
+  double x, y, z;
+};
+inline V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline V3 operator*(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
+inline double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline V3 cross(V3 a, V3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
+V3 closest_on_triangle(V3 p, V3 a, V3 b, V3 c) {
+  const V3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const V3 bp = p - b;
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
+  const V3 cp = p - c;
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double denom = 1.0 / (va + vb + vc);
+  return a + (vb * denom) * ab + (vc * denom) * ac;
+}
+
+struct ClosestQuery {
+  const double* positions;
+  const uint32_t* triangles;
+  V3 p;
+  double best2 = std::numeric_limits<double>::infinity();
+  V3 point{0, 0, 0};
+  uint32_t triangle = UINT32_MAX;
+};
+
+bool closest_callback(RTCPointQueryFunctionArguments* args) {
+  auto* q = static_cast<ClosestQuery*>(args->userPtr);
+  const uint32_t* t = q->triangles + 3 * size_t(args->primID);
+  auto vtx = [&](uint32_t i) {
+    const double* v = q->positions + 3 * size_t(i);
+    return V3{v[0], v[1], v[2]};
+  };
+  const V3 c = closest_on_triangle(q->p, vtx(t[0]), vtx(t[1]), vtx(t[2]));
+  const V3 d = c - q->p;
+  const double d2 = dot(d, d);
+  if (d2 < q->best2) {
+    q->best2 = d2;
+    q->point = c;
+    q->triangle = args->primID;
+    // Embree prunes in float: keep the radius a little larger than the exact distance.
+    args->query->radius = static_cast<float>(std::sqrt(d2) * (1 + 1e-5)) + 1e-30f;
+    return true;
+  }
+  return false;
+}
+
+} // namespace
+
+SurfaceOracle::SurfaceOracle(RTCDevice device, const MeshData& mesh)
+    : device_(device), positions_(mesh.positions), triangles_(mesh.triangles) {
+  if (mesh.triangles.empty())
+    fail(DELONE_ERROR_INVALID_ARGUMENT, "the surface oracle needs a triangle mesh, got a point set");
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (size_t i = 0; i < positions_.size(); ++i) {
+    lo[i % 3] = std::min(lo[i % 3], positions_[i]);
+    hi[i % 3] = std::max(hi[i % 3], positions_[i]);
+  }
+  diagonal_ = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                        (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  rtcRetainDevice(device_);
+  scene_ = rtcNewScene(device_);
+  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+  RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                        RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                        mesh.vertex_count()));
+  auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0,
+                                                             RTC_FORMAT_UINT3,
+                                                             3 * sizeof(uint32_t),
+                                                             mesh.triangle_count()));
+  if (!v || !idx) {
+    rtcReleaseGeometry(geom);
+    rtcReleaseScene(scene_);
+    rtcReleaseDevice(device_);
+    fail(DELONE_ERROR_OUT_OF_MEMORY, "Embree could not allocate the oracle's buffers");
+  }
+  for (size_t i = 0; i < positions_.size(); ++i) v[i] = static_cast<float>(positions_[i]);
+  std::copy(triangles_.begin(), triangles_.end(), idx);
+  rtcCommitGeometry(geom);
+  rtcAttachGeometry(scene_, geom);
+  rtcReleaseGeometry(geom);
+  rtcCommitScene(scene_);
+}
+
+SurfaceOracle::~SurfaceOracle() {
+  rtcReleaseScene(scene_);
+  rtcReleaseDevice(device_);
+}
+
+delone_hit SurfaceOracle::first_hit(const double o[3], const double d[3], double t_min,
+                                    double t_max) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh;
+  rh.ray.org_x = float(o[0]), rh.ray.org_y = float(o[1]), rh.ray.org_z = float(o[2]);
+  rh.ray.dir_x = float(d[0]), rh.ray.dir_y = float(d[1]), rh.ray.dir_z = float(d[2]);
+  rh.ray.tnear = float(t_min);
+  rh.ray.tfar = float(t_max);
+  rh.ray.time = 0, rh.ray.mask = UINT32_MAX, rh.ray.id = 0, rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene_, &ctx, &rh);
+  delone_hit hit{};
+  hit.triangle = UINT32_MAX;
+  hit.t = INFINITY;
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+  // Refine in double: intersect the line with the plane of the triangle Embree found.
+  const uint32_t* t = &triangles_[3 * size_t(rh.hit.primID)];
+  auto vtx = [&](uint32_t i) { return V3{positions_[3 * i], positions_[3 * i + 1], positions_[3 * i + 2]}; };
+  const V3 a = vtx(t[0]), b = vtx(t[1]), c = vtx(t[2]);
+  const V3 n = cross(b - a, c - a);
+  const V3 org{o[0], o[1], o[2]}, dir{d[0], d[1], d[2]};
+  const double denom = dot(n, dir);
+  double tt = rh.ray.tfar;
+  if (std::abs(denom) > 1e-300) {
+    const double exact = dot(n, a - org) / denom;
+    if (std::isfinite(exact)) tt = std::clamp(exact, t_min, t_max);
+  }
+  hit.t = tt;
+  const V3 p = org + tt * dir;
+  hit.point[0] = p.x, hit.point[1] = p.y, hit.point[2] = p.z;
+  hit.triangle = rh.hit.primID;
+  return hit;
+}
+
+delone_closest SurfaceOracle::closest_point(const double p[3]) const {
+  RTCPointQuery query;
+  query.x = float(p[0]), query.y = float(p[1]), query.z = float(p[2]);
+  query.radius = std::numeric_limits<float>::infinity();
+  query.time = 0;
+  RTCPointQueryContext ctx;
+  rtcInitPointQueryContext(&ctx);
+  ClosestQuery q{positions_.data(), triangles_.data(), V3{p[0], p[1], p[2]}};
+  rtcPointQuery(scene_, &query, &ctx, closest_callback, &q);
+  delone_closest out{};
+  out.point[0] = q.point.x, out.point[1] = q.point.y, out.point[2] = q.point.z;
+  out.distance = std::sqrt(q.best2);
+  out.triangle = q.triangle;
+  return out;
+}
+
+bool SurfaceOracle::is_inside(const double p[3]) const {
+  // Parity of crossings along three generic directions; the majority decides, so a ray that
+  // grazes an edge or a vertex (and double-counts) is outvoted.
+  static const double dirs[3][3] = {{0.5773502691896258, 0.5773502691896258, 0.5773502691896258},
+                                    {-0.26726124191242440, 0.5345224838248488, 0.8017837257372732},
+                                    {0.8164965809277260, -0.4082482904638630, 0.4082482904638630}};
+  const double step = 1e-7 * diagonal_;
+  int votes = 0;
+  for (const auto& d : dirs) {
+    int crossings = 0;
+    double t = 0;
+    for (int guard = 0; guard < 100000; ++guard) {
+      const delone_hit h = first_hit(p, d, t, INFINITY);
+      if (h.triangle == UINT32_MAX) break;
+      ++crossings;
+      t = h.t + step;
+    }
+    votes += crossings & 1;
+  }
+  return votes >= 2;
+}
+
+void SurfaceOracle::segments(const double* s, size_t n, delone_hit* hits) const {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      const double* a = s + 6 * i;
+      const double d[3] = {a[3] - a[0], a[4] - a[1], a[5] - a[2]};
+      hits[i] = first_hit(a, d, 0.0, 1.0);
+    }
+  });
+}
+
+void SurfaceOracle::rays(const double* rays, size_t n, double t_max, delone_hit* hits) const {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) hits[i] = first_hit(rays + 6 * i, rays + 6 * i + 3, 0.0, t_max);
+  });
+}
+
+void SurfaceOracle::closest(const double* p, size_t n, delone_closest* out) const {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) out[i] = closest_point(p + 3 * i);
+  });
+}
+
+void SurfaceOracle::inside(const double* p, size_t n, uint8_t* in) const {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) in[i] = is_inside(p + 3 * i) ? 1 : 0;
+  });
+}
+
+} // namespace delone

@@ -1,0 +1,40 @@
+// The surface oracle: an Embree 3 scene over a triangle mesh answering first hits along
+// segments and rays, closest points and inside/outside. Embree traverses in float; every
+// answer is then recomputed in double on the triangle Embree found.
+#pragma once
+
+#include <delone/plugin.h>
+#include <delone_formats/mesh_data.hpp>
+
+#include <embree3/rtcore.h>
+
+namespace delone {
+
+class SurfaceOracle {
+public:
+  SurfaceOracle(RTCDevice device, const MeshData& mesh);
+  ~SurfaceOracle();
+  SurfaceOracle(const SurfaceOracle&) = delete;
+  SurfaceOracle& operator=(const SurfaceOracle&) = delete;
+
+  // All batched calls run in parallel (TBB) and are safe to call from several threads.
+  void segments(const double* segments, size_t n, delone_hit* hits) const;
+  void rays(const double* rays, size_t n, double t_max, delone_hit* hits) const;
+  void closest(const double* points, size_t n, delone_closest* out) const;
+  void inside(const double* points, size_t n, uint8_t* inside) const;
+
+  delone_hit first_hit(const double origin[3], const double direction[3], double t_min,
+                       double t_max) const;
+  delone_closest closest_point(const double p[3]) const;
+  bool is_inside(const double p[3]) const;
+  double diagonal() const { return diagonal_; }
+
+private:
+  RTCDevice device_;
+  RTCScene scene_ = nullptr;
+  std::vector<double> positions_;
+  std::vector<uint32_t> triangles_;
+  double diagonal_ = 0;
+};
+
+} // namespace delone

@@ -1,0 +1,112 @@
+// delone: the batch converter and out-of-process host of the Delone engine.
+#include "commands.hpp"
+#include "exit_codes.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+namespace {
+
+std::atomic<delone_job> running_job{nullptr};
+std::atomic<int> interrupts{0};
+
+// First Ctrl-C cancels the run cleanly (no output is written); a second one kills.
+void on_signal(int sig) {
+  if (++interrupts > 1) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  if (delone_job job = running_job.load()) delone_job_cancel(job);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  using namespace delone::cli;
+  CLI::App app{"delone - mesh processing with certified guarantees (epsilon-nets, restricted Delaunay, "
+               "Voronoi diagrams, normals)"};
+  app.require_subcommand(1);
+  std::string plugin_dir;
+  bool no_default_plugins = false;
+  app.add_option("--plugin-dir", plugin_dir, "Extra plugin folder, searched first");
+  app.add_flag("--no-default-plugins", no_default_plugins,
+               "Load only --plugin-dir (not DELONE_PLUGIN_PATH nor the installed plugins)");
+
+  bool ops_json = false;
+  auto* ops = app.add_subcommand("ops", "List the operations (with --json: their schemas)");
+  ops->add_flag("--json", ops_json, "Print operations and schemas as JSON");
+
+  std::string help_op;
+  auto* help = app.add_subcommand("help", "Describe an operation and its parameters");
+  help->add_option("OP", help_op, "Operation id")->required();
+
+  RunArgs run_args;
+  std::string progress = "auto";
+  auto* run = app.add_subcommand("run", "Run an operation on mesh files");
+  run->add_option("OP", run_args.op, "Operation id (see 'delone ops')")->required();
+  run->add_option("-i,--input", run_args.inputs, "Input mesh (repeat for operations taking two)")->required();
+  run->add_option("-o,--output", run_args.output, "Output mesh (written atomically)");
+  run->add_option("--set", run_args.sets, "Parameter key=value (repeatable)");
+  run->add_option("--params", run_args.params_file, "JSON file with parameters (--set overrides)");
+  run->add_option("--report", run_args.report_file, "Write the report JSON here instead of stdout");
+  run->add_option("--format", run_args.output_format, "Output format, overriding the extension");
+  run->add_option("--progress", progress, "auto (bar on a terminal), bar, json (lines on stderr), none");
+  run->add_flag("--ascii", run_args.ascii, "PLY/STL output as ASCII");
+  run->add_flag("--embed", run_args.embed, ".gltf output with embedded buffers");
+
+  std::string conv_in, conv_out;
+  bool conv_ascii = false, conv_embed = false, conv_local = false;
+  auto* convert = app.add_subcommand("convert", "Convert between mesh formats");
+  convert->add_option("IN", conv_in, "Input file")->required();
+  convert->add_option("OUT", conv_out, "Output file (format by extension)")->required();
+  convert->add_flag("--ascii", conv_ascii, "PLY/STL output as ASCII");
+  convert->add_flag("--embed", conv_embed, ".gltf output with embedded buffers");
+  convert->add_flag("--keep-local", conv_local, "glTF input: ignore node transforms");
+
+  std::string info_file;
+  bool info_json = false;
+  auto* info = app.add_subcommand("info", "Counts, bounding box, attributes and quality of a mesh file");
+  info->add_option("FILE", info_file, "Mesh file")->required();
+  info->add_flag("--json", info_json, "Print as JSON");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kOk : kUsage;
+  }
+
+  if (convert->parsed()) return command_convert(conv_in, conv_out, conv_ascii, conv_embed, conv_local);
+
+  try {
+    run_args.progress = parse_progress_mode(progress);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "delone: error: %s\n", e.what());
+    return kUsage;
+  }
+
+  try {
+    delone::Engine engine(plugin_dir.empty() ? nullptr : plugin_dir.c_str(),
+                          no_default_plugins ? DELONE_ENGINE_NO_DEFAULT_PLUGINS : 0u);
+    if (ops->parsed()) return command_ops(engine, ops_json);
+    if (help->parsed()) return command_help(engine, help_op);
+    if (info->parsed()) return command_info(engine, info_file, info_json);
+    if (run->parsed()) {
+      delone::Job job;
+      running_job = job.get();
+      std::signal(SIGINT, on_signal);
+      std::signal(SIGTERM, on_signal);
+      const int code = command_run(engine, run_args, job);
+      running_job = nullptr;
+      return code;
+    }
+  } catch (const delone::Exception& e) {
+    std::fprintf(stderr, "delone: error: %s\n", e.what());
+    return e.status() == DELONE_ERROR_NOT_FOUND ? kPlugin : exit_code_for(e.status());
+  }
+  return kUsage;
+}

@@ -1,0 +1,9 @@
+# Geometry shared by plugins: plain data in, plain data out, testable without the engine.
+add_library(delone_plugin_common STATIC
+  src/plugin_host.cpp
+  src/mesh_topology.cpp
+  src/triangle_quality.cpp
+  src/surface_sampling.cpp)
+delone_strict(delone_plugin_common)
+target_include_directories(delone_plugin_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(delone_plugin_common PUBLIC delone_headers nlohmann_json::nlohmann_json)

@@ -1,0 +1,69 @@
+#include <delone_common/plugin_host.hpp>
+
+#include <algorithm>
+
+namespace delone {
+
+double SurfaceMesh::diagonal() const {
+  if (positions.empty()) return 0;
+  Vec3 lo = vertex(0), hi = lo;
+  for (size_t i = 1; i < vertex_count(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], positions[3 * i + k]);
+      hi[k] = std::max(hi[k], positions[3 * i + k]);
+    }
+  return norm(sub(hi, lo));
+}
+
+void Host::check(delone_status status, const std::string& what) const {
+  if (status != DELONE_OK) throw PluginError(status, what + " failed (status " + std::to_string(status) + ")");
+}
+
+SurfaceMesh Host::read(delone_mesh mesh) const {
+  SurfaceMesh m;
+  m.positions.resize(3 * s_->mesh_vertex_count(mesh));
+  m.triangles.resize(3 * s_->mesh_triangle_count(mesh));
+  check(s_->mesh_get_positions(mesh, m.positions.data(), m.vertex_count()), "reading positions");
+  check(s_->mesh_get_triangles(mesh, m.triangles.data(), m.triangle_count()), "reading triangles");
+  return m;
+}
+
+std::vector<float> Host::read_float_attribute(delone_mesh mesh, const char* name,
+                                              delone_domain domain, uint32_t components) const {
+  delone_attribute_info info{};
+  info.struct_size = sizeof info;
+  if (s_->mesh_find_attribute(mesh, name, domain, &info) != DELONE_OK) return {};
+  if (info.scalar != DELONE_SCALAR_FLOAT32 || info.components != components) return {};
+  std::vector<float> v(info.count * components);
+  check(s_->mesh_get_attribute(mesh, name, domain, v.data(), v.size() * sizeof(float)),
+        std::string("reading attribute ") + name);
+  return v;
+}
+
+delone_mesh Host::create(const SurfaceMesh& m) const {
+  delone_mesh out = nullptr;
+  check(s_->mesh_create(&out), "creating a mesh");
+  if (s_->mesh_set_positions(out, m.positions.data(), m.vertex_count()) != DELONE_OK ||
+      s_->mesh_set_triangles(out, m.triangles.data(), m.triangle_count()) != DELONE_OK) {
+    s_->mesh_destroy(out);
+    throw PluginError(DELONE_ERROR_INTERNAL, "cannot fill the output mesh");
+  }
+  return out;
+}
+
+void Host::progress(double fraction, const char* stage) const {
+  if (s_->progress(ctx_, fraction, stage)) throw PluginError(DELONE_ERROR_CANCELLED, "cancelled");
+}
+
+void Host::log(delone_log_level level, const std::string& message) const {
+  s_->log(ctx_, level, message.c_str());
+}
+
+void Host::report(const nlohmann::json& object) const {
+  const std::string s = object.dump();
+  check(s_->report_merge(ctx_, s.c_str()), "writing the report");
+}
+
+void Host::stage_time(const char* stage, double seconds) const { s_->stage_time(ctx_, stage, seconds); }
+
+} // namespace delone

@@ -1,0 +1,37 @@
+#include <delone_common/surface_sampling.hpp>
+#include <delone_common/triangle_quality.hpp>
+
+#include <algorithm>
+#include <random>
+
+namespace delone {
+
+std::vector<double> sample_surface(const SurfaceMesh& mesh, size_t random_samples, uint64_t seed) {
+  std::vector<double> out(mesh.positions);
+  const size_t nf = mesh.triangle_count();
+  if (nf == 0 || random_samples == 0) return out;
+  std::vector<double> cumulative(nf);
+  double total = 0;
+  for (size_t f = 0; f < nf; ++f) {
+    const auto t = mesh.triangle(f);
+    total += triangle_area(mesh.vertex(t[0]), mesh.vertex(t[1]), mesh.vertex(t[2]));
+    cumulative[f] = total;
+  }
+  if (total <= 0) return out;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  out.reserve(out.size() + 3 * random_samples);
+  for (size_t i = 0; i < random_samples; ++i) {
+    const double r = uni(rng) * total;
+    const size_t f = std::min<size_t>(nf - 1, std::lower_bound(cumulative.begin(), cumulative.end(), r) -
+                                                  cumulative.begin());
+    double u = uni(rng), v = uni(rng);
+    if (u + v > 1) u = 1 - u, v = 1 - v;
+    const auto t = mesh.triangle(f);
+    const Vec3 a = mesh.vertex(t[0]), b = mesh.vertex(t[1]), c = mesh.vertex(t[2]);
+    for (int k = 0; k < 3; ++k) out.push_back(a[k] + u * (b[k] - a[k]) + v * (c[k] - a[k]));
+  }
+  return out;
+}
+
+} // namespace delone

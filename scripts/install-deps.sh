@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian package Delone builds, tests and benchmarks with, plus the
+# Khronos glTF validator from npm (into tests/validator/node_modules). Idempotent.
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+export DEBIAN_FRONTEND=noninteractive
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev
+  libembree-dev libopenmesh-dev libosd-dev libtinygltf-dev
+  nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libnanoflann-dev abigail-tools
+  libcgal-demo assimp-testmodels
+  nodejs npm
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The Khronos glTF validator, pinned in tests/validator/package.json.
+if [ ! -d "$here/tests/validator/node_modules/gltf-validator" ]; then
+  (cd "$here/tests/validator" && npm install --no-audit --no-fund --silent)
+fi
