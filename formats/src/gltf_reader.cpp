@@ -4,6 +4,7 @@
 #include <delone_formats/mesh_io.hpp>
 
 #include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <cmath>
@@ -352,6 +353,50 @@ void visit(const Reader& reader, int node_index, const Eigen::Matrix4d& parent,
   stack.pop_back();
 }
 
+// Reads the JSON part of a .gltf or .glb before tinygltf does, so that a truncated file, bad
+// JSON and required extensions we cannot decode (Draco, meshopt) get a message that says so
+// rather than the first symptom tinygltf trips over.
+void prescan(const std::string& path, bool binary) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string json_text;
+  if (binary) {
+    auto u32 = [&](size_t at) {
+      uint32_t v;
+      std::memcpy(&v, bytes.data() + at, 4);
+      return v;
+    };
+    if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0)
+      fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "' is not a binary glTF (no 'glTF' header)");
+    if (u32(4) != 2)
+      fail(DELONE_ERROR_UNSUPPORTED, "glTF '" + path + "' is binary glTF version " + std::to_string(u32(4)) +
+                                         "; only version 2 is supported");
+    if (u32(8) > bytes.size())
+      fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "' is truncated: the header says " + std::to_string(u32(8)) +
+                                       " bytes, the file has " + std::to_string(bytes.size()));
+    const uint32_t json_len = u32(12);
+    if (u32(16) != 0x4E4F534Au || 20ull + json_len > bytes.size())
+      fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "' has a malformed or truncated JSON chunk");
+    json_text = bytes.substr(20, json_len);
+  } else {
+    json_text = std::move(bytes);
+  }
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(json_text);
+  } catch (const nlohmann::json::parse_error& e) {
+    fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "' is not valid JSON: " + e.what());
+  }
+  if (!doc.is_object()) fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "': the top level is not a JSON object");
+  if (doc.contains("extensionsRequired") && doc["extensionsRequired"].is_array())
+    for (const auto& ext : doc["extensionsRequired"])
+      if (ext.is_string() && !kSupportedRequiredExtensions.count(ext.get<std::string>()))
+        fail(DELONE_ERROR_UNSUPPORTED, "glTF '" + path + "' requires extension " + ext.get<std::string>() +
+                                           ", which Delone does not support");
+  if (!doc.contains("asset") || !doc["asset"].is_object() || doc["asset"].value("version", "") != "2.0")
+    fail(DELONE_ERROR_UNSUPPORTED, "glTF '" + path + "' is not glTF 2.0 (asset.version must be \"2.0\")");
+}
+
 } // namespace
 
 MeshData read_gltf(const std::string& path, bool binary, const ReadOptions& options,
@@ -362,6 +407,7 @@ MeshData read_gltf(const std::string& path, bool binary, const ReadOptions& opti
     probe.seekg(0, std::ios::end);
     if (probe.tellg() == 0) fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "' is empty");
   }
+  prescan(path, binary);
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(ignore_images, nullptr);
   tinygltf::Model model;
@@ -411,6 +457,23 @@ MeshData read_gltf(const std::string& path, bool binary, const ReadOptions& opti
   if (out.points.vertex_count()) return std::move(out.points);
   if (out.tris.vertex_count())
     reader.bad("its triangle primitives have no triangles");
+  if (!model.scenes.empty() && !model.meshes.empty() && out.first_tri && out.first_point) {
+    // Meshes that no scene node instantiates: read them as they are rather than lose them.
+    Collected loose;
+    for (size_t mi = 0; mi < model.meshes.size(); ++mi)
+      for (size_t p = 0; p < model.meshes[mi].primitives.size(); ++p)
+        append_primitive(reader, model.meshes[mi].primitives[p], Eigen::Matrix4d::Identity(),
+                         "mesh " + std::to_string(mi) + " primitive " + std::to_string(p), loose);
+    if (!loose.tris.triangles.empty() || loose.points.vertex_count()) {
+      warnings.push_back("no scene node instantiates a mesh; read every mesh without transforms");
+      return loose.tris.triangles.empty() ? std::move(loose.points) : std::move(loose.tris);
+    }
+  }
+  for (const std::string& w : warnings)
+    if (w.find("line primitives") != std::string::npos)
+      fail(DELONE_ERROR_UNSUPPORTED, "glTF '" + path + "' has only line primitives (" + w +
+                                         "); Delone reads triangles and points");
+  if (model.meshes.empty()) reader.bad("the file has no meshes");
   reader.bad("no triangle or point primitives in the scene");
 }
 
