@@ -18,6 +18,8 @@ set(DELONE_ENGINE_SOURCES
 # (to reach internals such as the oracle directly).
 add_library(delone_engine_objects OBJECT ${DELONE_ENGINE_SOURCES})
 delone_strict(delone_engine_objects)
+# Debug info lets abidiff compare the types of the ABI (struct layouts, enums), not only names.
+target_compile_options(delone_engine_objects PRIVATE -g)
 target_include_directories(delone_engine_objects PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(delone_engine_objects PUBLIC delone_formats embree TBB::tbb

@@ -1,0 +1,99 @@
+find_package(GTest REQUIRED)
+
+# Real meshes from Debian's libcgal-demo, unpacked once into the build tree.
+set(DELONE_CGAL_DATA_ARCHIVE /usr/share/doc/libcgal-demo/data.tar.gz)
+set(DELONE_TEST_DATA ${PROJECT_BINARY_DIR}/testdata)
+if(NOT EXISTS ${DELONE_TEST_DATA}/data/meshes/armadillo.off)
+  if(NOT EXISTS ${DELONE_CGAL_DATA_ARCHIVE})
+    message(FATAL_ERROR "tests need ${DELONE_CGAL_DATA_ARCHIVE} (Debian package libcgal-demo)")
+  endif()
+  file(MAKE_DIRECTORY ${DELONE_TEST_DATA})
+  execute_process(COMMAND ${CMAKE_COMMAND} -E tar xzf ${DELONE_CGAL_DATA_ARCHIVE}
+                  WORKING_DIRECTORY ${DELONE_TEST_DATA} RESULT_VARIABLE untar)
+  if(NOT untar EQUAL 0)
+    message(FATAL_ERROR "cannot unpack ${DELONE_CGAL_DATA_ARCHIVE}")
+  endif()
+endif()
+set(DELONE_MESHES ${DELONE_TEST_DATA}/data/meshes)
+set(DELONE_ASSIMP_GLTF /usr/share/assimp/models/glTF2)
+set(DELONE_TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/tests/plugins)
+
+# Plugins that misbehave on purpose: another ABI major, a throwing operation, a slow one.
+foreach(p wrong_abi misbehaving)
+  add_library(delone_test_${p} MODULE plugins/${p}_plugin.cpp)
+  delone_strict(delone_test_${p})
+  target_link_libraries(delone_test_${p} PRIVATE delone_headers)
+  set_target_properties(delone_test_${p} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DELONE_TEST_PLUGIN_DIR}/${p})
+endforeach()
+add_library(delone_test_not_a_plugin MODULE plugins/not_a_plugin.c)
+set_target_properties(delone_test_not_a_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DELONE_TEST_PLUGIN_DIR}/not_a_plugin)
+
+add_library(delone_test_support STATIC support/analytic_shapes.cpp support/test_paths.cpp)
+delone_strict(delone_test_support)
+target_include_directories(delone_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(delone_test_support PUBLIC delone_headers GTest::gtest)
+target_compile_definitions(delone_test_support PRIVATE
+  DELONE_MESHES="${DELONE_MESHES}" DELONE_ASSIMP_GLTF="${DELONE_ASSIMP_GLTF}"
+  DELONE_TEST_PLUGIN_DIR="${DELONE_TEST_PLUGIN_DIR}" DELONE_PLUGIN_DIR="${DELONE_PLUGIN_OUTPUT_DIR}"
+  DELONE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+include(GoogleTest)
+# Tests of the public ABI link libdelone.so like any host.
+add_executable(delone_abi_tests
+  unit/mesh_api_test.cpp
+  unit/formats_roundtrip_test.cpp
+  unit/assimp_gltf_test.cpp
+  unit/bad_input_test.cpp
+  unit/parameters_test.cpp
+  unit/run_test.cpp
+  unit/measure_test.cpp)
+delone_strict(delone_abi_tests)
+target_link_libraries(delone_abi_tests PRIVATE delone::delone delone_test_support GTest::gtest_main
+  nlohmann_json::nlohmann_json)
+add_dependencies(delone_abi_tests delone_measure delone_test_wrong_abi delone_test_misbehaving
+  delone_test_not_a_plugin)
+gtest_discover_tests(delone_abi_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Tests of engine internals (the oracle against brute force) and plugins/common.
+add_executable(delone_internal_tests
+  unit/surface_oracle_test.cpp
+  unit/mesh_topology_test.cpp)
+delone_strict(delone_internal_tests)
+target_link_libraries(delone_internal_tests PRIVATE delone_internal delone_plugin_common delone_test_support
+  GTest::gtest_main)
+gtest_discover_tests(delone_internal_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# A C99 translation unit that includes delone.h and drives the ABI.
+add_executable(delone_c99_test unit/abi_c99_test.c)
+set_target_properties(delone_c99_test PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_compile_options(delone_c99_test PRIVATE -Wall -Wextra -Werror -pedantic)
+target_link_libraries(delone_c99_test PRIVATE delone::delone)
+add_test(NAME abi.c99 COMMAND delone_c99_test ${DELONE_MESHES}/fandisk.off)
+
+# Exported symbols against the checked-in lists, and the ABI against the committed baseline.
+add_test(NAME abi.exported_symbols
+  COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:delone> -DPLUGIN=$<TARGET_FILE:delone_measure>
+          -DEXPECTED_LIB=${CMAKE_CURRENT_SOURCE_DIR}/abi/libdelone.symbols
+          -DEXPECTED_PLUGIN=${CMAKE_CURRENT_SOURCE_DIR}/abi/plugin.symbols
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_symbols.cmake)
+add_test(NAME abi.abidiff
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_abidiff.sh $<TARGET_FILE:delone>
+          ${CMAKE_CURRENT_SOURCE_DIR}/abi/libdelone.abi.gz ${PROJECT_SOURCE_DIR}/engine/include/delone)
+
+# The CLI end to end: exit codes, messages, atomic outputs, progress lines, Ctrl-C.
+add_test(NAME cli.end_to_end
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:delone_cli> ${DELONE_MESHES}
+          ${DELONE_TEST_PLUGIN_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/validator)
+set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 600)
+
+# Every glTF Delone writes passes the Khronos validator with no errors and no warnings.
+add_test(NAME gltf.khronos_validator
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validator/validate_outputs.sh $<TARGET_FILE:delone_cli>
+          ${DELONE_MESHES} ${CMAKE_CURRENT_SOURCE_DIR}/validator ${DELONE_ASSIMP_GLTF})
+set_tests_properties(gltf.khronos_validator PROPERTIES TIMEOUT 600)
+
+# Install into a scratch prefix; a third-party CMake project and a pkg-config build use it.
+add_test(NAME install.consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${DELONE_MESHES}/fandisk.off)
+set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)

@@ -5,10 +5,13 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <cstring>
 #include <iostream>
+#include <mutex>
 #include <sstream>
 
 namespace delone {
@@ -22,21 +25,110 @@ struct Traits : OpenMesh::DefaultTraits {
 };
 using OMesh = OpenMesh::TriMesh_ArrayKernelT<Traits>;
 
-// OpenMesh reports problems on std::cerr through its own omerr stream; capture them so a
-// failure message can say what OpenMesh saw.
+// OpenMesh reports problems on std::cerr through its global omerr stream (one line per bad
+// face, which floods a terminal); capture them instead, so a failure message can quote the
+// first one. The streams are global, hence the lock.
+std::mutex openmesh_streams;
+
 class CaptureOpenMeshErrors {
 public:
-  CaptureOpenMeshErrors() { omerr().connect(buffer_), omlog().disable(), omout().disable(); }
-  ~CaptureOpenMeshErrors() { omerr().disconnect(buffer_); }
+  CaptureOpenMeshErrors() : lock_(openmesh_streams) {
+    omerr().disconnect(std::cerr);
+    omerr().connect(buffer_);
+    omlog().disable();
+    omout().disable();
+  }
+  ~CaptureOpenMeshErrors() {
+    omerr().disconnect(buffer_);
+    omerr().connect(std::cerr);
+  }
+  // The first distinct line OpenMesh printed, with how often it repeated.
   std::string text() const {
-    std::string s = buffer_.str();
-    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-    return s;
+    std::istringstream in(buffer_.str());
+    std::string first, line;
+    size_t repeats = 0;
+    while (std::getline(in, line)) {
+      if (line.empty()) continue;
+      if (first.empty()) first = line;
+      if (line == first) ++repeats;
+    }
+    while (!first.empty() && (first.back() == ' ' || first.back() == '\r')) first.pop_back();
+    if (repeats > 1) first += " (" + std::to_string(repeats) + " times)";
+    return first;
   }
 
 private:
+  std::lock_guard<std::mutex> lock_;
   std::ostringstream buffer_;
 };
+
+// What the file says it holds, read from its header (OFF, PLY) or by counting lines (OBJ,
+// ASCII STL). OpenMesh's readers skip faces they cannot add and stop quietly at a truncated
+// file; comparing with these counts turns that silent loss into an error.
+struct Declared {
+  long vertices = -1; // -1: unknown
+  long faces = -1;
+};
+
+Declared declared_counts(const std::string& path, const std::string& format) {
+  Declared d;
+  std::ifstream in(path, std::ios::binary);
+  if (format == "off") {
+    std::string tok;
+    std::vector<long> nums;
+    in >> tok;
+    if (tok.find("OFF") == std::string::npos || tok.find("BINARY") != std::string::npos) return d;
+    std::string line;
+    while (nums.size() < 2 && in >> tok) {
+      if (tok[0] == '#') {
+        std::getline(in, line);
+        continue;
+      }
+      if (tok == "BINARY") return d;
+      char* end = nullptr;
+      const long v = std::strtol(tok.c_str(), &end, 10);
+      if (*end) return d;
+      nums.push_back(v);
+    }
+    if (nums.size() == 2) d.vertices = nums[0], d.faces = nums[1];
+  } else if (format == "ply") {
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream ls(line);
+      std::string a, b;
+      long n = -1;
+      ls >> a >> b >> n;
+      if (a == "element" && b == "vertex") d.vertices = n;
+      if (a == "element" && b == "face") d.faces = n;
+      if (a == "end_header") break;
+    }
+    if (d.faces < 0 && d.vertices >= 0) d.faces = 0;
+  } else if (format == "obj") {
+    d.vertices = 0, d.faces = 0;
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.size() > 2 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t')) ++d.vertices;
+      if (line.size() > 2 && line[0] == 'f' && (line[1] == ' ' || line[1] == '\t')) ++d.faces;
+    }
+  } else if (format == "stl") {
+    char head[84] = {};
+    in.read(head, 84);
+    const std::streamsize got = in.gcount();
+    const bool ascii = std::string(head, std::min<std::streamsize>(got, 5)) == "solid" &&
+                       std::string(head, got).find("facet") != std::string::npos;
+    if (!ascii && got == 84) {
+      uint32_t n;
+      std::memcpy(&n, head + 80, 4);
+      in.seekg(0, std::ios::end);
+      const auto size = static_cast<unsigned long long>(in.tellg());
+      if (size < 84ull + 50ull * n)
+        fail(DELONE_ERROR_BAD_INPUT, "stl '" + path + "' is truncated: its header declares " + std::to_string(n) +
+                                         " triangles (" + std::to_string(84ull + 50ull * n) + " bytes), the file has " +
+                                         std::to_string(size) + " bytes");
+    }
+  }
+  return d;
+}
 
 } // namespace
 
@@ -59,13 +151,32 @@ MeshData read_openmesh(const std::string& path, const std::string& format,
   std::string log;
   {
     CaptureOpenMeshErrors capture;
-    ok = OpenMesh::IO::read_mesh(om, path, opt);
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext == "." + format) {
+      ok = OpenMesh::IO::read_mesh(om, path, opt);
+    } else {
+      // OpenMesh picks its reader by extension: hand it a stream and the format instead.
+      std::ifstream in(path, std::ios::binary);
+      ok = OpenMesh::IO::read_mesh(om, in, format, opt);
+    }
     log = capture.text();
   }
   if (!ok)
     fail(DELONE_ERROR_BAD_INPUT, format + " '" + path + "' cannot be read" +
                                      (log.empty() ? std::string() : ": " + log));
   if (!log.empty()) warnings.push_back(log);
+  const Declared declared = declared_counts(path, format);
+  // A polygon becomes several triangles, so only a shortfall of faces is an error.
+  if ((declared.vertices >= 0 && long(om.n_vertices()) != declared.vertices) ||
+      (declared.faces >= 0 && long(om.n_faces()) < declared.faces))
+    fail(DELONE_ERROR_BAD_INPUT,
+         format + " '" + path + "' declares " + std::to_string(declared.vertices) + " vertices and " +
+             std::to_string(declared.faces) + " faces, but only " + std::to_string(om.n_vertices()) +
+             " vertices and " + std::to_string(om.n_faces()) +
+             " faces could be read (a malformed number, a face referring to a missing vertex, a "
+             "non-manifold face, or a truncated file)" +
+             (log.empty() ? std::string() : "; OpenMesh says: " + log));
 
   MeshData m;
   m.positions.reserve(om.n_vertices() * 3);

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs the build into a scratch prefix, checks the layout, then builds a third-party
+# project against it twice: with find_package(delone) and with pkg-config.
+set -euo pipefail
+build="$1" src="$2" mesh="$3"
+p="$(mktemp -d)"
+trap 'rm -rf "$p"' EXIT
+cmake --install "$build" --prefix "$p/prefix" >/dev/null
+P="$p/prefix"
+for f in bin/delone lib/libdelone.so lib/libdelone.so.1 lib/delone/plugins/libdelone_measure.so \
+         include/delone/delone.h include/delone/plugin.h include/delone/delone.hpp \
+         lib/cmake/delone/deloneConfig.cmake lib/pkgconfig/delone.pc; do
+  [ -e "$P/$f" ] || { echo "missing $P/$f"; exit 1; }
+done
+objdump -p "$P/lib/libdelone.so" | grep -q "SONAME *libdelone.so.1" || { echo "SONAME lacks the ABI major"; exit 1; }
+# The installed CLI finds the installed plugins without any environment.
+env -u DELONE_PLUGIN_PATH "$P/bin/delone" ops | grep -q measure.quality
+cmake -S "$src" -B "$p/consumer" -DCMAKE_PREFIX_PATH="$P" >/dev/null
+cmake --build "$p/consumer" >/dev/null
+LD_LIBRARY_PATH="$P/lib" "$p/consumer/consumer" "$mesh" | grep -q '"genus": 0'
+PKG_CONFIG_PATH="$P/lib/pkgconfig" c++ -std=c++17 "$src/consumer.cpp" -o "$p/pc_consumer" \
+  $(PKG_CONFIG_PATH="$P/lib/pkgconfig" pkg-config --cflags --libs delone)
+LD_LIBRARY_PATH="$P/lib" "$p/pc_consumer" "$mesh" | grep -q '"manifold": true'
+# A copy of the prefix elsewhere still works: nothing in it hard-codes the install path.
+cp -a "$P" "$p/moved"
+env -u DELONE_PLUGIN_PATH "$p/moved/bin/delone" ops | grep -q measure.hausdorff
+echo "install.consumer: layout, SONAME, find_package, pkg-config and relocation OK"

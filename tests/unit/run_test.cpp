@@ -1,0 +1,108 @@
+// delone_run: progress, cancellation (by callback and by another thread), the report, and
+// concurrent runs.
+#include "shape_mesh.hpp"
+#include "test_paths.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <thread>
+
+using namespace delone;
+
+namespace {
+
+class Run : public ::testing::Test {
+protected:
+  Engine engine{test::test_plugin_dir("misbehaving").c_str(), DELONE_ENGINE_NO_DEFAULT_PLUGINS};
+  Mesh mesh = test::to_mesh(test::icosphere(1, 1));
+};
+
+TEST_F(Run, ProgressIsMonotoneWithStagesAndTheReportHasTimings) {
+  std::vector<double> fractions;
+  std::vector<std::string> stages;
+  RunResult r = engine.run("test.slow", R"({"seconds": 0.2})", {&mesh}, [&](double f, const char* s) {
+    fractions.push_back(f);
+    if (stages.empty() || stages.back() != s) stages.push_back(s);
+    return false;
+  });
+  ASSERT_EQ(r.status, DELONE_OK) << r.message;
+  ASSERT_GT(fractions.size(), 10u);
+  for (size_t i = 1; i < fractions.size(); ++i) EXPECT_GE(fractions[i], fractions[i - 1]);
+  EXPECT_EQ(stages, (std::vector<std::string>{"first half", "second half"}));
+  const auto report = nlohmann::json::parse(r.report_json);
+  EXPECT_EQ(report["operation"], "test.slow");
+  EXPECT_EQ(report["status"], "ok");
+  EXPECT_EQ(report["spun"], true);
+  EXPECT_GE(report["timings"]["total"].get<double>(), 0.2);
+  EXPECT_EQ(report["inputs"][0]["triangles"], 80);
+}
+
+TEST_F(Run, ANonZeroProgressAnswerCancels) {
+  int calls = 0;
+  const auto start = std::chrono::steady_clock::now();
+  RunResult r = engine.run("test.slow", R"({"seconds": 30})", {&mesh}, [&](double, const char*) { return ++calls >= 5; });
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  EXPECT_EQ(r.status, DELONE_ERROR_CANCELLED);
+  EXPECT_EQ(r.message, "operation 'test.slow' was cancelled");
+  EXPECT_EQ(calls, 5);
+  EXPECT_EQ(nlohmann::json::parse(r.report_json)["status"], "cancelled");
+}
+
+TEST_F(Run, CancelFromAnotherThread) {
+  Job job;
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    job.cancel();
+  });
+  const auto start = std::chrono::steady_clock::now();
+  RunResult r = engine.run("test.slow", R"({"seconds": 30})", {&mesh}, {}, {}, &job);
+  canceller.join();
+  EXPECT_EQ(r.status, DELONE_ERROR_CANCELLED);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  EXPECT_TRUE(delone_job_cancelled(job.get()));
+}
+
+TEST_F(Run, LogMessagesReachTheSink) {
+  std::vector<std::string> lines;
+  RunResult r = engine.run("test.echo", R"({"mode": "fast"})", {&mesh}, {},
+                           [&](delone_log_level level, const char* msg) {
+                             EXPECT_EQ(level, DELONE_LOG_INFO);
+                             lines.push_back(msg);
+                           });
+  ASSERT_EQ(r.status, DELONE_OK);
+  EXPECT_EQ(lines, (std::vector<std::string>{"echo running"}));
+  ASSERT_TRUE(r.has_output);
+  EXPECT_EQ(r.output.positions(), mesh.positions());
+  EXPECT_EQ(nlohmann::json::parse(r.report_json)["output"]["vertices"], mesh.vertex_count());
+}
+
+TEST_F(Run, InputCountAndEmptyInputsAreChecked) {
+  RunResult r = engine.run("test.echo", R"({"mode": "fast"})", {});
+  EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(r.message, "'test.echo' takes 1 input mesh(es), got 0");
+  Mesh empty;
+  r = engine.run("test.echo", R"({"mode": "fast"})", {&empty});
+  EXPECT_EQ(r.status, DELONE_ERROR_BAD_INPUT);
+  EXPECT_EQ(r.message, "input 0 is empty (no vertices)");
+}
+
+TEST_F(Run, ConcurrentRunsOnDifferentMeshes) {
+  Engine measure(test::plugin_dir().c_str(), DELONE_ENGINE_NO_DEFAULT_PLUGINS);
+  std::vector<Mesh> meshes;
+  for (int i = 0; i < 4; ++i) meshes.push_back(test::to_mesh(test::icosphere(1.0 + i, 3)));
+  std::vector<RunResult> results(4);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 4; ++i)
+    threads.emplace_back([&, i] { results[i] = measure.run("measure.quality", "{}", {&meshes[i]}); });
+  for (auto& t : threads) t.join();
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_EQ(results[i].status, DELONE_OK) << results[i].message;
+    const auto q = nlohmann::json::parse(results[i].report_json)["quality"];
+    const double r = 1.0 + i;
+    EXPECT_NEAR(q["area"].get<double>(), 4 * M_PI * r * r, 0.02 * 4 * M_PI * r * r);
+  }
+}
+
+} // namespace

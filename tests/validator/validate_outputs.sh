@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Writes .glb, .gltf (external buffer) and .gltf (embedded) from real meshes, point sets and
+# glTF samples through the CLI, and runs the Khronos validator on each: 0 errors, 0 warnings.
+set -euo pipefail
+cli="$1" meshes="$2" validator="$3" assimp="$4"
+out="$(mktemp -d)"
+trap 'rm -rf "$out"' EXIT
+[ -d "$validator/node_modules/gltf-validator" ] || (cd "$validator" && npm install --no-audit --no-fund --silent)
+files=()
+for m in armadillo fandisk elephant; do
+  "$cli" convert "$meshes/$m.off" "$out/$m.glb" >/dev/null
+  "$cli" convert "$meshes/$m.off" "$out/$m.gltf" >/dev/null
+  "$cli" convert "$meshes/$m.off" "$out/${m}_embedded.gltf" --embed >/dev/null
+  files+=("$out/$m.glb" "$out/$m.gltf" "$out/${m}_embedded.gltf")
+done
+# A point set, and meshes with normals, texture coordinates and colours from glTF samples.
+if ls "$meshes"/../points_3/*.xyz >/dev/null 2>&1; then
+  first=$(ls "$meshes"/../points_3/*.xyz | head -1)
+  "$cli" convert "$first" "$out/points.glb" >/dev/null && files+=("$out/points.glb")
+fi
+for s in "BoxTextured-glTF-Binary/BoxTextured.glb" "2CylinderEngine-glTF-Binary/2CylinderEngine.glb" \
+         "BoxTexcoords-glTF/boxTexcoords.gltf"; do
+  name=$(basename "$s" | sed 's/\.[a-z]*$//')
+  "$cli" convert "$assimp/$s" "$out/$name.glb" >/dev/null
+  files+=("$out/$name.glb")
+done
+node "$validator/validate.mjs" "${files[@]}"
+echo "gltf.khronos_validator: ${#files[@]} files, 0 errors, 0 warnings"
