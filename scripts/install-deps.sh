@@ -14,8 +14,11 @@ packages=(
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libnanoflann-dev abigail-tools
   libcgal-demo assimp-testmodels
-  nodejs npm
+  python3-numpy
 )
+# Node.js and npm run the Khronos glTF validator; a machine that has them already keeps its own.
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -29,5 +32,5 @@ fi
 
 # The Khronos glTF validator, pinned in tests/validator/package.json.
 if [ ! -d "$here/tests/validator/node_modules/gltf-validator" ]; then
-  (cd "$here/tests/validator" && npm install --no-audit --no-fund --silent)
+  (cd "$here/tests/validator" && npm ci --no-audit --no-fund --silent)
 fi
