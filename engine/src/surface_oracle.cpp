@@ -2,6 +2,7 @@
 
 #include <delone_formats/error.hpp>
 
+#include <nanoflann.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -61,7 +62,18 @@ bool closest_callback(RTCPointQueryFunctionArguments* args) {
     const double* v = q->positions + 3 * size_t(i);
     return V3{v[0], v[1], v[2]};
   };
-  const V3 c = closest_on_triangle(q->p, vtx(t[0]), vtx(t[1]), vtx(t[2]));
+  const V3 a = vtx(t[0]), b = vtx(t[1]), cc = vtx(t[2]);
+  // Cheap lower bound first: the distance to the triangle's bounding box.
+  double box2 = 0;
+  const double pq[3] = {q->p.x, q->p.y, q->p.z}, av[3] = {a.x, a.y, a.z}, bv[3] = {b.x, b.y, b.z},
+               cv[3] = {cc.x, cc.y, cc.z};
+  for (int k = 0; k < 3; ++k) {
+    const double lo = std::min({av[k], bv[k], cv[k]}), hi = std::max({av[k], bv[k], cv[k]});
+    const double d = pq[k] < lo ? lo - pq[k] : (pq[k] > hi ? pq[k] - hi : 0.0);
+    box2 += d * d;
+  }
+  if (box2 >= q->best2) return false;
+  const V3 c = closest_on_triangle(q->p, a, b, cc);
   const V3 d = c - q->p;
   const double d2 = dot(d, d);
   if (d2 < q->best2) {
@@ -75,7 +87,21 @@ bool closest_callback(RTCPointQueryFunctionArguments* args) {
   return false;
 }
 
+struct VertexCloud {
+  std::vector<double> points; // the vertices that some triangle uses
+  size_t kdtree_get_point_count() const { return points.size() / 3; }
+  double kdtree_get_pt(size_t i, size_t d) const { return points[3 * i + d]; }
+  template <class Box> bool kdtree_get_bbox(Box&) const { return false; }
+};
+using VertexTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, VertexCloud>, VertexCloud, 3, uint32_t>;
+
 } // namespace
+
+struct SurfaceOracle::VertexIndex {
+  VertexCloud cloud;
+  std::unique_ptr<VertexTree> tree;
+};
 
 SurfaceOracle::SurfaceOracle(RTCDevice device, const MeshData& mesh)
     : device_(device), positions_(mesh.positions), triangles_(mesh.triangles) {
@@ -112,6 +138,14 @@ SurfaceOracle::SurfaceOracle(RTCDevice device, const MeshData& mesh)
   rtcAttachGeometry(scene_, geom);
   rtcReleaseGeometry(geom);
   rtcCommitScene(scene_);
+
+  vertex_index_ = std::make_unique<VertexIndex>();
+  std::vector<char> used(mesh.vertex_count(), 0);
+  for (uint32_t v : triangles_) used[v] = 1;
+  for (size_t i = 0; i < used.size(); ++i)
+    if (used[i]) vertex_index_->cloud.points.insert(vertex_index_->cloud.points.end(), &positions_[3 * i], &positions_[3 * i] + 3);
+  vertex_index_->tree = std::make_unique<VertexTree>(3, vertex_index_->cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  vertex_index_->tree->buildIndex();
 }
 
 SurfaceOracle::~SurfaceOracle() {
@@ -158,7 +192,11 @@ delone_hit SurfaceOracle::first_hit(const double o[3], const double d[3], double
 delone_closest SurfaceOracle::closest_point(const double p[3]) const {
   RTCPointQuery query;
   query.x = float(p[0]), query.y = float(p[1]), query.z = float(p[2]);
-  query.radius = std::numeric_limits<float>::infinity();
+  uint32_t nearest = 0;
+  double nearest2 = 0;
+  vertex_index_->tree->knnSearch(p, 1, &nearest, &nearest2);
+  // The nearest vertex lies on the surface: its distance bounds the answer (padded for float).
+  query.radius = static_cast<float>(std::sqrt(nearest2) * (1 + 1e-5)) + 1e-30f;
   query.time = 0;
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);

@@ -8,6 +8,8 @@
 
 #include <embree3/rtcore.h>
 
+#include <memory>
+
 namespace delone {
 
 class SurfaceOracle {
@@ -35,6 +37,10 @@ private:
   std::vector<double> positions_;
   std::vector<uint32_t> triangles_;
   double diagonal_ = 0;
+  // A kd-tree over the surface's vertices: the nearest one bounds the closest-point distance
+  // from above, so Embree's point query starts with a tight radius instead of infinity.
+  struct VertexIndex;
+  std::unique_ptr<VertexIndex> vertex_index_;
 };
 
 } // namespace delone
