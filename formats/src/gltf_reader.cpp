@@ -357,9 +357,26 @@ void visit(const Reader& reader, int node_index, const Eigen::Matrix4d& parent,
 // JSON and required extensions we cannot decode (Draco, meshopt) get a message that says so
 // rather than the first symptom tinygltf trips over.
 void prescan(const std::string& path, bool binary) {
+  size_t file_bytes_for_check = 0;
   std::ifstream in(path, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::string json_text;
+  std::string bytes, json_text;
+  if (binary) {
+    // Only the header and the JSON chunk: the binary chunk can be large.
+    in.seekg(0, std::ios::end);
+    const size_t file_size = static_cast<size_t>(in.tellg());
+    in.seekg(0);
+    bytes.resize(std::min<size_t>(file_size, 20));
+    in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    uint32_t json_len = 0;
+    if (bytes.size() == 20) std::memcpy(&json_len, bytes.data() + 12, 4);
+    if (bytes.size() == 20 && 20ull + json_len <= file_size) {
+      bytes.resize(20 + json_len);
+      in.read(bytes.data() + 20, json_len);
+    }
+    file_bytes_for_check = file_size; // the header's total length is checked against it
+  } else {
+    bytes.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
   if (binary) {
     auto u32 = [&](size_t at) {
       uint32_t v;
@@ -371,9 +388,9 @@ void prescan(const std::string& path, bool binary) {
     if (u32(4) != 2)
       fail(DELONE_ERROR_UNSUPPORTED, "glTF '" + path + "' is binary glTF version " + std::to_string(u32(4)) +
                                          "; only version 2 is supported");
-    if (u32(8) > bytes.size())
+    if (u32(8) > file_bytes_for_check)
       fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "' is truncated: the header says " + std::to_string(u32(8)) +
-                                       " bytes, the file has " + std::to_string(bytes.size()));
+                                       " bytes, the file has " + std::to_string(file_bytes_for_check));
     const uint32_t json_len = u32(12);
     if (u32(16) != 0x4E4F534Au || 20ull + json_len > bytes.size())
       fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "' has a malformed or truncated JSON chunk");

@@ -216,20 +216,23 @@ void write_gltf(const MeshData& mesh, const std::string& path, bool binary, bool
     write_file_atomically(path, out.str());
     return;
   }
-  if (!writer.WriteGltfSceneToStream(&model, out, true, false))
-    fail(DELONE_ERROR_IO, "cannot serialize glTF for '" + path + "'");
   if (embed) {
+    if (!writer.WriteGltfSceneToStream(&model, out, true, false))
+      fail(DELONE_ERROR_IO, "cannot serialize glTF for '" + path + "'");
     write_file_atomically(path, out.str());
     return;
   }
-  // External buffer: tinygltf's stream writer embeds it, so point the JSON at a .bin.
+  // External buffer: tinygltf's stream writer would embed it as base64, so serialize without
+  // the bytes and point the JSON at a .bin written beside it.
+  std::vector<unsigned char> data;
+  data.swap(model.buffers[0].data);
+  if (!writer.WriteGltfSceneToStream(&model, out, true, false))
+    fail(DELONE_ERROR_IO, "cannot serialize glTF for '" + path + "'");
   nlohmann::json doc = nlohmann::json::parse(out.str());
   const std::filesystem::path p(path);
   const std::string bin_name = p.stem().string() + ".bin";
-  doc["buffers"][0]["uri"] = bin_name;
-  const std::vector<unsigned char>& data = model.buffers[0].data;
-  write_file_atomically((p.parent_path() / bin_name).string(),
-                        std::string(data.begin(), data.end()));
+  doc["buffers"][0] = {{"byteLength", data.size()}, {"uri", bin_name}};
+  write_file_atomically((p.parent_path() / bin_name).string(), std::string(data.begin(), data.end()));
   write_file_atomically(path, doc.dump(2));
 }
 
