@@ -97,5 +97,9 @@ expect 6 "plugin path '/nonexistent/plugins' does not exist" "$cli" --plugin-dir
 expect 6 "no operations: no plugin was loaded" "$cli" --no-default-plugins --plugin-dir "$test_plugins/wrong_abi" ops
 grep -qF "was built for Delone ABI 2.3, but this engine implements ABI 1.0" "$work/err" && ok || fail "wrong ABI message: $(cat "$work/err")"
 
+# DELONE_PLUGIN_PATH adds folders (colon-separated) to the default plugins.
+DELONE_PLUGIN_PATH="/nonexistent:$test_plugins/misbehaving" "$cli" ops >"$work/ops.txt" 2>&1
+grep -q "test.echo" "$work/ops.txt" && grep -q "measure.quality" "$work/ops.txt" && ok || fail "DELONE_PLUGIN_PATH: $(cat "$work/ops.txt")"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 using namespace delone;
 
@@ -149,6 +150,24 @@ TEST(Formats, GltfIndexTypesAndPrimitiveModes) {
   const Mesh p = Mesh::read(points_file);
   EXPECT_EQ(p.vertex_count(), 4u);
   EXPECT_EQ(p.triangle_count(), 0u);
+}
+
+TEST(Formats, SparseAccessorsAreRejectedByName) {
+  test::GltfCase c;
+  c.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  c.indices = {0, 1, 2};
+  const std::string f = test::scratch("sparse.gltf");
+  test::write_gltf_case(c, f);
+  nlohmann::json j;
+  std::ifstream(f) >> j;
+  j["accessors"][0]["sparse"] = {{"count", 1},
+                                 {"indices", {{"bufferView", 1}, {"componentType", 5125}}},
+                                 {"values", {{"bufferView", 0}}}};
+  std::ofstream(f) << j.dump();
+  delone_mesh m = nullptr;
+  EXPECT_EQ(delone_mesh_read(f.c_str(), nullptr, &m), DELONE_ERROR_UNSUPPORTED);
+  EXPECT_EQ(std::string(delone_last_error()),
+            "glTF '" + f + "': sparse accessors are not supported (mesh 0 primitive 0 POSITION)");
 }
 
 TEST(Formats, GltfNodeTransformsAreAppliedUnlessKeptLocal) {
