@@ -20,7 +20,8 @@ delone::Mesh subdivide(const delone::Mesh& in, int levels) {
       auto it = mid.find(key);
       if (it != mid.end()) return it->second;
       const uint32_t i = uint32_t(p.size() / 3);
-      for (int k = 0; k < 3; ++k) p.push_back(0.5 * (p[3 * a + k] + p[3 * b + k]));
+      for (int k = 0; k < 3; ++k)
+        p.push_back(0.5 * (p[3 * a + k] + p[3 * b + k]));
       mid.emplace(key, i);
       return i;
     };
@@ -55,8 +56,8 @@ int main(int argc, char** argv) {
   const int levels = argc > 3 ? std::atoi(argv[3]) : 2;
   const delone::Mesh big = subdivide(delone::Mesh::read(argv[1]), levels);
   const double mtris = big.triangle_count() / 1e6;
-  std::printf("mesh: %s subdivided %d times: %zu vertices, %zu triangles\n", argv[1], levels, big.vertex_count(),
-              big.triangle_count());
+  std::printf("mesh: %s subdivided %d times: %zu vertices, %zu triangles\n", argv[1], levels,
+              big.vertex_count(), big.triangle_count());
   std::printf("| step | seconds | M triangles/s |\n|---|---|---|\n");
   for (const char* ext : {"glb", "gltf"}) {
     const std::string path = std::string(argv[2]) + "/bench." + ext;
@@ -67,7 +68,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "round trip lost triangles\n");
       return 1;
     }
-    std::printf("| write .%s | %.3f | %.2f |\n| read .%s | %.3f | %.2f |\n", ext, w, mtris / w, ext, r, mtris / r);
+    std::printf("| write .%s | %.3f | %.2f |\n| read .%s | %.3f | %.2f |\n", ext, w, mtris / w, ext, r,
+                mtris / r);
   }
   return 0;
 }

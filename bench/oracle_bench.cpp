@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
   std::vector<double> near(3 * n);
   for (size_t i = 0; i < n; ++i) {
     const size_t v = mesh.triangles[(i * 7919) % mesh.triangles.size()];
-    for (int k = 0; k < 3; ++k) near[3 * i + k] = mesh.positions[3 * v + k] + 0.01 * diag * (u(rng) - 0.5);
+    for (int k = 0; k < 3; ++k)
+      near[3 * i + k] = mesh.positions[3 * v + k] + 0.01 * diag * (u(rng) - 0.5);
   }
 
   // Delone / Embree.
@@ -107,7 +108,8 @@ int main(int argc, char** argv) {
     const auto hit = tree.first_intersection(K::Ray_3(o, d));
     bool within = false;
     if (hit)
-      if (const K::Point_3* p = boost::get<K::Point_3>(&hit->first)) within = CGAL::squared_distance(o, *p) <= t_max * t_max;
+      if (const K::Point_3* p = boost::get<K::Point_3>(&hit->first))
+        within = CGAL::squared_distance(o, *p) <= t_max * t_max;
     cgal_hit[i] = within;
   });
   const double rays_cgal = seconds_since(t0);
@@ -138,17 +140,19 @@ int main(int argc, char** argv) {
   }
   rtcReleaseDevice(device);
 
-  std::printf("mesh %s: %zu triangles, %zu queries, %d threads\n", argv[1], mesh.triangle_count(), n, threads);
+  std::printf("mesh %s: %zu triangles, %zu queries, %d threads\n", argv[1], mesh.triangle_count(), n,
+              threads);
   std::printf("| query | Delone (Embree) | CGAL AABB tree | ratio |\n|---|---|---|---|\n");
   std::printf("| build | %.3f s | %.3f s | %.1fx |\n", build_embree, build_cgal, build_cgal / build_embree);
   std::printf("| ray first hit | %.2f M/s | %.2f M/s | %.1fx |\n", n / rays_embree / 1e6, n / rays_cgal / 1e6,
               rays_cgal / rays_embree);
-  std::printf("| closest point, points in the bounding box | %.2f M/s | %.2f M/s | %.1fx |\n", n / closest_embree / 1e6,
-              n / closest_cgal / 1e6, closest_cgal / closest_embree);
-  std::printf("| closest point, points near the surface | %.2f M/s | %.2f M/s | %.1fx |\n", n / near_embree / 1e6,
-              n / near_cgal / 1e6, near_cgal / near_embree);
-  std::printf("agreement: %zu of %zu hit/miss decisions differ (%zu hits); max closest-distance difference %.3g "
-              "(%.3g of the diagonal)\n",
-              hit_disagree, n, embree_hits, worst, worst / diag);
+  std::printf("| closest point, points in the bounding box | %.2f M/s | %.2f M/s | %.1fx |\n",
+              n / closest_embree / 1e6, n / closest_cgal / 1e6, closest_cgal / closest_embree);
+  std::printf("| closest point, points near the surface | %.2f M/s | %.2f M/s | %.1fx |\n",
+              n / near_embree / 1e6, n / near_cgal / 1e6, near_cgal / near_embree);
+  std::printf(
+      "agreement: %zu of %zu hit/miss decisions differ (%zu hits); max closest-distance difference %.3g "
+      "(%.3g of the diagonal)\n",
+      hit_disagree, n, embree_hits, worst, worst / diag);
   return 0;
 }

@@ -11,8 +11,7 @@
 
 namespace delone {
 void load_plugin_file(delone_engine_t& engine, const std::string& path);
-delone_status load_plugin_path(delone_engine_t& engine, const std::string& path,
-                               std::string* first_error);
+delone_status load_plugin_path(delone_engine_t& engine, const std::string& path, std::string* first_error);
 std::string default_plugin_dir();
 
 char* copy_string(const std::string& s) {
@@ -26,8 +25,7 @@ void fill_info(const Operation& op, delone_operation_info* info) {
   if (!info) fail(DELONE_ERROR_INVALID_ARGUMENT, "operation info is null");
   if (info->struct_size < sizeof(delone_operation_info))
     fail(DELONE_ERROR_INVALID_ARGUMENT, "delone_operation_info.struct_size is " +
-                                            std::to_string(info->struct_size) +
-                                            ", expected at least " +
+                                            std::to_string(info->struct_size) + ", expected at least " +
                                             std::to_string(sizeof(delone_operation_info)));
   info->id = op.desc.id;
   info->title = op.desc.title ? op.desc.title : op.desc.id;
@@ -44,7 +42,8 @@ Operation& find_operation(const delone_engine_t& engine, const char* id) {
   Operation* op = engine.find(id);
   if (!op) {
     std::string known;
-    for (const auto& o : engine.operations) known += (known.empty() ? "" : ", ") + std::string(o->desc.id);
+    for (const auto& o : engine.operations)
+      known += (known.empty() ? "" : ", ") + std::string(o->desc.id);
     fail(DELONE_ERROR_NOT_FOUND, "unknown operation '" + std::string(id) + "' (available: " +
                                      (known.empty() ? "none; no plugin is loaded" : known) + ")");
   }
@@ -56,8 +55,7 @@ nlohmann::json parse_params(const char* params_json, const std::string& op_id) {
   try {
     return nlohmann::json::parse(params_json);
   } catch (const nlohmann::json::parse_error& e) {
-    fail(DELONE_ERROR_INVALID_ARGUMENT,
-         "parameters of '" + op_id + "' are not valid JSON: " + e.what());
+    fail(DELONE_ERROR_INVALID_ARGUMENT, "parameters of '" + op_id + "' are not valid JSON: " + e.what());
   }
 }
 
@@ -67,8 +65,7 @@ using namespace delone;
 
 extern "C" {
 
-DELONE_API delone_status delone_engine_create(const delone_engine_options* options,
-                                              delone_engine* out) {
+DELONE_API delone_status delone_engine_create(const delone_engine_options* options, delone_engine* out) {
   return guarded([&] {
     if (!out) fail(DELONE_ERROR_INVALID_ARGUMENT, "output pointer is null");
     *out = nullptr;
@@ -77,8 +74,8 @@ DELONE_API delone_status delone_engine_create(const delone_engine_options* optio
     auto engine = std::make_unique<delone_engine_t>();
     engine->device = rtcNewDevice(nullptr);
     if (!engine->device)
-      fail(DELONE_ERROR_INTERNAL, "cannot create the Embree device (error " +
-                                      std::to_string(rtcGetDeviceError(nullptr)) + ")");
+      fail(DELONE_ERROR_INTERNAL,
+           "cannot create the Embree device (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")");
     if (options && options->plugin_dir) {
       std::string err;
       if (load_plugin_path(*engine, options->plugin_dir, &err) == DELONE_ERROR_NOT_FOUND)
@@ -131,8 +128,7 @@ DELONE_API delone_status delone_engine_operation(delone_engine engine, size_t in
   return guarded([&] {
     if (!engine) fail(DELONE_ERROR_INVALID_ARGUMENT, "engine handle is null");
     if (index >= engine->operations.size())
-      fail(DELONE_ERROR_INVALID_ARGUMENT, "operation index " + std::to_string(index) +
-                                              " out of range (" +
+      fail(DELONE_ERROR_INVALID_ARGUMENT, "operation index " + std::to_string(index) + " out of range (" +
                                               std::to_string(engine->operations.size()) + ")");
     fill_info(*engine->operations[index], info);
   });

@@ -46,7 +46,9 @@ DELONE_API delone_status delone_mesh_create(delone_mesh* out) {
   });
 }
 
-DELONE_API void delone_mesh_destroy(delone_mesh mesh) { delete mesh; }
+DELONE_API void delone_mesh_destroy(delone_mesh mesh) {
+  delete mesh;
+}
 
 DELONE_API delone_status delone_mesh_clone(delone_mesh mesh, delone_mesh* out) {
   return guarded([&] {
@@ -65,15 +67,13 @@ DELONE_API size_t delone_mesh_triangle_count(delone_mesh mesh) {
   return mesh ? mesh->data.triangle_count() : 0;
 }
 
-DELONE_API delone_status delone_mesh_set_positions(delone_mesh mesh, const double* xyz,
-                                                   size_t vertex_count) {
+DELONE_API delone_status delone_mesh_set_positions(delone_mesh mesh, const double* xyz, size_t vertex_count) {
   return guarded([&] {
     delone_mesh_t& m = checked(mesh);
     if (!xyz && vertex_count) fail(DELONE_ERROR_INVALID_ARGUMENT, "positions pointer is null");
     for (size_t i = 0; i < 3 * vertex_count; ++i)
       if (!std::isfinite(xyz[i]))
-        fail(DELONE_ERROR_BAD_INPUT,
-             "vertex " + std::to_string(i / 3) + " has a non-finite coordinate");
+        fail(DELONE_ERROR_BAD_INPUT, "vertex " + std::to_string(i / 3) + " has a non-finite coordinate");
     for (uint32_t t : m.data.triangles)
       if (t >= vertex_count)
         fail(DELONE_ERROR_INVALID_ARGUMENT,
@@ -121,8 +121,7 @@ DELONE_API delone_status delone_mesh_set_triangles(delone_mesh mesh, const uint3
   });
 }
 
-DELONE_API delone_status delone_mesh_get_triangles(delone_mesh mesh, uint32_t* indices,
-                                                   size_t capacity) {
+DELONE_API delone_status delone_mesh_get_triangles(delone_mesh mesh, uint32_t* indices, size_t capacity) {
   return guarded([&] {
     const delone_mesh_t& m = checked(mesh);
     if (capacity < m.data.triangle_count())
@@ -143,23 +142,21 @@ DELONE_API delone_status delone_mesh_attribute_info(delone_mesh mesh, size_t ind
     const delone_mesh_t& m = checked(mesh);
     check_info(info);
     if (index >= m.data.attributes.size())
-      fail(DELONE_ERROR_INVALID_ARGUMENT, "attribute index " + std::to_string(index) +
-                                              " out of range (" +
+      fail(DELONE_ERROR_INVALID_ARGUMENT, "attribute index " + std::to_string(index) + " out of range (" +
                                               std::to_string(m.data.attributes.size()) + ")");
     fill(m.data.attributes[index], info);
   });
 }
 
-DELONE_API delone_status delone_mesh_find_attribute(delone_mesh mesh, const char* name,
-                                                    delone_domain domain,
+DELONE_API delone_status delone_mesh_find_attribute(delone_mesh mesh, const char* name, delone_domain domain,
                                                     delone_attribute_info* info) {
   return guarded([&] {
     const delone_mesh_t& m = checked(mesh);
     if (!name) fail(DELONE_ERROR_INVALID_ARGUMENT, "attribute name is null");
     const Attribute* a = m.data.find(name, domain);
-    if (!a) fail(DELONE_ERROR_NOT_FOUND, std::string("no ") +
-                                             (domain == DELONE_DOMAIN_VERTEX ? "vertex" : "face") +
-                                             " attribute '" + name + "'");
+    if (!a)
+      fail(DELONE_ERROR_NOT_FOUND, std::string("no ") + (domain == DELONE_DOMAIN_VERTEX ? "vertex" : "face") +
+                                       " attribute '" + name + "'");
     if (info) {
       check_info(info);
       fill(*a, info);
@@ -167,10 +164,9 @@ DELONE_API delone_status delone_mesh_find_attribute(delone_mesh mesh, const char
   });
 }
 
-DELONE_API delone_status delone_mesh_set_attribute(delone_mesh mesh, const char* name,
-                                                   delone_domain domain, delone_scalar scalar,
-                                                   uint32_t components, const void* data,
-                                                   size_t count) {
+DELONE_API delone_status delone_mesh_set_attribute(delone_mesh mesh, const char* name, delone_domain domain,
+                                                   delone_scalar scalar, uint32_t components,
+                                                   const void* data, size_t count) {
   return guarded([&] {
     delone_mesh_t& m = checked(mesh);
     if (!name) fail(DELONE_ERROR_INVALID_ARGUMENT, "attribute name is null");
@@ -180,8 +176,7 @@ DELONE_API delone_status delone_mesh_set_attribute(delone_mesh mesh, const char*
       fail(DELONE_ERROR_INVALID_ARGUMENT, "attribute '" + std::string(name) + "': unknown scalar type");
     if (components < 1 || components > 4)
       fail(DELONE_ERROR_INVALID_ARGUMENT, "attribute '" + std::string(name) + "' has " +
-                                              std::to_string(components) +
-                                              " components; 1 to 4 are allowed");
+                                              std::to_string(components) + " components; 1 to 4 are allowed");
     if (!data && count) fail(DELONE_ERROR_INVALID_ARGUMENT, "attribute data pointer is null");
     Attribute a;
     a.name = name;
@@ -191,22 +186,20 @@ DELONE_API delone_status delone_mesh_set_attribute(delone_mesh mesh, const char*
     if (scalar == DELONE_SCALAR_FLOAT32)
       a.f.assign(static_cast<const float*>(data), static_cast<const float*>(data) + count * components);
     else
-      a.u.assign(static_cast<const uint32_t*>(data),
-                 static_cast<const uint32_t*>(data) + count * components);
+      a.u.assign(static_cast<const uint32_t*>(data), static_cast<const uint32_t*>(data) + count * components);
     m.data.set(std::move(a));
   });
 }
 
-DELONE_API delone_status delone_mesh_get_attribute(delone_mesh mesh, const char* name,
-                                                   delone_domain domain, void* data,
-                                                   size_t capacity_bytes) {
+DELONE_API delone_status delone_mesh_get_attribute(delone_mesh mesh, const char* name, delone_domain domain,
+                                                   void* data, size_t capacity_bytes) {
   return guarded([&] {
     const delone_mesh_t& m = checked(mesh);
     if (!name) fail(DELONE_ERROR_INVALID_ARGUMENT, "attribute name is null");
     const Attribute* a = m.data.find(name, domain);
-    if (!a) fail(DELONE_ERROR_NOT_FOUND, std::string("no ") +
-                                             (domain == DELONE_DOMAIN_VERTEX ? "vertex" : "face") +
-                                             " attribute '" + name + "'");
+    if (!a)
+      fail(DELONE_ERROR_NOT_FOUND, std::string("no ") + (domain == DELONE_DOMAIN_VERTEX ? "vertex" : "face") +
+                                       " attribute '" + name + "'");
     const size_t bytes = 4 * (a->scalar == DELONE_SCALAR_FLOAT32 ? a->f.size() : a->u.size());
     if (capacity_bytes < bytes)
       fail(DELONE_ERROR_INVALID_ARGUMENT, "attribute '" + std::string(name) + "' needs " +
@@ -214,8 +207,9 @@ DELONE_API delone_status delone_mesh_get_attribute(delone_mesh mesh, const char*
                                               std::to_string(capacity_bytes));
     if (!data && bytes) fail(DELONE_ERROR_INVALID_ARGUMENT, "attribute data pointer is null");
     if (bytes)
-      std::memcpy(data, a->scalar == DELONE_SCALAR_FLOAT32 ? static_cast<const void*>(a->f.data())
-                                                           : static_cast<const void*>(a->u.data()),
+      std::memcpy(data,
+                  a->scalar == DELONE_SCALAR_FLOAT32 ? static_cast<const void*>(a->f.data())
+                                                     : static_cast<const void*>(a->u.data()),
                   bytes);
   });
 }

@@ -20,7 +20,8 @@ std::string describe(const nlohmann::json& v) {
 
 std::string join_enum(const nlohmann::json& e) {
   std::string s;
-  for (const auto& x : e) s += (s.empty() ? "" : ", ") + (x.is_string() ? x.get<std::string>() : x.dump());
+  for (const auto& x : e)
+    s += (s.empty() ? "" : ", ") + (x.is_string() ? x.get<std::string>() : x.dump());
   return s;
 }
 
@@ -45,9 +46,11 @@ void check_value(const std::string& key, const nlohmann::json& prop, const nlohm
   const std::string where = "parameter '" + key + "' of '" + op_id + "'";
   const std::string type = prop.value("type", "");
   if (!type_matches(type, v))
-    fail(DELONE_ERROR_INVALID_ARGUMENT,
-         where + ": expected " + (type == "integer" ? "an integer" : type == "array" ? "an array" : "a " + type) +
-             ", got " + describe(v));
+    fail(DELONE_ERROR_INVALID_ARGUMENT, where + ": expected " +
+                                            (type == "integer" ? "an integer"
+                                             : type == "array" ? "an array"
+                                                               : "a " + type) +
+                                            ", got " + describe(v));
   if (type == "integer" || type == "number") {
     const double d = v.get<double>();
     if (!std::isfinite(d)) fail(DELONE_ERROR_INVALID_ARGUMENT, where + ": must be finite");
@@ -74,11 +77,12 @@ void check_value(const std::string& key, const nlohmann::json& prop, const nlohm
   }
   if (prop.contains("enum")) {
     bool found = false;
-    for (const auto& e : prop["enum"]) found |= (e == v);
+    for (const auto& e : prop["enum"])
+      found |= (e == v);
     if (!found)
-      fail(DELONE_ERROR_INVALID_ARGUMENT,
-           where + ": " + (v.is_string() ? "'" + v.get<std::string>() + "'" : v.dump()) +
-               " is not one of " + join_enum(prop["enum"]));
+      fail(DELONE_ERROR_INVALID_ARGUMENT, where + ": " +
+                                              (v.is_string() ? "'" + v.get<std::string>() + "'" : v.dump()) +
+                                              " is not one of " + join_enum(prop["enum"]));
   }
 }
 
@@ -93,7 +97,8 @@ void check_schema(const nlohmann::json& schema, const std::string& op_id) {
   for (const auto& [key, prop] : schema["properties"].items()) {
     const std::string type = prop.is_object() ? prop.value("type", "") : "";
     bool known = false;
-    for (const char* t : kTypes) known |= (type == t);
+    for (const char* t : kTypes)
+      known |= (type == t);
     if (!known)
       fail(DELONE_ERROR_INVALID_ARGUMENT,
            "schema of '" + op_id + "': property '" + key + "' has unsupported type '" + type + "'");
@@ -111,7 +116,8 @@ nlohmann::json validate_params(const nlohmann::json& schema, const nlohmann::jso
   for (const auto& [key, value] : params.items()) {
     if (!props.contains(key)) {
       std::string known;
-      for (const auto& [k, p] : props.items()) known += (known.empty() ? "" : ", ") + k;
+      for (const auto& [k, p] : props.items())
+        known += (known.empty() ? "" : ", ") + k;
       fail(DELONE_ERROR_INVALID_ARGUMENT, "unknown parameter '" + key + "' for '" + op_id +
                                               "' (known: " + (known.empty() ? "none" : known) + ")");
     }

@@ -43,8 +43,8 @@ void load_plugin_file(delone_engine_t& engine, const std::string& path) {
     fail(DELONE_ERROR_ABI_MISMATCH, "plugin '" + path + "' returned a malformed descriptor");
   if (desc->abi_major != DELONE_ABI_MAJOR)
     fail(DELONE_ERROR_ABI_MISMATCH,
-         "plugin '" + path + "' was built for Delone ABI " + std::to_string(desc->abi_major) +
-             "." + std::to_string(desc->abi_minor) + ", but this engine implements ABI " +
+         "plugin '" + path + "' was built for Delone ABI " + std::to_string(desc->abi_major) + "." +
+             std::to_string(desc->abi_minor) + ", but this engine implements ABI " +
              std::to_string(DELONE_ABI_MAJOR) + "." + std::to_string(DELONE_ABI_MINOR));
   if (desc->struct_size < sizeof(delone_plugin_desc))
     fail(DELONE_ERROR_ABI_MISMATCH, "plugin '" + path + "' descriptor is too small");
@@ -62,8 +62,8 @@ void load_plugin_file(delone_engine_t& engine, const std::string& path) {
     try {
       op->schema = nlohmann::json::parse(d.schema_json);
     } catch (const std::exception& e) {
-      fail(DELONE_ERROR_BAD_INPUT, "plugin '" + name + "': schema of '" + d.id +
-                                       "' is not valid JSON: " + e.what());
+      fail(DELONE_ERROR_BAD_INPUT,
+           "plugin '" + name + "': schema of '" + d.id + "' is not valid JSON: " + e.what());
     }
     check_schema(op->schema, d.id);
     ops.push_back(std::move(op));
@@ -78,14 +78,13 @@ void load_plugin_file(delone_engine_t& engine, const std::string& path) {
   }
   engine.plugins.push_back(LoadedPlugin{handle, path, desc});
   closer.keep = true;
-  engine.load_log += "loaded '" + path + "' (" + name + " " + (desc->version ? desc->version : "") +
-                     ", " + std::to_string(desc->operation_count) + " operations)\n";
+  engine.load_log += "loaded '" + path + "' (" + name + " " + (desc->version ? desc->version : "") + ", " +
+                     std::to_string(desc->operation_count) + " operations)\n";
 }
 
 // A file, or every lib*.so / *.so in a folder (sorted, so loading order is reproducible).
 // Returns the first failure's status, after trying every file; messages go to the load log.
-delone_status load_plugin_path(delone_engine_t& engine, const std::string& path,
-                               std::string* first_error) {
+delone_status load_plugin_path(delone_engine_t& engine, const std::string& path, std::string* first_error) {
   std::error_code ec;
   if (!fs::exists(path, ec)) {
     const std::string msg = "plugin path '" + path + "' does not exist";

@@ -16,7 +16,8 @@ namespace {
 nlohmann::json describe_mesh(const delone_mesh_t& m) {
   nlohmann::json j = {{"vertices", m.data.vertex_count()}, {"triangles", m.data.triangle_count()}};
   nlohmann::json attrs = nlohmann::json::array();
-  for (const auto& a : m.data.attributes) attrs.push_back(a.name);
+  for (const auto& a : m.data.attributes)
+    attrs.push_back(a.name);
   j["attributes"] = attrs;
   return j;
 }
@@ -37,8 +38,12 @@ DELONE_API delone_status delone_job_create(delone_job* out) {
 DELONE_API void delone_job_cancel(delone_job job) {
   if (job) job->cancelled.store(1);
 }
-DELONE_API int delone_job_cancelled(delone_job job) { return job ? job->cancelled.load() : 0; }
-DELONE_API void delone_job_destroy(delone_job job) { delete job; }
+DELONE_API int delone_job_cancelled(delone_job job) {
+  return job ? job->cancelled.load() : 0;
+}
+DELONE_API void delone_job_destroy(delone_job job) {
+  delete job;
+}
 
 DELONE_API const char* delone_report_json(delone_report report) {
   return report ? report->json.c_str() : "{}";
@@ -49,11 +54,12 @@ DELONE_API delone_status delone_report_status(delone_report report) {
 DELONE_API const char* delone_report_message(delone_report report) {
   return report ? report->message.c_str() : "";
 }
-DELONE_API void delone_report_destroy(delone_report report) { delete report; }
+DELONE_API void delone_report_destroy(delone_report report) {
+  delete report;
+}
 
-DELONE_API delone_status delone_run(delone_engine engine, const char* op_id,
-                                    const char* params_json, const delone_mesh* inputs,
-                                    size_t input_count, delone_mesh* output,
+DELONE_API delone_status delone_run(delone_engine engine, const char* op_id, const char* params_json,
+                                    const delone_mesh* inputs, size_t input_count, delone_mesh* output,
                                     const delone_run_options* options, delone_report* report) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
@@ -75,16 +81,18 @@ DELONE_API delone_status delone_run(delone_engine engine, const char* op_id,
     if (input_count < op->desc.min_inputs || input_count > op->desc.max_inputs)
       fail(DELONE_ERROR_INVALID_ARGUMENT,
            "'" + std::string(op_id) + "' takes " + std::to_string(op->desc.min_inputs) +
-               (op->desc.max_inputs != op->desc.min_inputs ? " to " + std::to_string(op->desc.max_inputs) : "") +
+               (op->desc.max_inputs != op->desc.min_inputs ? " to " + std::to_string(op->desc.max_inputs)
+                                                           : "") +
                " input mesh(es), got " + std::to_string(input_count));
     for (size_t i = 0; i < input_count; ++i) {
-      if (!inputs || !inputs[i]) fail(DELONE_ERROR_INVALID_ARGUMENT, "input " + std::to_string(i) + " is null");
+      if (!inputs || !inputs[i])
+        fail(DELONE_ERROR_INVALID_ARGUMENT, "input " + std::to_string(i) + " is null");
       if (inputs[i]->data.vertex_count() == 0)
         fail(DELONE_ERROR_BAD_INPUT, "input " + std::to_string(i) + " is empty (no vertices)");
     }
     if ((op->desc.flags & DELONE_OP_NEEDS_TRIANGLES) && inputs[0]->data.triangles.empty())
-      fail(DELONE_ERROR_BAD_INPUT, "'" + std::string(op_id) +
-                                       "' needs a triangle mesh, but the input is a point set");
+      fail(DELONE_ERROR_BAD_INPUT,
+           "'" + std::string(op_id) + "' needs a triangle mesh, but the input is a point set");
 
     std::unique_lock<std::mutex> serial(op->serial, std::defer_lock);
     if (!(op->desc.flags & DELONE_OP_CONCURRENT)) serial.lock();
@@ -105,8 +113,7 @@ DELONE_API delone_status delone_run(delone_engine engine, const char* op_id,
       fail(s, ctx.error.empty() ? "operation '" + std::string(op_id) + "' failed: " + delone_status_name(s)
                                 : ctx.error);
     if (op->desc.flags & DELONE_OP_PRODUCES_MESH) {
-      if (!produced)
-        fail(DELONE_ERROR_INTERNAL, "operation '" + std::string(op_id) + "' returned no mesh");
+      if (!produced) fail(DELONE_ERROR_INTERNAL, "operation '" + std::string(op_id) + "' returned no mesh");
       produced->data.validate("output of '" + std::string(op_id) + "'");
     }
   });

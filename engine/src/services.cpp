@@ -77,7 +77,9 @@ delone_status oracle_acquire(delone_context* ctx, delone_mesh mesh, delone_oracl
   });
 }
 
-void oracle_release(delone_oracle* oracle) { delete oracle; }
+void oracle_release(delone_oracle* oracle) {
+  delete oracle;
+}
 
 template <class F> delone_status with_oracle(delone_oracle* oracle, const void* in, const void* out, F&& f) {
   return guarded([&] {

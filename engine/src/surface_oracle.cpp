@@ -16,10 +16,18 @@ namespace {
 struct V3 {
   double x, y, z;
 };
-inline V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline V3 operator*(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
-inline double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline V3 operator-(V3 a, V3 b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+inline V3 operator+(V3 a, V3 b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+inline V3 operator*(double s, V3 a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+inline double dot(V3 a, V3 b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 inline V3 cross(V3 a, V3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
@@ -40,8 +48,7 @@ V3 closest_on_triangle(V3 p, V3 a, V3 b, V3 c) {
   const double vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
   const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
   const double denom = 1.0 / (va + vb + vc);
   return a + (vb * denom) * ab + (vc * denom) * ac;
 }
@@ -93,8 +100,8 @@ struct VertexCloud {
   double kdtree_get_pt(size_t i, size_t d) const { return points[3 * i + d]; }
   template <class Box> bool kdtree_get_bbox(Box&) const { return false; }
 };
-using VertexTree =
-    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, VertexCloud>, VertexCloud, 3, uint32_t>;
+using VertexTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, VertexCloud>,
+                                                       VertexCloud, 3, uint32_t>;
 
 } // namespace
 
@@ -119,20 +126,18 @@ SurfaceOracle::SurfaceOracle(RTCDevice device, const MeshData& mesh)
   rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
   RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                        RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                        mesh.vertex_count()));
-  auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0,
-                                                             RTC_FORMAT_UINT3,
-                                                             3 * sizeof(uint32_t),
-                                                             mesh.triangle_count()));
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                        3 * sizeof(float), mesh.vertex_count()));
+  auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                             3 * sizeof(uint32_t), mesh.triangle_count()));
   if (!v || !idx) {
     rtcReleaseGeometry(geom);
     rtcReleaseScene(scene_);
     rtcReleaseDevice(device_);
     fail(DELONE_ERROR_OUT_OF_MEMORY, "Embree could not allocate the oracle's buffers");
   }
-  for (size_t i = 0; i < positions_.size(); ++i) v[i] = static_cast<float>(positions_[i]);
+  for (size_t i = 0; i < positions_.size(); ++i)
+    v[i] = static_cast<float>(positions_[i]);
   std::copy(triangles_.begin(), triangles_.end(), idx);
   rtcCommitGeometry(geom);
   rtcAttachGeometry(scene_, geom);
@@ -141,10 +146,14 @@ SurfaceOracle::SurfaceOracle(RTCDevice device, const MeshData& mesh)
 
   vertex_index_ = std::make_unique<VertexIndex>();
   std::vector<char> used(mesh.vertex_count(), 0);
-  for (uint32_t v : triangles_) used[v] = 1;
+  for (uint32_t v : triangles_)
+    used[v] = 1;
   for (size_t i = 0; i < used.size(); ++i)
-    if (used[i]) vertex_index_->cloud.points.insert(vertex_index_->cloud.points.end(), &positions_[3 * i], &positions_[3 * i] + 3);
-  vertex_index_->tree = std::make_unique<VertexTree>(3, vertex_index_->cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    if (used[i])
+      vertex_index_->cloud.points.insert(vertex_index_->cloud.points.end(), &positions_[3 * i],
+                                         &positions_[3 * i] + 3);
+  vertex_index_->tree =
+      std::make_unique<VertexTree>(3, vertex_index_->cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   vertex_index_->tree->buildIndex();
 }
 
@@ -153,8 +162,7 @@ SurfaceOracle::~SurfaceOracle() {
   rtcReleaseDevice(device_);
 }
 
-delone_hit SurfaceOracle::first_hit(const double o[3], const double d[3], double t_min,
-                                    double t_max) const {
+delone_hit SurfaceOracle::first_hit(const double o[3], const double d[3], double t_min, double t_max) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh;
@@ -243,19 +251,22 @@ void SurfaceOracle::segments(const double* s, size_t n, delone_hit* hits) const 
 
 void SurfaceOracle::rays(const double* rays, size_t n, double t_max, delone_hit* hits) const {
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i != r.end(); ++i) hits[i] = first_hit(rays + 6 * i, rays + 6 * i + 3, 0.0, t_max);
+    for (size_t i = r.begin(); i != r.end(); ++i)
+      hits[i] = first_hit(rays + 6 * i, rays + 6 * i + 3, 0.0, t_max);
   });
 }
 
 void SurfaceOracle::closest(const double* p, size_t n, delone_closest* out) const {
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i != r.end(); ++i) out[i] = closest_point(p + 3 * i);
+    for (size_t i = r.begin(); i != r.end(); ++i)
+      out[i] = closest_point(p + 3 * i);
   });
 }
 
 void SurfaceOracle::inside(const double* p, size_t n, uint8_t* in) const {
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i != r.end(); ++i) in[i] = is_inside(p + 3 * i) ? 1 : 0;
+    for (size_t i = r.begin(); i != r.end(); ++i)
+      in[i] = is_inside(p + 3 * i) ? 1 : 0;
   });
 }
 

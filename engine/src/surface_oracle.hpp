@@ -25,8 +25,7 @@ public:
   void closest(const double* points, size_t n, delone_closest* out) const;
   void inside(const double* points, size_t n, uint8_t* inside) const;
 
-  delone_hit first_hit(const double origin[3], const double direction[3], double t_min,
-                       double t_max) const;
+  delone_hit first_hit(const double origin[3], const double direction[3], double t_min, double t_max) const;
   delone_closest closest_point(const double p[3]) const;
   bool is_inside(const double p[3]) const;
   double diagonal() const { return diagonal_; }

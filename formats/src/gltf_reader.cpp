@@ -17,8 +17,8 @@ namespace {
 
 const std::set<std::string> kSupportedRequiredExtensions = {};
 
-bool ignore_images(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                   const unsigned char*, int, void*) {
+bool ignore_images(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*,
+                   int, void*) {
   return true; // Delone never needs texture pixels; an unreadable image must not fail a mesh.
 }
 
@@ -50,15 +50,13 @@ struct Reader {
     const int csize = tinygltf::GetComponentSizeInBytes(acc.componentType);
     if (csize <= 0) bad(what + " has unknown component type " + std::to_string(acc.componentType));
     const bool is_float = acc.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-    if (!is_float && !allow_int && !acc.normalized)
-      bad(what + " must be float or normalized integers");
+    if (!is_float && !allow_int && !acc.normalized) bad(what + " must be float or normalized integers");
     if (components_out) *components_out = components;
     if (integer_out) *integer_out = !is_float && !acc.normalized;
     std::vector<double> out(acc.count * components, 0.0);
     if (acc.bufferView < 0) return out; // all zeros, as the spec says
     if (acc.bufferView >= static_cast<int>(model.bufferViews.size()))
-      bad(what + " refers to buffer view " + std::to_string(acc.bufferView) +
-          ", which does not exist");
+      bad(what + " refers to buffer view " + std::to_string(acc.bufferView) + ", which does not exist");
     const tinygltf::BufferView& view = model.bufferViews[acc.bufferView];
     if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size()))
       bad("buffer view " + std::to_string(acc.bufferView) + " refers to a missing buffer");
@@ -69,8 +67,8 @@ struct Reader {
     if (acc.count > 0) {
       const size_t end = begin + stride * (acc.count - 1) + elem;
       if (end > view.byteOffset + view.byteLength || end > data.size())
-        bad(what + " reads past the end of its buffer (needs " + std::to_string(end) +
-            " bytes, buffer has " + std::to_string(data.size()) + ")");
+        bad(what + " reads past the end of its buffer (needs " + std::to_string(end) + " bytes, buffer has " +
+            std::to_string(data.size()) + ")");
     }
     for (size_t i = 0; i < acc.count; ++i) {
       const unsigned char* p = data.data() + begin + i * stride;
@@ -132,8 +130,7 @@ struct Reader {
     for (size_t i = 0; i < raw.size(); ++i) {
       if (raw[i] >= static_cast<double>(vertex_count))
         bad(what + " index " + std::to_string(static_cast<uint64_t>(raw[i])) + " at position " +
-            std::to_string(i) + " is out of range (" + std::to_string(vertex_count) +
-            " vertices)");
+            std::to_string(i) + " is out of range (" + std::to_string(vertex_count) + " vertices)");
       out[i] = static_cast<uint32_t>(raw[i]);
     }
     return out;
@@ -144,18 +141,17 @@ Eigen::Matrix4d node_matrix(const tinygltf::Node& node) {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
   if (node.matrix.size() == 16) {
     for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) m(r, c) = node.matrix[c * 4 + r];
+      for (int r = 0; r < 4; ++r)
+        m(r, c) = node.matrix[c * 4 + r];
     return m;
   }
   Eigen::Affine3d t = Eigen::Affine3d::Identity();
   if (node.translation.size() == 3)
     t.translate(Eigen::Vector3d(node.translation[0], node.translation[1], node.translation[2]));
   if (node.rotation.size() == 4)
-    t.rotate(Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1],
-                                node.rotation[2])
+    t.rotate(Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2])
                  .normalized());
-  if (node.scale.size() == 3)
-    t.scale(Eigen::Vector3d(node.scale[0], node.scale[1], node.scale[2]));
+  if (node.scale.size() == 3) t.scale(Eigen::Vector3d(node.scale[0], node.scale[1], node.scale[2]));
   return t.matrix();
 }
 
@@ -166,15 +162,13 @@ struct Collected {
   bool first_tri = true, first_point = true;
 };
 
-void append_primitive(const Reader& reader, const tinygltf::Primitive& prim,
-                      const Eigen::Matrix4d& transform, const std::string& what, Collected& out) {
+void append_primitive(const Reader& reader, const tinygltf::Primitive& prim, const Eigen::Matrix4d& transform,
+                      const std::string& what, Collected& out) {
   const bool is_points = prim.mode == TINYGLTF_MODE_POINTS;
-  const bool is_tris = prim.mode == TINYGLTF_MODE_TRIANGLES ||
-                       prim.mode == TINYGLTF_MODE_TRIANGLE_STRIP ||
+  const bool is_tris = prim.mode == TINYGLTF_MODE_TRIANGLES || prim.mode == TINYGLTF_MODE_TRIANGLE_STRIP ||
                        prim.mode == TINYGLTF_MODE_TRIANGLE_FAN;
   if (!is_points && !is_tris) {
-    reader.warnings.push_back(what + ": line primitives (mode " + std::to_string(prim.mode) +
-                              ") skipped");
+    reader.warnings.push_back(what + ": line primitives (mode " + std::to_string(prim.mode) + ") skipped");
     return;
   }
   if (prim.extensions.count("KHR_draco_mesh_compression"))
@@ -189,8 +183,7 @@ void append_primitive(const Reader& reader, const tinygltf::Primitive& prim,
     Eigen::Vector4d p(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], 1.0);
     p = transform * p;
     for (int k = 0; k < 3; ++k) {
-      if (!std::isfinite(p[k]))
-        reader.bad(what + " POSITION " + std::to_string(i) + " is not finite");
+      if (!std::isfinite(p[k])) reader.bad(what + " POSITION " + std::to_string(i) + " is not finite");
       pos[3 * i + k] = p[k];
     }
   }
@@ -201,11 +194,12 @@ void append_primitive(const Reader& reader, const tinygltf::Primitive& prim,
       idx = reader.read_indices(prim.indices, n, what);
     else {
       idx.resize(n);
-      for (size_t i = 0; i < n; ++i) idx[i] = static_cast<uint32_t>(i);
+      for (size_t i = 0; i < n; ++i)
+        idx[i] = static_cast<uint32_t>(i);
     }
     if (prim.mode == TINYGLTF_MODE_TRIANGLES) {
-      if (idx.size() % 3) reader.bad(what + " has " + std::to_string(idx.size()) +
-                                     " indices, not a multiple of 3");
+      if (idx.size() % 3)
+        reader.bad(what + " has " + std::to_string(idx.size()) + " indices, not a multiple of 3");
       tri = std::move(idx);
     } else if (prim.mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
       for (size_t i = 2; i < idx.size(); ++i) {
@@ -233,11 +227,10 @@ void append_primitive(const Reader& reader, const tinygltf::Primitive& prim,
     if (!known && (name.empty() || name[0] != '_')) continue; // tangents, joints, weights...
     int comps = 0;
     bool integer = false;
-    std::vector<double> v =
-        reader.read_accessor(accessor, 0, !known, what + " " + name, &comps, &integer);
-    if (v.size() / comps != n) reader.bad(what + " attribute " + name + " has " +
-                                          std::to_string(v.size() / comps) +
-                                          " elements, POSITION has " + std::to_string(n));
+    std::vector<double> v = reader.read_accessor(accessor, 0, !known, what + " " + name, &comps, &integer);
+    if (v.size() / comps != n)
+      reader.bad(what + " attribute " + name + " has " + std::to_string(v.size() / comps) +
+                 " elements, POSITION has " + std::to_string(n));
     Attribute a;
     a.name = name;
     a.components = comps;
@@ -248,7 +241,8 @@ void append_primitive(const Reader& reader, const tinygltf::Primitive& prim,
         q = normal_matrix * q;
         const double len = q.norm();
         if (len > 0 && std::isfinite(len)) q /= len;
-        for (int k = 0; k < 3; ++k) v[3 * i + k] = q[k];
+        for (int k = 0; k < 3; ++k)
+          v[3 * i + k] = q[k];
       }
     }
     if (!integer && prim.extras.IsObject() && prim.extras.Has("delone_uint_attributes")) {
@@ -261,26 +255,28 @@ void append_primitive(const Reader& reader, const tinygltf::Primitive& prim,
     if (integer) {
       a.scalar = DELONE_SCALAR_UINT32;
       a.u.reserve(v.size());
-      for (double x : v) a.u.push_back(static_cast<uint32_t>(std::max(0.0, x)));
+      for (double x : v)
+        a.u.push_back(static_cast<uint32_t>(std::max(0.0, x)));
     } else {
       a.scalar = DELONE_SCALAR_FLOAT32;
       a.f.reserve(v.size());
-      for (double x : v) a.f.push_back(static_cast<float>(x));
+      for (double x : v)
+        a.f.push_back(static_cast<float>(x));
     }
     attrs.push_back(std::move(a));
   }
 
   // Keep the intersection of attribute sets across primitives.
   if (first) {
-    for (Attribute& a : attrs) m.attributes.push_back(std::move(a));
+    for (Attribute& a : attrs)
+      m.attributes.push_back(std::move(a));
   } else {
     for (auto it = m.attributes.begin(); it != m.attributes.end();) {
       auto match = std::find_if(attrs.begin(), attrs.end(), [&](const Attribute& a) {
         return a.name == it->name && a.components == it->components && a.scalar == it->scalar;
       });
       if (match == attrs.end()) {
-        reader.warnings.push_back("attribute " + it->name +
-                                  " dropped: not present on every primitive");
+        reader.warnings.push_back("attribute " + it->name + " dropped: not present on every primitive");
         it = m.attributes.erase(it);
       } else {
         it->f.insert(it->f.end(), match->f.begin(), match->f.end());
@@ -291,7 +287,8 @@ void append_primitive(const Reader& reader, const tinygltf::Primitive& prim,
   }
   first = false;
   m.positions.insert(m.positions.end(), pos.begin(), pos.end());
-  for (uint32_t i : tri) m.triangles.push_back(base + i);
+  for (uint32_t i : tri)
+    m.triangles.push_back(base + i);
 
   // Face attributes written by Delone (glTF has none): accessors named in extras.
   if (is_tris && prim.extras.IsObject() && prim.extras.Has("delone_face_attributes")) {
@@ -328,8 +325,8 @@ void append_primitive(const Reader& reader, const tinygltf::Primitive& prim,
   }
 }
 
-void visit(const Reader& reader, int node_index, const Eigen::Matrix4d& parent,
-           std::vector<int>& stack, bool keep_local, Collected& out) {
+void visit(const Reader& reader, int node_index, const Eigen::Matrix4d& parent, std::vector<int>& stack,
+           bool keep_local, Collected& out) {
   const auto& nodes = reader.model.nodes;
   if (node_index < 0 || node_index >= static_cast<int>(nodes.size()))
     reader.bad("node " + std::to_string(node_index) + " does not exist");
@@ -346,10 +343,10 @@ void visit(const Reader& reader, int node_index, const Eigen::Matrix4d& parent,
     const tinygltf::Mesh& mesh = reader.model.meshes[node.mesh];
     for (size_t p = 0; p < mesh.primitives.size(); ++p)
       append_primitive(reader, mesh.primitives[p], m,
-                       "mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(p),
-                       out);
+                       "mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(p), out);
   }
-  for (int child : node.children) visit(reader, child, m, stack, keep_local, out);
+  for (int child : node.children)
+    visit(reader, child, m, stack, keep_local, out);
   stack.pop_back();
 }
 
@@ -389,8 +386,9 @@ void prescan(const std::string& path, bool binary) {
       fail(DELONE_ERROR_UNSUPPORTED, "glTF '" + path + "' is binary glTF version " + std::to_string(u32(4)) +
                                          "; only version 2 is supported");
     if (u32(8) > file_bytes_for_check)
-      fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "' is truncated: the header says " + std::to_string(u32(8)) +
-                                       " bytes, the file has " + std::to_string(file_bytes_for_check));
+      fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "' is truncated: the header says " +
+                                       std::to_string(u32(8)) + " bytes, the file has " +
+                                       std::to_string(file_bytes_for_check));
     const uint32_t json_len = u32(12);
     if (u32(16) != 0x4E4F534Au || 20ull + json_len > bytes.size())
       fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "' has a malformed or truncated JSON chunk");
@@ -404,7 +402,8 @@ void prescan(const std::string& path, bool binary) {
   } catch (const nlohmann::json::parse_error& e) {
     fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "' is not valid JSON: " + e.what());
   }
-  if (!doc.is_object()) fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "': the top level is not a JSON object");
+  if (!doc.is_object())
+    fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "': the top level is not a JSON object");
   if (doc.contains("extensionsRequired") && doc["extensionsRequired"].is_array())
     for (const auto& ext : doc["extensionsRequired"])
       if (ext.is_string() && !kSupportedRequiredExtensions.count(ext.get<std::string>()))
@@ -432,9 +431,10 @@ MeshData read_gltf(const std::string& path, bool binary, const ReadOptions& opti
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
                          : loader.LoadASCIIFromFile(&model, &err, &warn, path);
   if (!ok) {
-    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
-    fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "' cannot be parsed: " +
-                                     (err.empty() ? std::string("unknown error") : err));
+    while (!err.empty() && (err.back() == '\n' || err.back() == ' '))
+      err.pop_back();
+    fail(DELONE_ERROR_BAD_INPUT,
+         "glTF '" + path + "' cannot be parsed: " + (err.empty() ? std::string("unknown error") : err));
   }
   for (const std::string& ext : model.extensionsRequired)
     if (!kSupportedRequiredExtensions.count(ext))
@@ -472,8 +472,7 @@ MeshData read_gltf(const std::string& path, bool binary, const ReadOptions& opti
     return std::move(out.tris);
   }
   if (out.points.vertex_count()) return std::move(out.points);
-  if (out.tris.vertex_count())
-    reader.bad("its triangle primitives have no triangles");
+  if (out.tris.vertex_count()) reader.bad("its triangle primitives have no triangles");
   if (!model.scenes.empty() && !model.meshes.empty() && out.first_tri && out.first_point) {
     // Meshes that no scene node instantiates: read them as they are rather than lose them.
     Collected loose;
@@ -488,8 +487,8 @@ MeshData read_gltf(const std::string& path, bool binary, const ReadOptions& opti
   }
   for (const std::string& w : warnings)
     if (w.find("line primitives") != std::string::npos)
-      fail(DELONE_ERROR_UNSUPPORTED, "glTF '" + path + "' has only line primitives (" + w +
-                                         "); Delone reads triangles and points");
+      fail(DELONE_ERROR_UNSUPPORTED,
+           "glTF '" + path + "' has only line primitives (" + w + "); Delone reads triangles and points");
   if (model.meshes.empty()) reader.bad("the file has no meshes");
   reader.bad("no triangle or point primitives in the scene");
 }

@@ -20,7 +20,8 @@ struct Builder {
   std::vector<unsigned char>& bytes() { return model.buffers[0].data; }
 
   int add_view(const void* data, size_t size, int target, size_t stride = 0) {
-    while (bytes().size() % 4) bytes().push_back(0);
+    while (bytes().size() % 4)
+      bytes().push_back(0);
     tinygltf::BufferView view;
     view.buffer = 0;
     view.byteOffset = bytes().size();
@@ -33,8 +34,8 @@ struct Builder {
     return static_cast<int>(model.bufferViews.size() - 1);
   }
 
-  int add_accessor(int view, int component_type, int type, size_t count,
-                   std::vector<double> min = {}, std::vector<double> max = {}) {
+  int add_accessor(int view, int component_type, int type, size_t count, std::vector<double> min = {},
+                   std::vector<double> max = {}) {
     tinygltf::Accessor acc;
     acc.bufferView = view;
     acc.byteOffset = 0;
@@ -50,10 +51,14 @@ struct Builder {
 
 int vec_type(uint32_t components) {
   switch (components) {
-  case 1: return TINYGLTF_TYPE_SCALAR;
-  case 2: return TINYGLTF_TYPE_VEC2;
-  case 3: return TINYGLTF_TYPE_VEC3;
-  default: return TINYGLTF_TYPE_VEC4;
+  case 1:
+    return TINYGLTF_TYPE_SCALAR;
+  case 2:
+    return TINYGLTF_TYPE_VEC2;
+  case 3:
+    return TINYGLTF_TYPE_VEC3;
+  default:
+    return TINYGLTF_TYPE_VEC4;
   }
 }
 
@@ -61,7 +66,8 @@ int vec_type(uint32_t components) {
 // ones as FLOAT (exact below 2^24). Returns the component type used.
 int pack_uint(const std::vector<uint32_t>& u, std::vector<unsigned char>& out) {
   uint32_t max = 0;
-  for (uint32_t x : u) max = std::max(max, x);
+  for (uint32_t x : u)
+    max = std::max(max, x);
   if (max <= 0xffff) {
     out.resize(u.size() * 2);
     for (size_t i = 0; i < u.size(); ++i) {
@@ -98,9 +104,9 @@ tinygltf::Model build(const MeshData& mesh) {
       lo[k] = std::min<double>(lo[k], pos[3 * i + k]);
       hi[k] = std::max<double>(hi[k], pos[3 * i + k]);
     }
-  prim.attributes["POSITION"] = b.add_accessor(
-      b.add_view(pos.data(), pos.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
-      TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, lo, hi);
+  prim.attributes["POSITION"] =
+      b.add_accessor(b.add_view(pos.data(), pos.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
+                     TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n, lo, hi);
 
   nlohmann::json face_attributes = nlohmann::json::object();
   for (const Attribute& a : mesh.attributes) {
@@ -109,8 +115,7 @@ tinygltf::Model build(const MeshData& mesh) {
     const bool known = name == "NORMAL" || name == "TEXCOORD_0" || name == "COLOR_0";
     if (!known && name[0] != '_') name = "_" + name; // glTF: custom semantics start with '_'
     if (name == "NORMAL" && (a.components != 3 || a.scalar != DELONE_SCALAR_FLOAT32)) continue;
-    if (name == "TEXCOORD_0" && (a.components != 2 || a.scalar != DELONE_SCALAR_FLOAT32))
-      continue;
+    if (name == "TEXCOORD_0" && (a.components != 2 || a.scalar != DELONE_SCALAR_FLOAT32)) continue;
     if (name == "COLOR_0" && (a.components < 3 || a.scalar != DELONE_SCALAR_FLOAT32)) continue;
     if (a.scalar == DELONE_SCALAR_FLOAT32) {
       std::vector<float> v = a.f;
@@ -120,19 +125,20 @@ tinygltf::Model build(const MeshData& mesh) {
           float* q = &v[3 * i];
           const double len = std::sqrt(double(q[0]) * q[0] + double(q[1]) * q[1] + double(q[2]) * q[2]);
           if (len > 1e-20 && std::isfinite(len)) {
-            for (int k = 0; k < 3; ++k) q[k] = static_cast<float>(q[k] / len);
+            for (int k = 0; k < 3; ++k)
+              q[k] = static_cast<float>(q[k] / len);
           } else {
             q[0] = 0, q[1] = 0, q[2] = 1;
           }
         }
       }
       if (name == "COLOR_0")
-        for (float& x : v) x = std::isfinite(x) ? std::clamp(x, 0.0f, 1.0f) : 0.0f;
+        for (float& x : v)
+          x = std::isfinite(x) ? std::clamp(x, 0.0f, 1.0f) : 0.0f;
       for (float& x : v)
         if (!std::isfinite(x)) x = 0.0f;
-      prim.attributes[name] = b.add_accessor(
-          b.add_view(v.data(), v.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
-          TINYGLTF_COMPONENT_TYPE_FLOAT, vec_type(a.components), n);
+      prim.attributes[name] = b.add_accessor(b.add_view(v.data(), v.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
+                                             TINYGLTF_COMPONENT_TYPE_FLOAT, vec_type(a.components), n);
     } else {
       std::vector<unsigned char> packed;
       const int ct = pack_uint(a.u, packed);
@@ -153,8 +159,7 @@ tinygltf::Model build(const MeshData& mesh) {
 
   if (!mesh.triangles.empty()) {
     prim.indices = b.add_accessor(
-        b.add_view(mesh.triangles.data(), mesh.triangles.size() * 4,
-                   TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+        b.add_view(mesh.triangles.data(), mesh.triangles.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
         TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, mesh.triangles.size());
     // glTF has no per-face attributes: they travel as accessors named in the primitive's
     // extras, which other readers ignore and Delone's reader restores.
@@ -162,29 +167,29 @@ tinygltf::Model build(const MeshData& mesh) {
       if (a.domain != DELONE_DOMAIN_FACE) continue;
       int acc;
       if (a.scalar == DELONE_SCALAR_FLOAT32)
-        acc = b.add_accessor(b.add_view(a.f.data(), a.f.size() * 4, 0),
-                             TINYGLTF_COMPONENT_TYPE_FLOAT, vec_type(a.components), a.count());
+        acc = b.add_accessor(b.add_view(a.f.data(), a.f.size() * 4, 0), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                             vec_type(a.components), a.count());
       else
-        acc = b.add_accessor(b.add_view(a.u.data(), a.u.size() * 4, 0),
-                             TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, vec_type(a.components),
-                             a.count());
+        acc = b.add_accessor(b.add_view(a.u.data(), a.u.size() * 4, 0), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                             vec_type(a.components), a.count());
       face_attributes[a.name] = acc;
     }
   }
-  nlohmann::json vertex_uint = face_attributes.contains("__vertex_uint")
-                                   ? face_attributes["__vertex_uint"]
-                                   : nlohmann::json();
+  nlohmann::json vertex_uint =
+      face_attributes.contains("__vertex_uint") ? face_attributes["__vertex_uint"] : nlohmann::json();
   face_attributes.erase("__vertex_uint");
   if (!face_attributes.empty() || !vertex_uint.is_null()) {
     tinygltf::Value::Object extras;
     if (!face_attributes.empty()) {
       tinygltf::Value::Object fa;
-      for (auto& [k, v] : face_attributes.items()) fa[k] = tinygltf::Value(v.get<int>());
+      for (auto& [k, v] : face_attributes.items())
+        fa[k] = tinygltf::Value(v.get<int>());
       extras["delone_face_attributes"] = tinygltf::Value(fa);
     }
     if (!vertex_uint.is_null()) {
       tinygltf::Value::Array names;
-      for (auto& v : vertex_uint) names.push_back(tinygltf::Value(v.get<std::string>()));
+      for (auto& v : vertex_uint)
+        names.push_back(tinygltf::Value(v.get<std::string>()));
       extras["delone_uint_attributes"] = tinygltf::Value(names);
     }
     prim.extras = tinygltf::Value(extras);
@@ -200,7 +205,8 @@ tinygltf::Model build(const MeshData& mesh) {
   scene.nodes.push_back(0);
   b.model.scenes.push_back(scene);
   b.model.defaultScene = 0;
-  while (b.bytes().size() % 4) b.bytes().push_back(0);
+  while (b.bytes().size() % 4)
+    b.bytes().push_back(0);
   return std::move(b.model);
 }
 

@@ -23,10 +23,8 @@ void MeshData::set(Attribute attribute) {
     fail(DELONE_ERROR_INVALID_ARGUMENT, "attribute '" + attribute.name + "' has " +
                                             std::to_string(attribute.components) +
                                             " components; 1 to 4 are allowed");
-  const size_t expected =
-      attribute.domain == DELONE_DOMAIN_VERTEX ? vertex_count() : triangle_count();
-  const size_t stored =
-      attribute.scalar == DELONE_SCALAR_FLOAT32 ? attribute.f.size() : attribute.u.size();
+  const size_t expected = attribute.domain == DELONE_DOMAIN_VERTEX ? vertex_count() : triangle_count();
+  const size_t stored = attribute.scalar == DELONE_SCALAR_FLOAT32 ? attribute.f.size() : attribute.u.size();
   if (stored != expected * attribute.components)
     fail(DELONE_ERROR_INVALID_ARGUMENT,
          "attribute '" + attribute.name + "' has " + std::to_string(stored / attribute.components) +
@@ -52,20 +50,18 @@ void MeshData::validate(const std::string& what) const {
   for (size_t i = 0; i < positions.size(); ++i)
     if (!std::isfinite(positions[i]))
       fail(DELONE_ERROR_BAD_INPUT, what + ": vertex " + std::to_string(i / 3) +
-                                       " has a non-finite coordinate (" +
-                                       std::to_string(positions[i]) + ")");
+                                       " has a non-finite coordinate (" + std::to_string(positions[i]) + ")");
   const size_t n = vertex_count();
   for (size_t i = 0; i < triangles.size(); ++i)
     if (triangles[i] >= n)
-      fail(DELONE_ERROR_BAD_INPUT, what + ": triangle " + std::to_string(i / 3) +
-                                       " refers to vertex " + std::to_string(triangles[i]) +
-                                       " but there are " + std::to_string(n) + " vertices");
+      fail(DELONE_ERROR_BAD_INPUT, what + ": triangle " + std::to_string(i / 3) + " refers to vertex " +
+                                       std::to_string(triangles[i]) + " but there are " + std::to_string(n) +
+                                       " vertices");
   for (const Attribute& a : attributes) {
     const size_t expected = a.domain == DELONE_DOMAIN_VERTEX ? n : triangle_count();
     if (a.count() != expected)
-      fail(DELONE_ERROR_BAD_INPUT, what + ": attribute '" + a.name + "' has " +
-                                       std::to_string(a.count()) + " elements, expected " +
-                                       std::to_string(expected));
+      fail(DELONE_ERROR_BAD_INPUT, what + ": attribute '" + a.name + "' has " + std::to_string(a.count()) +
+                                       " elements, expected " + std::to_string(expected));
   }
 }
 

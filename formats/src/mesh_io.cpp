@@ -18,17 +18,16 @@ std::string format_of(const std::string& path, const std::string& override_forma
   for (const char* k : known)
     if (f == k) return f;
   fail(DELONE_ERROR_UNSUPPORTED,
-       "'" + path + "': unknown format '" + f +
-           "' (known: gltf, glb, obj, ply, off, stl, xyz)");
+       "'" + path + "': unknown format '" + f + "' (known: gltf, glb, obj, ply, off, stl, xyz)");
 }
 
-MeshData read_mesh(const std::string& path, const ReadOptions& options,
-                   std::vector<std::string>* warnings) {
+MeshData read_mesh(const std::string& path, const ReadOptions& options, std::vector<std::string>* warnings) {
   std::vector<std::string> local;
   std::vector<std::string>& w = warnings ? *warnings : local;
   const std::string f = format_of(path, options.format);
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) fail(DELONE_ERROR_NOT_FOUND, "cannot open '" + path + "': no such file");
+  if (!std::filesystem::exists(path, ec))
+    fail(DELONE_ERROR_NOT_FOUND, "cannot open '" + path + "': no such file");
   if (std::filesystem::is_directory(path, ec)) fail(DELONE_ERROR_BAD_INPUT, "'" + path + "' is a folder");
   MeshData m;
   if (f == "gltf" || f == "glb")

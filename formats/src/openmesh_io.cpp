@@ -7,9 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <cstring>
 #include <iostream>
 #include <mutex>
 #include <sstream>
@@ -52,7 +52,8 @@ public:
       if (first.empty()) first = line;
       if (line == first) ++repeats;
     }
-    while (!first.empty() && (first.back() == ' ' || first.back() == '\r')) first.pop_back();
+    while (!first.empty() && (first.back() == ' ' || first.back() == '\r'))
+      first.pop_back();
     if (repeats > 1) first += " (" + std::to_string(repeats) + " times)";
     return first;
   }
@@ -122,8 +123,9 @@ Declared declared_counts(const std::string& path, const std::string& format) {
       in.seekg(0, std::ios::end);
       const auto size = static_cast<unsigned long long>(in.tellg());
       if (size < 84ull + 50ull * n)
-        fail(DELONE_ERROR_BAD_INPUT, "stl '" + path + "' is truncated: its header declares " + std::to_string(n) +
-                                         " triangles (" + std::to_string(84ull + 50ull * n) + " bytes), the file has " +
+        fail(DELONE_ERROR_BAD_INPUT, "stl '" + path + "' is truncated: its header declares " +
+                                         std::to_string(n) + " triangles (" +
+                                         std::to_string(84ull + 50ull * n) + " bytes), the file has " +
                                          std::to_string(size) + " bytes");
     }
   }
@@ -163,8 +165,8 @@ MeshData read_openmesh(const std::string& path, const std::string& format,
     log = capture.text();
   }
   if (!ok)
-    fail(DELONE_ERROR_BAD_INPUT, format + " '" + path + "' cannot be read" +
-                                     (log.empty() ? std::string() : ": " + log));
+    fail(DELONE_ERROR_BAD_INPUT,
+         format + " '" + path + "' cannot be read" + (log.empty() ? std::string() : ": " + log));
   if (!log.empty()) warnings.push_back(log);
   const Declared declared = declared_counts(path, format);
   // A polygon becomes several triangles, so only a shortfall of faces is an error.
@@ -184,27 +186,30 @@ MeshData read_openmesh(const std::string& path, const std::string& format,
     const auto& p = om.point(v);
     for (int k = 0; k < 3; ++k) {
       if (!std::isfinite(p[k]))
-        fail(DELONE_ERROR_BAD_INPUT, format + " '" + path + "': vertex " +
-                                         std::to_string(v.idx()) + " has a non-finite coordinate");
+        fail(DELONE_ERROR_BAD_INPUT,
+             format + " '" + path + "': vertex " + std::to_string(v.idx()) + " has a non-finite coordinate");
       m.positions.push_back(p[k]);
     }
   }
   for (auto f : om.faces()) {
     // OpenMesh's TriMesh triangulates polygons as a fan while reading.
-    for (auto v : om.fv_range(f)) m.triangles.push_back(static_cast<uint32_t>(v.idx()));
+    for (auto v : om.fv_range(f))
+      m.triangles.push_back(static_cast<uint32_t>(v.idx()));
   }
   const size_t n = om.n_vertices();
   if (n == 0) fail(DELONE_ERROR_BAD_INPUT, format + " '" + path + "' has no vertices");
   if (opt.check(OpenMesh::IO::Options::VertexNormal)) {
     Attribute a{"NORMAL", DELONE_DOMAIN_VERTEX, DELONE_SCALAR_FLOAT32, 3, {}, {}};
     for (auto v : om.vertices())
-      for (int k = 0; k < 3; ++k) a.f.push_back(static_cast<float>(om.normal(v)[k]));
+      for (int k = 0; k < 3; ++k)
+        a.f.push_back(static_cast<float>(om.normal(v)[k]));
     m.set(std::move(a));
   }
   if (opt.check(OpenMesh::IO::Options::VertexTexCoord)) {
     Attribute a{"TEXCOORD_0", DELONE_DOMAIN_VERTEX, DELONE_SCALAR_FLOAT32, 2, {}, {}};
     for (auto v : om.vertices())
-      for (int k = 0; k < 2; ++k) a.f.push_back(om.texcoord2D(v)[k]);
+      for (int k = 0; k < 2; ++k)
+        a.f.push_back(om.texcoord2D(v)[k]);
     m.set(std::move(a));
   }
   if (opt.check(OpenMesh::IO::Options::VertexColor)) {
@@ -214,7 +219,8 @@ MeshData read_openmesh(const std::string& path, const std::string& format,
       const auto c = om.color(v);
       // OpenMesh hands integer colours over as 0..255 even with ColorFloat in some readers.
       const float scale = (c[0] > 1.0f || c[1] > 1.0f || c[2] > 1.0f) ? 1.0f / 255.0f : 1.0f;
-      for (int k = 0; k < 3; ++k) a.f.push_back(c[k] * scale);
+      for (int k = 0; k < 3; ++k)
+        a.f.push_back(c[k] * scale);
       a.f.push_back(has_alpha ? c[3] * scale : 1.0f);
     }
     m.set(std::move(a));
@@ -222,8 +228,7 @@ MeshData read_openmesh(const std::string& path, const std::string& format,
   return m;
 }
 
-void write_openmesh(const MeshData& mesh, const std::string& path, const std::string& format,
-                    bool ascii) {
+void write_openmesh(const MeshData& mesh, const std::string& path, const std::string& format, bool ascii) {
   OMesh om;
   std::vector<OMesh::VertexHandle> vh;
   vh.reserve(mesh.vertex_count());
@@ -233,7 +238,8 @@ void write_openmesh(const MeshData& mesh, const std::string& path, const std::st
   // OpenMesh refuses faces that would make an edge non-manifold; write them with duplicated
   // vertices instead of dropping them, so no triangle is lost.
   std::vector<size_t> origin(mesh.vertex_count());
-  for (size_t i = 0; i < origin.size(); ++i) origin[i] = i;
+  for (size_t i = 0; i < origin.size(); ++i)
+    origin[i] = i;
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
     std::array<OMesh::VertexHandle, 3> f = {vh[mesh.triangles[3 * t]], vh[mesh.triangles[3 * t + 1]],
                                             vh[mesh.triangles[3 * t + 2]]};
@@ -248,8 +254,7 @@ void write_openmesh(const MeshData& mesh, const std::string& path, const std::st
   OpenMesh::IO::Options opt;
   if (!ascii && (format == "ply" || format == "stl")) opt += OpenMesh::IO::Options::Binary;
   const Attribute* normals = mesh.find("NORMAL", DELONE_DOMAIN_VERTEX);
-  if (normals && normals->components == 3 && normals->scalar == DELONE_SCALAR_FLOAT32 &&
-      format != "stl") {
+  if (normals && normals->components == 3 && normals->scalar == DELONE_SCALAR_FLOAT32 && format != "stl") {
     om.request_vertex_normals();
     for (size_t i = 0; i < om.n_vertices(); ++i) {
       const size_t s = origin[i];
@@ -268,8 +273,8 @@ void write_openmesh(const MeshData& mesh, const std::string& path, const std::st
   }
   if (!ok) {
     std::remove(tmp.c_str());
-    fail(DELONE_ERROR_IO, "cannot write " + format + " '" + path + "'" +
-                              (log.empty() ? std::string() : ": " + log));
+    fail(DELONE_ERROR_IO,
+         "cannot write " + format + " '" + path + "'" + (log.empty() ? std::string() : ": " + log));
   }
   commit_temporary(tmp, path);
 }

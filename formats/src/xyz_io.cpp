@@ -28,31 +28,29 @@ MeshData read_xyz(const std::string& path) {
       char* end = nullptr;
       const double x = std::strtod(tok.c_str(), &end);
       if (end == tok.c_str() || *end != '\0')
-        fail(DELONE_ERROR_BAD_INPUT, "xyz '" + path + "' line " + std::to_string(line_no) +
-                                         ": '" + tok + "' is not a number");
+        fail(DELONE_ERROR_BAD_INPUT,
+             "xyz '" + path + "' line " + std::to_string(line_no) + ": '" + tok + "' is not a number");
       if (!std::isfinite(x))
-        fail(DELONE_ERROR_BAD_INPUT, "xyz '" + path + "' line " + std::to_string(line_no) +
-                                         ": non-finite value " + tok);
+        fail(DELONE_ERROR_BAD_INPUT,
+             "xyz '" + path + "' line " + std::to_string(line_no) + ": non-finite value " + tok);
       v.push_back(x);
     }
     if (v.empty()) continue;
     if (v.size() != 3 && v.size() != 6)
       fail(DELONE_ERROR_BAD_INPUT, "xyz '" + path + "' line " + std::to_string(line_no) +
-                                       ": expected 3 or 6 numbers, found " +
-                                       std::to_string(v.size()));
+                                       ": expected 3 or 6 numbers, found " + std::to_string(v.size()));
     if (columns < 0) columns = static_cast<int>(v.size());
     if (static_cast<int>(v.size()) != columns)
-      fail(DELONE_ERROR_BAD_INPUT, "xyz '" + path + "' line " + std::to_string(line_no) +
-                                       ": " + std::to_string(v.size()) +
-                                       " numbers where earlier lines have " +
+      fail(DELONE_ERROR_BAD_INPUT, "xyz '" + path + "' line " + std::to_string(line_no) + ": " +
+                                       std::to_string(v.size()) + " numbers where earlier lines have " +
                                        std::to_string(columns));
     m.positions.insert(m.positions.end(), v.begin(), v.begin() + 3);
     if (columns == 6)
-      for (int k = 3; k < 6; ++k) normals.push_back(static_cast<float>(v[k]));
+      for (int k = 3; k < 6; ++k)
+        normals.push_back(static_cast<float>(v[k]));
   }
   if (m.positions.empty()) fail(DELONE_ERROR_BAD_INPUT, "xyz '" + path + "' has no points");
-  if (columns == 6)
-    m.set(Attribute{"NORMAL", DELONE_DOMAIN_VERTEX, DELONE_SCALAR_FLOAT32, 3, normals, {}});
+  if (columns == 6) m.set(Attribute{"NORMAL", DELONE_DOMAIN_VERTEX, DELONE_SCALAR_FLOAT32, 3, normals, {}});
   return m;
 }
 
@@ -67,8 +65,7 @@ void write_xyz(const MeshData& mesh, const std::string& path) {
                             mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]);
     out.append(buf, len);
     if (n) {
-      len = std::snprintf(buf, sizeof buf, " %.9g %.9g %.9g", n->f[3 * i], n->f[3 * i + 1],
-                          n->f[3 * i + 2]);
+      len = std::snprintf(buf, sizeof buf, " %.9g %.9g %.9g", n->f[3 * i], n->f[3 * i + 1], n->f[3 * i + 2]);
       out.append(buf, len);
     }
     out.push_back('\n');

@@ -2,6 +2,7 @@
 # Installs the build into a scratch prefix, checks the layout, then builds a third-party
 # project against it twice: with find_package(delone) and with pkg-config.
 set -euo pipefail
+trap 'echo "consumer_test: failed at line $LINENO: $BASH_COMMAND" >&2' ERR
 build="$1" src="$2" mesh="$3"
 p="$(mktemp -d)"
 trap 'rm -rf "$p"' EXIT

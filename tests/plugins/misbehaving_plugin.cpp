@@ -61,12 +61,13 @@ constexpr const char* kEcho = R"({"type": "object", "required": ["mode"], "prope
   "weights": {"type": "array", "items": {"type": "number"}, "default": [1, 2]}}})";
 
 const delone_operation_desc operations[] = {
-    {sizeof(delone_operation_desc), "test.throw", "Throws", "Throws std::runtime_error.", kEmpty, 0, 1, 1, run_throw},
+    {sizeof(delone_operation_desc), "test.throw", "Throws", "Throws std::runtime_error.", kEmpty, 0, 1, 1,
+     run_throw},
     {sizeof(delone_operation_desc), "test.no_mesh", "No mesh", "Claims a mesh, returns none.", kEmpty,
      DELONE_OP_PRODUCES_MESH, 1, 1, run_no_mesh},
     {sizeof(delone_operation_desc), "test.fail", "Fails", "Fails with a message.", kEmpty, 0, 1, 1, run_fail},
-    {sizeof(delone_operation_desc), "test.slow", "Slow", "Runs until cancelled.", kSlow, DELONE_OP_CONCURRENT, 1, 1,
-     run_slow},
+    {sizeof(delone_operation_desc), "test.slow", "Slow", "Runs until cancelled.", kSlow, DELONE_OP_CONCURRENT,
+     1, 1, run_slow},
     {sizeof(delone_operation_desc), "test.echo", "Echo", "Copies its input.", kEcho,
      DELONE_OP_PRODUCES_MESH | DELONE_OP_CONCURRENT, 1, 1, run_echo},
 };
@@ -75,8 +76,12 @@ const delone_operation_desc operations[] = {
 
 extern "C" DELONE_PLUGIN_EXPORT const delone_plugin_desc* delone_plugin_entry(const delone_services* s) {
   services = s;
-  static const delone_plugin_desc desc = {sizeof(delone_plugin_desc), DELONE_ABI_MAJOR, DELONE_ABI_MINOR,
-                                          "misbehaving", "0.0.1", sizeof(operations) / sizeof(operations[0]),
+  static const delone_plugin_desc desc = {sizeof(delone_plugin_desc),
+                                          DELONE_ABI_MAJOR,
+                                          DELONE_ABI_MINOR,
+                                          "misbehaving",
+                                          "0.0.1",
+                                          sizeof(operations) / sizeof(operations[0]),
                                           operations};
   return &desc;
 }

@@ -47,23 +47,32 @@ inline void write_gltf_case(const GltfCase& c, const std::string& path) {
   if (!c.indices.empty()) {
     const size_t cs = c.index_component == 5121 ? 1 : c.index_component == 5123 ? 2 : 4;
     for (uint32_t i : c.indices)
-      for (size_t k = 0; k < cs; ++k) bytes.push_back(uint8_t(i >> (8 * k)));
+      for (size_t k = 0; k < cs; ++k)
+        bytes.push_back(uint8_t(i >> (8 * k)));
     idx_len = c.indices.size() * cs;
-    while (bytes.size() % 4) bytes.push_back(0);
+    while (bytes.size() % 4)
+      bytes.push_back(0);
   }
   float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
   for (size_t i = 0; i < c.positions.size(); ++i)
     lo[i % 3] = std::min(lo[i % 3], c.positions[i]), hi[i % 3] = std::max(hi[i % 3], c.positions[i]);
   nlohmann::json j;
   j["asset"] = {{"version", "2.0"}};
-  j["buffers"] = {{{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}}};
+  j["buffers"] = {
+      {{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}}};
   j["bufferViews"] = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", pos_len}}};
-  j["accessors"] = {{{"bufferView", 0}, {"componentType", 5126}, {"count", c.positions.size() / 3}, {"type", "VEC3"},
-                     {"min", {lo[0], lo[1], lo[2]}}, {"max", {hi[0], hi[1], hi[2]}}}};
+  j["accessors"] = {{{"bufferView", 0},
+                     {"componentType", 5126},
+                     {"count", c.positions.size() / 3},
+                     {"type", "VEC3"},
+                     {"min", {lo[0], lo[1], lo[2]}},
+                     {"max", {hi[0], hi[1], hi[2]}}}};
   nlohmann::json prim = {{"attributes", {{"POSITION", 0}}}, {"mode", c.mode}};
   if (!c.indices.empty()) {
     j["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", pos_len}, {"byteLength", idx_len}});
-    j["accessors"].push_back({{"bufferView", 1}, {"componentType", c.index_component}, {"count", c.indices.size()},
+    j["accessors"].push_back({{"bufferView", 1},
+                              {"componentType", c.index_component},
+                              {"count", c.indices.size()},
                               {"type", "SCALAR"}});
     prim["indices"] = 1;
   }

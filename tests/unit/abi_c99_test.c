@@ -7,13 +7,13 @@
 #include <string.h>
 
 static int failures = 0;
-#define CHECK(cond)                                                                                \
-  do {                                                                                             \
-    if (!(cond)) {                                                                                 \
-      fprintf(stderr, "%s:%d: check failed: %s (last error: %s)\n", __FILE__, __LINE__, #cond,      \
-              delone_last_error());                                                                \
-      ++failures;                                                                                  \
-    }                                                                                              \
+#define CHECK(cond)                                                                                          \
+  do {                                                                                                       \
+    if (!(cond)) {                                                                                           \
+      fprintf(stderr, "%s:%d: check failed: %s (last error: %s)\n", __FILE__, __LINE__, #cond,               \
+              delone_last_error());                                                                          \
+      ++failures;                                                                                            \
+    }                                                                                                        \
   } while (0)
 
 static int progress_calls = 0;
@@ -76,7 +76,8 @@ int main(int argc, char** argv) {
     delone_mesh pair[2];
     pair[0] = mesh;
     pair[1] = mesh;
-    CHECK(delone_run(engine, "measure.hausdorff", "{\"samples\": 1000}", pair, 2, NULL, NULL, &report) == DELONE_OK);
+    CHECK(delone_run(engine, "measure.hausdorff", "{\"samples\": 1000}", pair, 2, NULL, NULL, &report) ==
+          DELONE_OK);
     CHECK(strstr(delone_report_json(report), "\"hausdorff\"") != NULL);
     delone_report_destroy(report);
   }
@@ -98,7 +99,9 @@ int main(int argc, char** argv) {
   delone_mesh_destroy(mesh);
   delone_mesh_destroy(tetra);
   delone_engine_destroy(engine);
-  if (failures) fprintf(stderr, "%d check(s) failed\n", failures);
-  else printf("abi.c99: all checks passed\n");
+  if (failures)
+    fprintf(stderr, "%d check(s) failed\n", failures);
+  else
+    printf("abi.c99: all checks passed\n");
   return failures ? 1 : 0;
 }

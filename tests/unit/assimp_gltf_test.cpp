@@ -67,25 +67,29 @@ INSTANTIATE_TEST_SUITE_P(
                 "mesh 0 primitive 0 POSITION 0 is not finite"},
         Invalid{"IndexOutOfRange/IndexOutOfRange.gltf", DELONE_ERROR_BAD_INPUT,
                 "index 255 at position 0 is out of range (24 vertices)"},
-        Invalid{"IndexOutOfRange/AllIndicesOutOfRange.gltf", DELONE_ERROR_BAD_INPUT, "is out of range (24 vertices)"},
-        Invalid{"IncorrectVertexArrays/Cube.gltf", DELONE_ERROR_BAD_INPUT, "has 35 indices, not a multiple of 3"},
+        Invalid{"IndexOutOfRange/AllIndicesOutOfRange.gltf", DELONE_ERROR_BAD_INPUT,
+                "is out of range (24 vertices)"},
+        Invalid{"IncorrectVertexArrays/Cube.gltf", DELONE_ERROR_BAD_INPUT,
+                "has 35 indices, not a multiple of 3"},
         Invalid{"MissingBin/BoxTextured.gltf", DELONE_ERROR_BAD_INPUT, "File not found : BoxTextured0.bin"},
-        Invalid{"RecursiveNodes/RecursiveNodes.gltf", DELONE_ERROR_BAD_INPUT, "node 0 is its own ancestor (a cycle)"},
+        Invalid{"RecursiveNodes/RecursiveNodes.gltf", DELONE_ERROR_BAD_INPUT,
+                "node 0 is its own ancestor (a cycle)"},
         Invalid{"draco/2CylinderEngine.gltf", DELONE_ERROR_UNSUPPORTED,
                 "requires extension KHR_draco_mesh_compression, which Delone does not support"},
         Invalid{"BoxTextured-glTF-techniqueWebGL/BoxTextured.gltf", DELONE_ERROR_UNSUPPORTED,
                 "requires extension KHR_technique_webgl"},
         Invalid{"TestNoRootNode/NoScene.gltf", DELONE_ERROR_BAD_INPUT, "the file has no meshes"},
-        Invalid{"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_01.gltf", DELONE_ERROR_UNSUPPORTED,
-                "has only line primitives"}),
+        Invalid{"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_01.gltf",
+                DELONE_ERROR_UNSUPPORTED, "has only line primitives"}),
     [](const auto& info) { return "case" + std::to_string(info.index); });
 
 // Files with schema type errors that tinygltf tolerates: each either loads the box or fails
 // with a message, and never crashes.
 TEST(AssimpWrongTypes, LoadOrFailCleanly) {
-  for (const char* f : {"wrongTypes/badArray.gltf", "wrongTypes/badExtension.gltf", "wrongTypes/badNumber.gltf",
-                        "wrongTypes/badObject.gltf", "wrongTypes/badString.gltf", "wrongTypes/badUint.gltf",
-                        "SchemaFailures/sceneWrongType.gltf", "BoxBadNormals-glTF-Binary/BoxBadNormals.glb"}) {
+  for (const char* f :
+       {"wrongTypes/badArray.gltf", "wrongTypes/badExtension.gltf", "wrongTypes/badNumber.gltf",
+        "wrongTypes/badObject.gltf", "wrongTypes/badString.gltf", "wrongTypes/badUint.gltf",
+        "SchemaFailures/sceneWrongType.gltf", "BoxBadNormals-glTF-Binary/BoxBadNormals.glb"}) {
     delone_mesh m = nullptr;
     const delone_status s = delone_mesh_read(test::assimp_gltf(f).c_str(), nullptr, &m);
     if (s == DELONE_OK) {

@@ -38,7 +38,8 @@ TEST(BadInput, TruncatedGlb) {
                     "glTF '" + cut + "' is truncated: the header says " + std::to_string(bytes.size()) +
                         " bytes, the file has " + std::to_string(bytes.size() / 2));
   const std::string tiny = write_file("tiny.glb", "glTF");
-  expect_read_error(tiny, DELONE_ERROR_BAD_INPUT, "glTF '" + tiny + "' is not a binary glTF (no 'glTF' header)");
+  expect_read_error(tiny, DELONE_ERROR_BAD_INPUT,
+                    "glTF '" + tiny + "' is not a binary glTF (no 'glTF' header)");
 }
 
 TEST(BadInput, BadJson) {
@@ -54,20 +55,23 @@ TEST(BadInput, BadJson) {
 
 TEST(BadInput, OutOfRangeIndicesInEveryTextFormat) {
   const std::string off = write_file("idx.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n");
-  expect_read_error(off, DELONE_ERROR_BAD_INPUT,
-                    "off '" + off +
-                        "' declares 3 vertices and 1 faces, but only 3 vertices and 0 faces could be read (a "
-                        "malformed number, a face referring to a missing vertex, a non-manifold face, or a truncated "
-                        "file); OpenMesh says: ImporterT: Face contains invalid vertex index");
+  expect_read_error(
+      off, DELONE_ERROR_BAD_INPUT,
+      "off '" + off +
+          "' declares 3 vertices and 1 faces, but only 3 vertices and 0 faces could be read (a "
+          "malformed number, a face referring to a missing vertex, a non-manifold face, or a truncated "
+          "file); OpenMesh says: ImporterT: Face contains invalid vertex index");
   const std::string obj = write_file("idx.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
   delone_mesh m = nullptr;
   EXPECT_EQ(delone_mesh_read(obj.c_str(), nullptr, &m), DELONE_ERROR_BAD_INPUT);
-  EXPECT_NE(std::string(delone_last_error()).find("declares 3 vertices and 1 faces, but only 3 vertices and 0 faces"),
+  EXPECT_NE(std::string(delone_last_error())
+                .find("declares 3 vertices and 1 faces, but only 3 vertices and 0 faces"),
             std::string::npos)
       << delone_last_error();
-  const std::string ply = write_file("idx.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty "
-                                                "float y\nproperty float z\nelement face 1\nproperty list uchar int "
-                                                "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n");
+  const std::string ply =
+      write_file("idx.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty "
+                            "float y\nproperty float z\nelement face 1\nproperty list uchar int "
+                            "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n");
   EXPECT_EQ(delone_mesh_read(ply.c_str(), nullptr, &m), DELONE_ERROR_BAD_INPUT);
   EXPECT_NE(std::string(delone_last_error()).find("declares 3 vertices and 1 faces"), std::string::npos);
 }
@@ -80,9 +84,11 @@ TEST(BadInput, NaNPositions) {
   EXPECT_EQ(delone_mesh_read(off.c_str(), nullptr, &m), DELONE_ERROR_BAD_INPUT);
   EXPECT_EQ(m, nullptr);
   const std::string msg = delone_last_error();
-  EXPECT_TRUE(msg.find("non-finite") != std::string::npos || msg.find("declares 3 vertices and 1 faces") != std::string::npos)
+  EXPECT_TRUE(msg.find("non-finite") != std::string::npos ||
+              msg.find("declares 3 vertices and 1 faces") != std::string::npos)
       << msg;
-  expect_read_error(test::assimp_gltf("BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb"), DELONE_ERROR_BAD_INPUT,
+  expect_read_error(test::assimp_gltf("BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb"),
+                    DELONE_ERROR_BAD_INPUT,
                     "glTF '" + test::assimp_gltf("BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb") +
                         "': mesh 0 primitive 0 POSITION 0 is not finite");
 }
@@ -93,15 +99,18 @@ TEST(BadInput, TruncatedTextAndBinaryFiles) {
   const std::string off = write_file("trunc.off", bytes.substr(0, bytes.size() / 3));
   delone_mesh m = nullptr;
   EXPECT_EQ(delone_mesh_read(off.c_str(), nullptr, &m), DELONE_ERROR_BAD_INPUT);
-  EXPECT_NE(std::string(delone_last_error()).find("declares 26002 vertices and 52000 faces"), std::string::npos)
+  EXPECT_NE(std::string(delone_last_error()).find("declares 26002 vertices and 52000 faces"),
+            std::string::npos)
       << delone_last_error();
   const std::string stl = test::scratch("good.stl");
   test::to_mesh(test::icosphere(1, 2)).write(stl);
   std::ifstream sin(stl, std::ios::binary);
   std::string sb((std::istreambuf_iterator<char>(sin)), {});
   const std::string cut = write_file("cut.stl", sb.substr(0, 84 + 50 * 100));
-  expect_read_error(cut, DELONE_ERROR_BAD_INPUT,
-                    "stl '" + cut + "' is truncated: its header declares 320 triangles (16084 bytes), the file has 5084 bytes");
+  expect_read_error(
+      cut, DELONE_ERROR_BAD_INPUT,
+      "stl '" + cut +
+          "' is truncated: its header declares 320 triangles (16084 bytes), the file has 5084 bytes");
 }
 
 TEST(BadInput, EmptyFilesOfEveryFormat) {
@@ -110,7 +119,8 @@ TEST(BadInput, EmptyFilesOfEveryFormat) {
     delone_mesh m = nullptr;
     EXPECT_EQ(delone_mesh_read(p.c_str(), nullptr, &m), DELONE_ERROR_BAD_INPUT) << ext;
     const std::string msg = delone_last_error();
-    EXPECT_TRUE(msg.find("is empty") != std::string::npos || msg.find("has no points") != std::string::npos) << msg;
+    EXPECT_TRUE(msg.find("is empty") != std::string::npos || msg.find("has no points") != std::string::npos)
+        << msg;
   }
 }
 
@@ -118,7 +128,8 @@ TEST(BadInput, UnknownExtensionMissingFileAndFolder) {
   const std::string p = write_file("mesh.blend", "x");
   expect_read_error(p, DELONE_ERROR_UNSUPPORTED,
                     "'" + p + "': unknown format 'blend' (known: gltf, glb, obj, ply, off, stl, xyz)");
-  expect_read_error("/nonexistent/a.off", DELONE_ERROR_NOT_FOUND, "cannot open '/nonexistent/a.off': no such file");
+  expect_read_error("/nonexistent/a.off", DELONE_ERROR_NOT_FOUND,
+                    "cannot open '/nonexistent/a.off': no such file");
   const std::string dir = test::scratch("folder.off");
   std::filesystem::create_directories(dir);
   expect_read_error(dir, DELONE_ERROR_BAD_INPUT, "'" + dir + "' is a folder");
@@ -127,7 +138,8 @@ TEST(BadInput, UnknownExtensionMissingFileAndFolder) {
 TEST(BadInput, FailedWriteLeavesNoPartialFile) {
   Mesh m = test::to_mesh(test::icosphere(1, 1));
   EXPECT_EQ(delone_mesh_write(m.get(), "/nonexistent-dir/out.glb", nullptr), DELONE_ERROR_IO);
-  EXPECT_NE(std::string(delone_last_error()).find("cannot write '/nonexistent-dir/out.glb"), std::string::npos);
+  EXPECT_NE(std::string(delone_last_error()).find("cannot write '/nonexistent-dir/out.glb"),
+            std::string::npos);
   // An existing output is replaced whole or not at all.
   const std::string out = test::scratch("keep.off");
   m.write(out);
@@ -153,9 +165,9 @@ TEST(Plugins, WrongAbiPluginIsRefusedNamingBothVersions) {
   const std::string dir = test::test_plugin_dir("wrong_abi");
   const std::string file = dir + "/libdelone_test_wrong_abi.so";
   EXPECT_EQ(delone_engine_load_plugins(engine.get(), dir.c_str()), DELONE_ERROR_ABI_MISMATCH);
-  const std::string expected = "plugin '" + file + "' was built for Delone ABI " + std::to_string(DELONE_ABI_MAJOR + 1) +
-                               ".3, but this engine implements ABI " + std::to_string(DELONE_ABI_MAJOR) + "." +
-                               std::to_string(DELONE_ABI_MINOR);
+  const std::string expected = "plugin '" + file + "' was built for Delone ABI " +
+                               std::to_string(DELONE_ABI_MAJOR + 1) + ".3, but this engine implements ABI " +
+                               std::to_string(DELONE_ABI_MAJOR) + "." + std::to_string(DELONE_ABI_MINOR);
   EXPECT_EQ(std::string(delone_last_error()), expected);
   EXPECT_NE(engine.load_log().find("refused: " + expected), std::string::npos) << engine.load_log();
   EXPECT_EQ(engine.operations().size(), 0u);

@@ -17,13 +17,16 @@ namespace {
 
 double diagonal(const std::vector<double>& p) {
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-  for (size_t i = 0; i < p.size(); ++i) lo[i % 3] = std::min(lo[i % 3], p[i]), hi[i % 3] = std::max(hi[i % 3], p[i]);
-  return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  for (size_t i = 0; i < p.size(); ++i)
+    lo[i % 3] = std::min(lo[i % 3], p[i]), hi[i % 3] = std::max(hi[i % 3], p[i]);
+  return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                   (hi[2] - lo[2]) * (hi[2] - lo[2]));
 }
 
 double max_abs_difference(const std::vector<double>& a, const std::vector<double>& b) {
   double d = 0;
-  for (size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  for (size_t i = 0; i < a.size(); ++i)
+    d = std::max(d, std::abs(a[i] - b[i]));
   return d;
 }
 
@@ -39,7 +42,8 @@ TEST_P(RoundTrip, CountsPositionsAndTrianglesSurvive) {
   const auto [name, fmt] = GetParam();
   const Mesh original = Mesh::read(test::mesh_path(name));
   ASSERT_GT(original.triangle_count(), 1000u);
-  const std::string path = test::scratch(std::string("rt_") + name + "." + fmt.extension + (fmt.flags ? "x" : ""));
+  const std::string path =
+      test::scratch(std::string("rt_") + name + "." + fmt.extension + (fmt.flags ? "x" : ""));
   const std::string file = path + "." + fmt.extension;
   original.write(file, nullptr, fmt.flags);
   const Mesh back = Mesh::read(file);
@@ -57,10 +61,9 @@ TEST_P(RoundTrip, CountsPositionsAndTrianglesSurvive) {
   std::filesystem::remove(file);
 }
 
-const FormatCase kFormats[] = {
-    {"glb", 0, true},  {"gltf", 0, true},           {"gltf", DELONE_IO_EMBED, true}, {"obj", 0, true},
-    {"ply", 0, true},  {"ply", DELONE_IO_ASCII, true}, {"off", 0, true},             {"stl", 0, false},
-    {"stl", DELONE_IO_ASCII, false}};
+const FormatCase kFormats[] = {{"glb", 0, true}, {"gltf", 0, true}, {"gltf", DELONE_IO_EMBED, true},
+                               {"obj", 0, true}, {"ply", 0, true},  {"ply", DELONE_IO_ASCII, true},
+                               {"off", 0, true}, {"stl", 0, false}, {"stl", DELONE_IO_ASCII, false}};
 
 INSTANTIATE_TEST_SUITE_P(CgalMeshes, RoundTrip,
                          ::testing::Combine(::testing::Values("armadillo.off", "fandisk.off", "elephant.off"),
@@ -85,7 +88,8 @@ TEST(Formats, NormalsSurviveEveryFormatThatStoresThem) {
     const auto n1 = back.attribute<float>("NORMAL");
     ASSERT_EQ(n1.size(), n0.size());
     float worst = 0;
-    for (size_t i = 0; i < n0.size(); ++i) worst = std::max(worst, std::abs(n0[i] - n1[i]));
+    for (size_t i = 0; i < n0.size(); ++i)
+      worst = std::max(worst, std::abs(n0[i] - n1[i]));
     EXPECT_LT(worst, 1e-5f) << ext;
   }
 }
@@ -94,10 +98,14 @@ TEST(Formats, GltfCarriesCustomVertexAndFaceAttributes) {
   Mesh m = test::to_mesh(test::icosphere(1, 2), true);
   std::vector<float> curvature(m.vertex_count());
   std::vector<uint32_t> ids(m.vertex_count()), region(m.triangle_count());
-  std::vector<float> uv(2 * m.vertex_count()), colour(4 * m.vertex_count(), 0.25f), face_value(m.triangle_count());
-  for (size_t i = 0; i < curvature.size(); ++i) curvature[i] = float(i) * 0.5f, ids[i] = uint32_t(70000 + i);
-  for (size_t i = 0; i < uv.size(); ++i) uv[i] = float(i % 17) / 17.0f;
-  for (size_t i = 0; i < region.size(); ++i) region[i] = uint32_t(i % 5), face_value[i] = float(i) / 3.0f;
+  std::vector<float> uv(2 * m.vertex_count()), colour(4 * m.vertex_count(), 0.25f),
+      face_value(m.triangle_count());
+  for (size_t i = 0; i < curvature.size(); ++i)
+    curvature[i] = float(i) * 0.5f, ids[i] = uint32_t(70000 + i);
+  for (size_t i = 0; i < uv.size(); ++i)
+    uv[i] = float(i % 17) / 17.0f;
+  for (size_t i = 0; i < region.size(); ++i)
+    region[i] = uint32_t(i % 5), face_value[i] = float(i) / 3.0f;
   m.set_attribute("_EPSILON", DELONE_DOMAIN_VERTEX, 1, curvature);
   m.set_attribute("_SITE", DELONE_DOMAIN_VERTEX, 1, ids);
   m.set_attribute("TEXCOORD_0", DELONE_DOMAIN_VERTEX, 2, uv);
@@ -181,9 +189,11 @@ TEST(Formats, GltfNodeTransformsAreAppliedUnlessKeptLocal) {
   test::write_gltf_case(c, f);
   const auto world = Mesh::read(f).positions();
   const std::vector<double> expected = {10, 0, 0, 10, 2, 0, 8, 0, 0};
-  for (size_t i = 0; i < 9; ++i) EXPECT_NEAR(world[i], expected[i], 1e-6) << i;
+  for (size_t i = 0; i < 9; ++i)
+    EXPECT_NEAR(world[i], expected[i], 1e-6) << i;
   const auto local = Mesh::read(f, nullptr, DELONE_IO_KEEP_LOCAL).positions();
-  for (size_t i = 0; i < 9; ++i) EXPECT_NEAR(local[i], c.positions[i], 1e-7) << i;
+  for (size_t i = 0; i < 9; ++i)
+    EXPECT_NEAR(local[i], c.positions[i], 1e-7) << i;
 }
 
 TEST(Formats, PointSetsInXyzPlyAndGltf) {
@@ -200,7 +210,8 @@ TEST(Formats, PointSetsInXyzPlyAndGltf) {
     EXPECT_LE(max_abs_difference(back.positions(), s.positions), 1e-6) << ext;
     ASSERT_TRUE(back.has_attribute("NORMAL")) << ext;
   }
-  EXPECT_EQ(delone_mesh_write(m.get(), test::scratch("cloud.stl").c_str(), nullptr), DELONE_ERROR_UNSUPPORTED);
+  EXPECT_EQ(delone_mesh_write(m.get(), test::scratch("cloud.stl").c_str(), nullptr),
+            DELONE_ERROR_UNSUPPORTED);
 }
 
 TEST(Formats, FormatOverrideBeatsTheExtension) {

@@ -29,7 +29,8 @@ TEST_F(Measure, HausdorffOfAnOffsetSphereIsTheOffset) {
   const auto s = test::icosphere(r, 5);
   Mesh a = test::to_mesh(s);
   auto moved = s.positions;
-  for (size_t i = 0; i < moved.size(); ++i) moved[i] += d * s.normals[i];
+  for (size_t i = 0; i < moved.size(); ++i)
+    moved[i] += d * s.normals[i];
   Mesh b = test::to_mesh(s);
   b.set_positions(moved);
   const auto h = run("measure.hausdorff", R"({"samples": 50000})", {&a, &b})["hausdorff"];
@@ -58,16 +59,20 @@ TEST_F(Measure, HausdorffOfRealMeshOffsetAlongVertexNormals) {
     const double* a = &p[3 * t[f]];
     const double* b = &p[3 * t[f + 1]];
     const double* c = &p[3 * t[f + 2]];
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+                 v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
     const double fn[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
     for (int k = 0; k < 3; ++k)
-      for (int j = 0; j < 3; ++j) n[3 * t[f + k] + j] += fn[j];
+      for (int j = 0; j < 3; ++j)
+        n[3 * t[f + k] + j] += fn[j];
   }
   const double d = 1e-3; // the elephant's bounding box diagonal is about 1.3
   auto q = p;
   for (size_t i = 0; i < p.size() / 3; ++i) {
-    const double l = std::sqrt(n[3 * i] * n[3 * i] + n[3 * i + 1] * n[3 * i + 1] + n[3 * i + 2] * n[3 * i + 2]);
-    for (int k = 0; k < 3; ++k) q[3 * i + k] += d * n[3 * i + k] / l;
+    const double l =
+        std::sqrt(n[3 * i] * n[3 * i] + n[3 * i + 1] * n[3 * i + 1] + n[3 * i + 2] * n[3 * i + 2]);
+    for (int k = 0; k < 3; ++k)
+      q[3 * i + k] += d * n[3 * i + k] / l;
   }
   Mesh moved = m;
   moved.set_positions(q);

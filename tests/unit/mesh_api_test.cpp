@@ -23,7 +23,8 @@ TEST(MeshApi, PositionsAndTrianglesRoundTripByCopy) {
 TEST(MeshApi, AttributesOfBothDomainsAndTypes) {
   Mesh m = test::to_mesh(test::icosphere(1.0, 1), true);
   std::vector<uint32_t> region(m.triangle_count());
-  for (size_t i = 0; i < region.size(); ++i) region[i] = uint32_t(i % 7);
+  for (size_t i = 0; i < region.size(); ++i)
+    region[i] = uint32_t(i % 7);
   m.set_attribute("_REGION", DELONE_DOMAIN_FACE, 1, region);
   const auto attrs = m.attributes();
   ASSERT_EQ(attrs.size(), 2u);
@@ -42,8 +43,8 @@ TEST(MeshApi, AttributesOfBothDomainsAndTypes) {
 TEST(MeshApi, WrongSizesAndNullsAreRejectedWithMessages) {
   Mesh m = test::to_mesh(test::icosphere(1.0, 0));
   std::vector<float> short_normals(3 * 5);
-  const delone_status s = delone_mesh_set_attribute(m.get(), "NORMAL", DELONE_DOMAIN_VERTEX, DELONE_SCALAR_FLOAT32,
-                                                    3, short_normals.data(), 5);
+  const delone_status s = delone_mesh_set_attribute(m.get(), "NORMAL", DELONE_DOMAIN_VERTEX,
+                                                    DELONE_SCALAR_FLOAT32, 3, short_normals.data(), 5);
   EXPECT_EQ(s, DELONE_ERROR_INVALID_ARGUMENT);
   EXPECT_STREQ(delone_last_error(), "attribute 'NORMAL' has 5 elements, the mesh has 12 vertices");
   EXPECT_EQ(delone_mesh_set_attribute(m.get(), "X", DELONE_DOMAIN_VERTEX, DELONE_SCALAR_FLOAT32, 5,

@@ -11,7 +11,9 @@ using namespace delone;
 
 namespace {
 
-SurfaceMesh from(const test::Shape& s) { return SurfaceMesh{s.positions, s.triangles}; }
+SurfaceMesh from(const test::Shape& s) {
+  return SurfaceMesh{s.positions, s.triangles};
+}
 
 TEST(Topology, EulerAndGenusOfSphereTorusAndDisk) {
   const Topology s = compute_topology(from(test::icosphere(1, 3)));
@@ -41,7 +43,8 @@ TEST(Topology, TwoComponentsAndDegenerateFaces) {
   const auto b = from(test::icosphere(1, 1));
   const uint32_t base = uint32_t(a.vertex_count());
   a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
-  for (uint32_t i : b.triangles) a.triangles.push_back(i + base);
+  for (uint32_t i : b.triangles)
+    a.triangles.push_back(i + base);
   a.triangles.insert(a.triangles.end(), {0, 0, 1});
   const Topology t = compute_topology(a);
   EXPECT_EQ(t.components, 2u);
@@ -51,7 +54,8 @@ TEST(Topology, TwoComponentsAndDegenerateFaces) {
 
 TEST(Quality, AnglesOfKnownTriangles) {
   const auto eq = triangle_angles({0, 0, 0}, {1, 0, 0}, {0.5, std::sqrt(3.0) / 2, 0});
-  for (double a : eq) EXPECT_NEAR(a, 60.0, 1e-12);
+  for (double a : eq)
+    EXPECT_NEAR(a, 60.0, 1e-12);
   EXPECT_NEAR(triangle_aspect_ratio({0, 0, 0}, {1, 0, 0}, {0.5, std::sqrt(3.0) / 2, 0}), 1.0, 1e-12);
   const auto right = triangle_angles({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
   EXPECT_NEAR(right[0], 90.0, 1e-12);

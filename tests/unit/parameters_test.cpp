@@ -26,9 +26,12 @@ protected:
 
 TEST_F(Parameters, DefaultsAreFilledIn) {
   const auto j = nlohmann::json::parse(engine.validate("test.echo", R"({"mode": "fast"})"));
-  EXPECT_EQ(j, nlohmann::json::parse(R"({"count": 5, "ratio": 0.5, "flag": false, "mode": "fast", "weights": [1, 2]})"));
+  EXPECT_EQ(j, nlohmann::json::parse(
+                   R"({"count": 5, "ratio": 0.5, "flag": false, "mode": "fast", "weights": [1, 2]})"));
   // Integers written as 7.0 are accepted and handed on as integers.
-  EXPECT_EQ(nlohmann::json::parse(engine.validate("test.echo", R"({"mode": "exact", "count": 7.0})"))["count"].dump(), "7");
+  EXPECT_EQ(nlohmann::json::parse(engine.validate("test.echo", R"({"mode": "exact", "count": 7.0})"))["count"]
+                .dump(),
+            "7");
 }
 
 TEST_F(Parameters, EachRejectionNamesTheKey) {
@@ -38,13 +41,16 @@ TEST_F(Parameters, EachRejectionNamesTheKey) {
             "parameter 'count' of 'test.echo': expected an integer, got the string \"many\"");
   EXPECT_EQ(error_of(R"({"mode": "fast", "count": 2.5})"),
             "parameter 'count' of 'test.echo': expected an integer, got the number 2.5");
-  EXPECT_EQ(error_of(R"({"mode": "fast", "count": 0})"), "parameter 'count' of 'test.echo': 0 is below the minimum 1");
+  EXPECT_EQ(error_of(R"({"mode": "fast", "count": 0})"),
+            "parameter 'count' of 'test.echo': 0 is below the minimum 1");
   EXPECT_EQ(error_of(R"({"mode": "fast", "count": 101})"),
             "parameter 'count' of 'test.echo': 101 is above the maximum 100");
-  EXPECT_EQ(error_of(R"({"mode": "fast", "ratio": 0})"), "parameter 'ratio' of 'test.echo': 0 must be greater than 0");
+  EXPECT_EQ(error_of(R"({"mode": "fast", "ratio": 0})"),
+            "parameter 'ratio' of 'test.echo': 0 must be greater than 0");
   EXPECT_EQ(error_of(R"({"mode": "fast", "flag": 1})"),
             "parameter 'flag' of 'test.echo': expected a boolean, got the number 1");
-  EXPECT_EQ(error_of(R"({"mode": "slow"})"), "parameter 'mode' of 'test.echo': 'slow' is not one of fast, exact");
+  EXPECT_EQ(error_of(R"({"mode": "slow"})"),
+            "parameter 'mode' of 'test.echo': 'slow' is not one of fast, exact");
   EXPECT_EQ(error_of(R"({"mode": "fast", "weights": [1, "x"]})"),
             "parameter 'weights[1]' of 'test.echo': expected a number, got the string \"x\"");
   EXPECT_EQ(error_of(R"({})"), "missing required parameter 'mode' for 'test.echo'");
@@ -67,8 +73,8 @@ TEST_F(Parameters, RunValidatesBeforeThePluginSeesThem) {
 TEST_F(Parameters, UnknownOperationListsTheAvailableOnes) {
   char* out = nullptr;
   EXPECT_EQ(delone_validate_params(engine.get(), "remesh.nothing", "{}", &out), DELONE_ERROR_NOT_FOUND);
-  EXPECT_EQ(std::string(delone_last_error()),
-            "unknown operation 'remesh.nothing' (available: test.throw, test.no_mesh, test.fail, test.slow, test.echo)");
+  EXPECT_EQ(std::string(delone_last_error()), "unknown operation 'remesh.nothing' (available: test.throw, "
+                                              "test.no_mesh, test.fail, test.slow, test.echo)");
 }
 
 } // namespace

@@ -29,7 +29,8 @@ TEST_F(Run, ProgressIsMonotoneWithStagesAndTheReportHasTimings) {
   });
   ASSERT_EQ(r.status, DELONE_OK) << r.message;
   ASSERT_GT(fractions.size(), 10u);
-  for (size_t i = 1; i < fractions.size(); ++i) EXPECT_GE(fractions[i], fractions[i - 1]);
+  for (size_t i = 1; i < fractions.size(); ++i)
+    EXPECT_GE(fractions[i], fractions[i - 1]);
   EXPECT_EQ(stages, (std::vector<std::string>{"first half", "second half"}));
   const auto report = nlohmann::json::parse(r.report_json);
   EXPECT_EQ(report["operation"], "test.slow");
@@ -42,7 +43,8 @@ TEST_F(Run, ProgressIsMonotoneWithStagesAndTheReportHasTimings) {
 TEST_F(Run, ANonZeroProgressAnswerCancels) {
   int calls = 0;
   const auto start = std::chrono::steady_clock::now();
-  RunResult r = engine.run("test.slow", R"({"seconds": 30})", {&mesh}, [&](double, const char*) { return ++calls >= 5; });
+  RunResult r = engine.run("test.slow", R"({"seconds": 30})", {&mesh},
+                           [&](double, const char*) { return ++calls >= 5; });
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
   EXPECT_EQ(r.status, DELONE_ERROR_CANCELLED);
   EXPECT_EQ(r.message, "operation 'test.slow' was cancelled");
@@ -91,12 +93,14 @@ TEST_F(Run, InputCountAndEmptyInputsAreChecked) {
 TEST_F(Run, ConcurrentRunsOnDifferentMeshes) {
   Engine measure(test::plugin_dir().c_str(), DELONE_ENGINE_NO_DEFAULT_PLUGINS);
   std::vector<Mesh> meshes;
-  for (int i = 0; i < 4; ++i) meshes.push_back(test::to_mesh(test::icosphere(1.0 + i, 3)));
+  for (int i = 0; i < 4; ++i)
+    meshes.push_back(test::to_mesh(test::icosphere(1.0 + i, 3)));
   std::vector<RunResult> results(4);
   std::vector<std::thread> threads;
   for (int i = 0; i < 4; ++i)
     threads.emplace_back([&, i] { results[i] = measure.run("measure.quality", "{}", {&meshes[i]}); });
-  for (auto& t : threads) t.join();
+  for (auto& t : threads)
+    t.join();
   for (int i = 0; i < 4; ++i) {
     ASSERT_EQ(results[i].status, DELONE_OK) << results[i].message;
     const auto q = nlohmann::json::parse(results[i].report_json)["quality"];

@@ -17,9 +17,15 @@ using namespace delone;
 namespace {
 
 using V = std::array<double, 3>;
-V sub(V a, V b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(V a, V b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-V cross(V a, V b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+V sub(V a, V b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+double dot(V a, V b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+V cross(V a, V b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
 
 struct Brute {
   const MeshData& m;
@@ -30,7 +36,8 @@ struct Brute {
     double best = INFINITY;
     const V d = sub(b, a);
     for (size_t f = 0; f < m.triangle_count(); ++f) {
-      const V p0 = vtx(m.triangles[3 * f]), p1 = vtx(m.triangles[3 * f + 1]), p2 = vtx(m.triangles[3 * f + 2]);
+      const V p0 = vtx(m.triangles[3 * f]), p1 = vtx(m.triangles[3 * f + 1]),
+              p2 = vtx(m.triangles[3 * f + 2]);
       const V e1 = sub(p1, p0), e2 = sub(p2, p0), h = cross(d, e2);
       const double det = dot(e1, h);
       if (std::abs(det) < 1e-300) continue;
@@ -62,9 +69,11 @@ struct Brute {
       const double nn = dot(n, n);
       const double dist = dot(sub(p, a), n) / nn;
       const V q = {p[0] - dist * n[0], p[1] - dist * n[1], p[2] - dist * n[2]};
-      const bool inside = dot(cross(sub(b, a), sub(q, a)), n) >= 0 && dot(cross(sub(c, b), sub(q, b)), n) >= 0 &&
+      const bool inside = dot(cross(sub(b, a), sub(q, a)), n) >= 0 &&
+                          dot(cross(sub(c, b), sub(q, b)), n) >= 0 &&
                           dot(cross(sub(a, c), sub(q, c)), n) >= 0;
-      best = std::min(best, inside ? std::abs(dist) * std::sqrt(nn) : std::min({seg(a, b), seg(b, c), seg(c, a)}));
+      best = std::min(best,
+                      inside ? std::abs(dist) * std::sqrt(nn) : std::min({seg(a, b), seg(b, c), seg(c, a)}));
     }
     return best;
   }
@@ -92,19 +101,23 @@ TEST_F(Oracle, SegmentsMatchBruteForceOnArmadillo) {
   std::uniform_real_distribution<double> u(-70, 100);
   const int n = 300;
   std::vector<double> segs(6 * n);
-  for (double& x : segs) x = u(rng);
+  for (double& x : segs)
+    x = u(rng);
   std::vector<delone_hit> hits(n);
   oracle.segments(segs.data(), n, hits.data());
   int hit_count = 0, agree = 0;
   for (int i = 0; i < n; ++i) {
-    const V a = {segs[6 * i], segs[6 * i + 1], segs[6 * i + 2]}, b = {segs[6 * i + 3], segs[6 * i + 4], segs[6 * i + 5]};
+    const V a = {segs[6 * i], segs[6 * i + 1], segs[6 * i + 2]},
+            b = {segs[6 * i + 3], segs[6 * i + 4], segs[6 * i + 5]};
     const double t = brute.first_hit(a, b);
     const bool brute_hit = std::isfinite(t);
     hit_count += brute_hit;
-    if (brute_hit == (hits[i].triangle != UINT32_MAX) && (!brute_hit || std::abs(hits[i].t - t) < 1e-6)) ++agree;
+    if (brute_hit == (hits[i].triangle != UINT32_MAX) && (!brute_hit || std::abs(hits[i].t - t) < 1e-6))
+      ++agree;
     if (brute_hit && hits[i].triangle != UINT32_MAX) {
       // The refined point lies on the segment at the reported parameter.
-      for (int k = 0; k < 3; ++k) EXPECT_NEAR(hits[i].point[k], a[k] + hits[i].t * (b[k] - a[k]), 1e-9);
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(hits[i].point[k], a[k] + hits[i].t * (b[k] - a[k]), 1e-9);
     }
   }
   EXPECT_GT(hit_count, 100);
@@ -120,7 +133,8 @@ TEST_F(Oracle, ClosestPointsMatchBruteForce) {
   std::uniform_real_distribution<double> u(-0.8, 0.8);
   const int n = 300;
   std::vector<double> pts(3 * n);
-  for (double& x : pts) x = u(rng);
+  for (double& x : pts)
+    x = u(rng);
   std::vector<delone_closest> out(n);
   oracle.closest(pts.data(), n, out.data());
   for (int i = 0; i < n; ++i) {
@@ -144,7 +158,8 @@ TEST_F(Oracle, InsideOutsideOfASphereAndATorus) {
   std::vector<uint8_t> in(2000);
   sphere.inside(pts.data(), 2000, in.data());
   for (size_t i = 0; i < 2000; ++i) {
-    const double r = std::sqrt(pts[3 * i] * pts[3 * i] + pts[3 * i + 1] * pts[3 * i + 1] + pts[3 * i + 2] * pts[3 * i + 2]);
+    const double r = std::sqrt(pts[3 * i] * pts[3 * i] + pts[3 * i + 1] * pts[3 * i + 1] +
+                               pts[3 * i + 2] * pts[3 * i + 2]);
     EXPECT_EQ(in[i], r < 1.0 ? 1 : 0) << r;
   }
   SurfaceOracle torus(device, load(test::torus(2, 0.5, 96, 48)));

@@ -94,17 +94,14 @@ DELONE_API size_t delone_mesh_triangle_count(delone_mesh mesh);
 /* Replaces the positions (3 doubles per vertex). Attributes on vertices whose count no
  * longer matches are dropped; triangles referring past the new count make it fail. NaN or
  * infinite coordinates are rejected with DELONE_ERROR_BAD_INPUT. */
-DELONE_API delone_status delone_mesh_set_positions(delone_mesh mesh, const double* xyz,
-                                                   size_t vertex_count);
+DELONE_API delone_status delone_mesh_set_positions(delone_mesh mesh, const double* xyz, size_t vertex_count);
 /* Copies positions into `xyz`, which holds `capacity` vertices (3 doubles each). */
-DELONE_API delone_status delone_mesh_get_positions(delone_mesh mesh, double* xyz,
-                                                   size_t capacity);
+DELONE_API delone_status delone_mesh_get_positions(delone_mesh mesh, double* xyz, size_t capacity);
 /* Replaces the triangles (3 indices each); every index must be below the vertex count.
  * Zero triangles makes the mesh a point set. Face attributes are dropped. */
 DELONE_API delone_status delone_mesh_set_triangles(delone_mesh mesh, const uint32_t* indices,
                                                    size_t triangle_count);
-DELONE_API delone_status delone_mesh_get_triangles(delone_mesh mesh, uint32_t* indices,
-                                                   size_t capacity);
+DELONE_API delone_status delone_mesh_get_triangles(delone_mesh mesh, uint32_t* indices, size_t capacity);
 
 typedef struct delone_attribute_info {
   uint32_t struct_size; /* set by the caller to sizeof(delone_attribute_info) */
@@ -119,19 +116,16 @@ DELONE_API size_t delone_mesh_attribute_count(delone_mesh mesh);
 DELONE_API delone_status delone_mesh_attribute_info(delone_mesh mesh, size_t index,
                                                     delone_attribute_info* info);
 /* Finds an attribute by name and domain; DELONE_ERROR_NOT_FOUND if absent. */
-DELONE_API delone_status delone_mesh_find_attribute(delone_mesh mesh, const char* name,
-                                                    delone_domain domain,
+DELONE_API delone_status delone_mesh_find_attribute(delone_mesh mesh, const char* name, delone_domain domain,
                                                     delone_attribute_info* info);
 /* Sets (adds or replaces) an attribute. `count` must equal the vertex or face count. The
  * data (count * components scalars) is copied. */
-DELONE_API delone_status delone_mesh_set_attribute(delone_mesh mesh, const char* name,
-                                                   delone_domain domain, delone_scalar scalar,
-                                                   uint32_t components, const void* data,
-                                                   size_t count);
+DELONE_API delone_status delone_mesh_set_attribute(delone_mesh mesh, const char* name, delone_domain domain,
+                                                   delone_scalar scalar, uint32_t components,
+                                                   const void* data, size_t count);
 /* Copies an attribute into `data`, which holds `capacity_bytes` bytes. */
-DELONE_API delone_status delone_mesh_get_attribute(delone_mesh mesh, const char* name,
-                                                   delone_domain domain, void* data,
-                                                   size_t capacity_bytes);
+DELONE_API delone_status delone_mesh_get_attribute(delone_mesh mesh, const char* name, delone_domain domain,
+                                                   void* data, size_t capacity_bytes);
 DELONE_API delone_status delone_mesh_remove_attribute(delone_mesh mesh, const char* name,
                                                       delone_domain domain);
 
@@ -174,8 +168,7 @@ typedef struct delone_engine_options {
 /* Creates an engine and loads plugins from: options->plugin_dir, then the colon-separated
  * folders of DELONE_PLUGIN_PATH, then <libdir>/delone/plugins beside libdelone. A plugin that
  * fails to load is skipped and named in delone_engine_load_log(). `options` may be null. */
-DELONE_API delone_status delone_engine_create(const delone_engine_options* options,
-                                              delone_engine* out);
+DELONE_API delone_status delone_engine_create(const delone_engine_options* options, delone_engine* out);
 DELONE_API void delone_engine_destroy(delone_engine engine);
 
 /* Loads one plugin file, or every lib*.so in a folder. Fails with DELONE_ERROR_NOT_FOUND for a
@@ -235,7 +228,7 @@ typedef enum delone_log_level {
 typedef void (*delone_log_fn)(void* user, delone_log_level level, const char* message);
 
 typedef struct delone_run_options {
-  uint32_t struct_size; /* sizeof(delone_run_options) */
+  uint32_t struct_size;        /* sizeof(delone_run_options) */
   delone_progress_fn progress; /* may be null */
   delone_log_fn log;           /* may be null */
   void* user;                  /* passed to both */
@@ -256,9 +249,8 @@ DELONE_API void delone_report_destroy(delone_report report);
  * if the operation produces a mesh and `output` is not null, *output is a new mesh the caller
  * destroys. A report is returned in *report (if not null) whether the run succeeded or not;
  * the caller destroys it. Parameters are validated first. Inputs are not modified. */
-DELONE_API delone_status delone_run(delone_engine engine, const char* op_id,
-                                    const char* params_json, const delone_mesh* inputs,
-                                    size_t input_count, delone_mesh* output,
+DELONE_API delone_status delone_run(delone_engine engine, const char* op_id, const char* params_json,
+                                    const delone_mesh* inputs, size_t input_count, delone_mesh* output,
                                     const delone_run_options* options, delone_report* report);
 
 #ifdef __cplusplus

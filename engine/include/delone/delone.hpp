@@ -209,12 +209,13 @@ public:
       };
     o.job = job ? job->get() : nullptr;
     std::vector<delone_mesh> handles;
-    for (const Mesh* m : inputs) handles.push_back(m->get());
+    for (const Mesh* m : inputs)
+      handles.push_back(m->get());
     delone_mesh out = nullptr;
     delone_report report = nullptr;
     RunResult r;
-    r.status = delone_run(handle_, op.c_str(), params_json.c_str(), handles.data(), handles.size(), &out,
-                          &o, &report);
+    r.status = delone_run(handle_, op.c_str(), params_json.c_str(), handles.data(), handles.size(), &out, &o,
+                          &report);
     r.message = report ? delone_report_message(report) : delone_last_error();
     if (report) r.report_json = delone_report_json(report);
     delone_report_destroy(report);

@@ -61,17 +61,15 @@ typedef struct delone_services {
   delone_status (*mesh_set_triangles)(delone_mesh mesh, const uint32_t* indices, size_t n);
   delone_status (*mesh_get_triangles)(delone_mesh mesh, uint32_t* indices, size_t capacity);
   size_t (*mesh_attribute_count)(delone_mesh mesh);
-  delone_status (*mesh_attribute_info)(delone_mesh mesh, size_t index,
-                                       delone_attribute_info* info);
+  delone_status (*mesh_attribute_info)(delone_mesh mesh, size_t index, delone_attribute_info* info);
   delone_status (*mesh_find_attribute)(delone_mesh mesh, const char* name, delone_domain domain,
                                        delone_attribute_info* info);
   delone_status (*mesh_set_attribute)(delone_mesh mesh, const char* name, delone_domain domain,
-                                      delone_scalar scalar, uint32_t components,
-                                      const void* data, size_t count);
-  delone_status (*mesh_get_attribute)(delone_mesh mesh, const char* name, delone_domain domain,
-                                      void* data, size_t capacity_bytes);
-  delone_status (*mesh_read)(const char* path, const delone_io_options* options,
-                             delone_mesh* out);
+                                      delone_scalar scalar, uint32_t components, const void* data,
+                                      size_t count);
+  delone_status (*mesh_get_attribute)(delone_mesh mesh, const char* name, delone_domain domain, void* data,
+                                      size_t capacity_bytes);
+  delone_status (*mesh_read)(const char* path, const delone_io_options* options, delone_mesh* out);
 
   /* run context: progress returns non-zero when the run must stop (cancelled) */
   int (*progress)(delone_context* ctx, double fraction, const char* stage);
@@ -89,18 +87,15 @@ typedef struct delone_services {
   delone_status (*oracle_acquire)(delone_context* ctx, delone_mesh mesh, delone_oracle** out);
   void (*oracle_release)(delone_oracle* oracle);
   /* First hit along each segment from[i] to to[i] (6 doubles per segment: from, to). */
-  delone_status (*oracle_segments)(delone_oracle* oracle, const double* segments, size_t n,
-                                   delone_hit* hits);
+  delone_status (*oracle_segments)(delone_oracle* oracle, const double* segments, size_t n, delone_hit* hits);
   /* First hit of each ray (origin, direction: 6 doubles) with t in [0, t_max]. */
-  delone_status (*oracle_rays)(delone_oracle* oracle, const double* rays, size_t n,
-                               double t_max, delone_hit* hits);
+  delone_status (*oracle_rays)(delone_oracle* oracle, const double* rays, size_t n, double t_max,
+                               delone_hit* hits);
   /* Closest point on the surface to each of n points (3 doubles each). */
-  delone_status (*oracle_closest)(delone_oracle* oracle, const double* points, size_t n,
-                                  delone_closest* out);
+  delone_status (*oracle_closest)(delone_oracle* oracle, const double* points, size_t n, delone_closest* out);
   /* 1 inside, 0 outside, for a closed mesh (parity of crossings along three rays, the
    * majority deciding, which copes with rays grazing edges). */
-  delone_status (*oracle_inside)(delone_oracle* oracle, const double* points, size_t n,
-                                 uint8_t* inside);
+  delone_status (*oracle_inside)(delone_oracle* oracle, const double* points, size_t n, uint8_t* inside);
 } delone_services;
 
 /* Runs one operation. `params_json` has been validated and normalized (defaults filled).

@@ -10,8 +10,7 @@ namespace delone {
 
 class Error : public std::runtime_error {
 public:
-  Error(delone_status status, const std::string& message)
-      : std::runtime_error(message), status_(status) {}
+  Error(delone_status status, const std::string& message) : std::runtime_error(message), status_(status) {}
   delone_status status() const noexcept { return status_; }
 
 private:

@@ -17,9 +17,7 @@ struct Attribute {
   std::vector<float> f;    // when scalar is FLOAT32: count * components
   std::vector<uint32_t> u; // when scalar is UINT32
 
-  size_t count() const {
-    return (scalar == DELONE_SCALAR_FLOAT32 ? f.size() : u.size()) / components;
-  }
+  size_t count() const { return (scalar == DELONE_SCALAR_FLOAT32 ? f.size() : u.size()) / components; }
 };
 
 struct MeshData {

@@ -36,8 +36,7 @@ MeshData read_gltf(const std::string& path, bool binary, const ReadOptions& opti
 void write_gltf(const MeshData& mesh, const std::string& path, bool binary, bool embed);
 MeshData read_openmesh(const std::string& path, const std::string& format,
                        std::vector<std::string>& warnings);
-void write_openmesh(const MeshData& mesh, const std::string& path, const std::string& format,
-                    bool ascii);
+void write_openmesh(const MeshData& mesh, const std::string& path, const std::string& format, bool ascii);
 MeshData read_xyz(const std::string& path);
 void write_xyz(const MeshData& mesh, const std::string& path);
 

@@ -41,8 +41,8 @@ nlohmann::json parameters_from_cli(const nlohmann::json& schema, const std::stri
   return params;
 }
 
-std::string help_from_schema(const std::string& id, const std::string& title,
-                             const std::string& description, const nlohmann::json& schema) {
+std::string help_from_schema(const std::string& id, const std::string& title, const std::string& description,
+                             const nlohmann::json& schema) {
   std::ostringstream o;
   o << id << " - " << title << "\n\n" << description << "\n\nParameters (--set key=value):\n";
   const nlohmann::json props = schema.value("properties", nlohmann::json::object());
@@ -52,7 +52,8 @@ std::string help_from_schema(const std::string& id, const std::string& title,
     if (p.contains("enum")) {
       o << ": ";
       bool first = true;
-      for (const auto& e : p["enum"]) o << (first ? "" : " | ") << (e.is_string() ? e.get<std::string>() : e.dump()), first = false;
+      for (const auto& e : p["enum"])
+        o << (first ? "" : " | ") << (e.is_string() ? e.get<std::string>() : e.dump()), first = false;
     }
     if (p.contains("minimum") || p.contains("maximum"))
       o << ", range " << (p.contains("minimum") ? p["minimum"].dump() : "-inf") << " .. "

@@ -14,7 +14,7 @@ nlohmann::json parameters_from_cli(const nlohmann::json& schema, const std::stri
                                    const std::vector<std::string>& sets);
 
 // A help page generated from the schema.
-std::string help_from_schema(const std::string& id, const std::string& title,
-                             const std::string& description, const nlohmann::json& schema);
+std::string help_from_schema(const std::string& id, const std::string& title, const std::string& description,
+                             const nlohmann::json& schema);
 
 } // namespace delone::cli

@@ -69,17 +69,20 @@ int command_ops(const Engine& engine, bool json) {
     std::fprintf(stderr, "delone: no operations: no plugin was loaded.\n%s", engine.load_log().c_str());
     return kPlugin;
   }
-  for (const auto& op : ops) std::printf("%-22s %s\n", op.id.c_str(), op.title.c_str());
+  for (const auto& op : ops)
+    std::printf("%-22s %s\n", op.id.c_str(), op.title.c_str());
   return kOk;
 }
 
 int command_help(const Engine& engine, const std::string& op) {
   try {
     const OperationInfo info = engine.operation(op);
-    std::cout << help_from_schema(info.id, info.title, info.description, nlohmann::json::parse(info.schema_json));
+    std::cout << help_from_schema(info.id, info.title, info.description,
+                                  nlohmann::json::parse(info.schema_json));
     std::cout << "\nInputs: " << info.min_inputs;
     if (info.max_inputs != info.min_inputs) std::cout << " to " << info.max_inputs;
-    std::cout << " mesh(es) (-i)" << ((info.flags & DELONE_OP_PRODUCES_MESH) ? "; writes a mesh (-o)" : "") << "\n";
+    std::cout << " mesh(es) (-i)" << ((info.flags & DELONE_OP_PRODUCES_MESH) ? "; writes a mesh (-o)" : "")
+              << "\n";
     return kOk;
   } catch (const Exception& e) {
     return report_error(e.what(), kUsage);
@@ -104,21 +107,25 @@ int command_run(const Engine& engine, const RunArgs& args, Job& job) {
   if (produces && args.output.empty())
     return report_error("'" + args.op + "' writes a mesh: give -o OUTPUT", kUsage);
   if (!produces && !args.output.empty())
-    return report_error("'" + args.op + "' produces a report, not a mesh: use --report FILE instead of -o", kUsage);
-  if (args.inputs.size() < info.min_inputs || args.inputs.size() > info.max_inputs)
-    return report_error("'" + args.op + "' takes " + std::to_string(info.min_inputs) +
-                            (info.max_inputs != info.min_inputs ? " to " + std::to_string(info.max_inputs) : "") +
-                            " input(s) (-i), got " + std::to_string(args.inputs.size()),
+    return report_error("'" + args.op + "' produces a report, not a mesh: use --report FILE instead of -o",
                         kUsage);
+  if (args.inputs.size() < info.min_inputs || args.inputs.size() > info.max_inputs)
+    return report_error(
+        "'" + args.op + "' takes " + std::to_string(info.min_inputs) +
+            (info.max_inputs != info.min_inputs ? " to " + std::to_string(info.max_inputs) : "") +
+            " input(s) (-i), got " + std::to_string(args.inputs.size()),
+        kUsage);
 
   std::vector<Mesh> meshes;
   try {
-    for (const auto& in : args.inputs) meshes.push_back(Mesh::read(in));
+    for (const auto& in : args.inputs)
+      meshes.push_back(Mesh::read(in));
   } catch (const Exception& e) {
     return report_error(e.what(), exit_code_for(e.status()));
   }
   std::vector<const Mesh*> inputs;
-  for (const Mesh& m : meshes) inputs.push_back(&m);
+  for (const Mesh& m : meshes)
+    inputs.push_back(&m);
 
   ProgressDisplay display(args.progress);
   RunResult r = engine.run(
@@ -221,8 +228,9 @@ int command_info(const Engine& engine, const std::string& file, bool json) {
     const auto& t = j["topology"];
     const auto& q = j["quality"];
     std::printf("  topology  %s, %s, %d component(s), %d boundary loop(s), genus %s, euler %d\n",
-                t["manifold"].get<bool>() ? "manifold" : "NON-MANIFOLD", t["closed"].get<bool>() ? "closed" : "open",
-                t["components"].get<int>(), t["boundary_loops"].get<int>(), t["genus"].dump().c_str(),
+                t["manifold"].get<bool>() ? "manifold" : "NON-MANIFOLD",
+                t["closed"].get<bool>() ? "closed" : "open", t["components"].get<int>(),
+                t["boundary_loops"].get<int>(), t["genus"].dump().c_str(),
                 t["euler_characteristic"].get<int>());
     std::printf("  angles    min %.2f, max %.2f degrees; area %g; volume %s\n", q["min_angle"].get<double>(),
                 q["max_angle"].get<double>(), q["area"].get<double>(), q["volume"].dump().c_str());

@@ -25,8 +25,7 @@ struct RunArgs {
 int command_ops(const Engine& engine, bool json);
 int command_help(const Engine& engine, const std::string& op);
 int command_run(const Engine& engine, const RunArgs& args, Job& job);
-int command_convert(const std::string& in, const std::string& out, bool ascii, bool embed,
-                    bool keep_local);
+int command_convert(const std::string& in, const std::string& out, bool ascii, bool embed, bool keep_local);
 int command_info(const Engine& engine, const std::string& file, bool json);
 
 // Writes text to a file atomically (temporary beside it, then rename).

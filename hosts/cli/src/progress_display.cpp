@@ -66,8 +66,8 @@ void ProgressDisplay::log(delone_log_level level, const char* message) {
 void ProgressDisplay::finish(delone_status status, const std::string& message) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (mode_ == ProgressMode::Json) {
-    nlohmann::json j = {{"type", "done"}, {"status", delone_status_name(status)}, {"message", message},
-                        {"elapsed", elapsed}};
+    nlohmann::json j = {
+        {"type", "done"}, {"status", delone_status_name(status)}, {"message", message}, {"elapsed", elapsed}};
     std::fprintf(stderr, "%s\n", j.dump().c_str());
     return;
   }

@@ -12,7 +12,8 @@ struct UnionFind {
   std::vector<uint32_t> parent;
   explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
   uint32_t find(uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    while (parent[x] != x)
+      x = parent[x] = parent[parent[x]];
     return x;
   }
   void unite(uint32_t a, uint32_t b) { parent[find(a)] = find(b); }
@@ -59,7 +60,8 @@ Topology compute_topology(const SurfaceMesh& mesh) {
   for (const auto& [key, uses] : edges) {
     if (uses.size() == 1) ++t.boundary_edges;
     if (uses.size() > 2) ++t.non_manifold_edges;
-    for (size_t i = 1; i < uses.size(); ++i) faces.unite(uses[0].face, uses[i].face);
+    for (size_t i = 1; i < uses.size(); ++i)
+      faces.unite(uses[0].face, uses[i].face);
     if (uses.size() == 2) {
       const bool same = uses[0].forward == uses[1].forward;
       if (same) t.consistently_oriented = false;
@@ -95,14 +97,16 @@ Topology compute_topology(const SurfaceMesh& mesh) {
     for (size_t f = 0; f < nf; ++f) {
       const auto tri = mesh.triangle(f);
       if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
-      for (uint32_t v : tri) vertex_faces[v].push_back(uint32_t(f));
+      for (uint32_t v : tri)
+        vertex_faces[v].push_back(uint32_t(f));
     }
     for (size_t v = 0; v < nv; ++v) {
       const auto& fs = vertex_faces[v];
       if (fs.size() <= 1) continue;
       // Union faces of the fan sharing an edge incident to v.
       std::unordered_map<uint32_t, uint32_t> local;
-      for (uint32_t i = 0; i < fs.size(); ++i) local[fs[i]] = i;
+      for (uint32_t i = 0; i < fs.size(); ++i)
+        local[fs[i]] = i;
       UnionFind fan(fs.size());
       for (uint32_t f : fs) {
         const auto tri = mesh.triangle(f);
@@ -114,7 +118,8 @@ Topology compute_topology(const SurfaceMesh& mesh) {
         }
       }
       size_t groups = 0;
-      for (uint32_t i = 0; i < fs.size(); ++i) groups += fan.find(i) == i;
+      for (uint32_t i = 0; i < fs.size(); ++i)
+        groups += fan.find(i) == i;
       if (groups > 1) ++t.non_manifold_vertices;
     }
   }
@@ -130,7 +135,8 @@ Topology compute_topology(const SurfaceMesh& mesh) {
         loops.unite(a, b);
         on_boundary[a] = on_boundary[b] = 1;
       }
-    for (size_t v = 0; v < nv; ++v) t.boundary_loops += on_boundary[v] && loops.find(uint32_t(v)) == v;
+    for (size_t v = 0; v < nv; ++v)
+      t.boundary_loops += on_boundary[v] && loops.find(uint32_t(v)) == v;
   }
 
   // Components (by faces) and the Euler characteristic.

@@ -16,7 +16,8 @@ double SurfaceMesh::diagonal() const {
 }
 
 void Host::check(delone_status status, const std::string& what) const {
-  if (status != DELONE_OK) throw PluginError(status, what + " failed (status " + std::to_string(status) + ")");
+  if (status != DELONE_OK)
+    throw PluginError(status, what + " failed (status " + std::to_string(status) + ")");
 }
 
 SurfaceMesh Host::read(delone_mesh mesh) const {
@@ -28,8 +29,8 @@ SurfaceMesh Host::read(delone_mesh mesh) const {
   return m;
 }
 
-std::vector<float> Host::read_float_attribute(delone_mesh mesh, const char* name,
-                                              delone_domain domain, uint32_t components) const {
+std::vector<float> Host::read_float_attribute(delone_mesh mesh, const char* name, delone_domain domain,
+                                              uint32_t components) const {
   delone_attribute_info info{};
   info.struct_size = sizeof info;
   if (s_->mesh_find_attribute(mesh, name, domain, &info) != DELONE_OK) return {};
@@ -64,6 +65,8 @@ void Host::report(const nlohmann::json& object) const {
   check(s_->report_merge(ctx_, s.c_str()), "writing the report");
 }
 
-void Host::stage_time(const char* stage, double seconds) const { s_->stage_time(ctx_, stage, seconds); }
+void Host::stage_time(const char* stage, double seconds) const {
+  s_->stage_time(ctx_, stage, seconds);
+}
 
 } // namespace delone

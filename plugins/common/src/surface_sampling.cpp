@@ -29,7 +29,8 @@ std::vector<double> sample_surface(const SurfaceMesh& mesh, size_t random_sample
     if (u + v > 1) u = 1 - u, v = 1 - v;
     const auto t = mesh.triangle(f);
     const Vec3 a = mesh.vertex(t[0]), b = mesh.vertex(t[1]), c = mesh.vertex(t[2]);
-    for (int k = 0; k < 3; ++k) out.push_back(a[k] + u * (b[k] - a[k]) + v * (c[k] - a[k]));
+    for (int k = 0; k < 3; ++k)
+      out.push_back(a[k] + u * (b[k] - a[k]) + v * (c[k] - a[k]));
   }
   return out;
 }

@@ -33,8 +33,8 @@ struct OneSided {
   double worst[3] = {0, 0, 0};
 };
 
-OneSided one_sided(const Host& host, const SurfaceMesh& from, delone_mesh to, size_t samples,
-                   uint64_t seed, double progress_base) {
+OneSided one_sided(const Host& host, const SurfaceMesh& from, delone_mesh to, size_t samples, uint64_t seed,
+                   double progress_base) {
   const delone_services& s = host.services();
   delone_oracle* oracle = nullptr;
   host.check(s.oracle_acquire(host.context(), to, &oracle), "building the surface oracle");
@@ -72,12 +72,15 @@ OneSided one_sided(const Host& host, const SurfaceMesh& from, delone_mesh to, si
 }
 
 nlohmann::json to_json(const OneSided& r) {
-  return {{"max", r.max}, {"mean", r.mean}, {"rms", r.rms}, {"samples", r.samples},
+  return {{"max", r.max},
+          {"mean", r.mean},
+          {"rms", r.rms},
+          {"samples", r.samples},
           {"worst_point", {r.worst[0], r.worst[1], r.worst[2]}}};
 }
 
-delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs,
-                  size_t input_count, delone_mesh*) {
+delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs, size_t input_count,
+                  delone_mesh*) {
   return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& p) {
     StageTimer timer(host, "hausdorff");
     delone_mesh a = inputs[0];
@@ -86,8 +89,9 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     if (!b) {
       const std::string ref = p["reference"].get<std::string>();
       if (ref.empty())
-        throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
-                          "measure.hausdorff needs a second mesh: a second input or the 'reference' parameter");
+        throw PluginError(
+            DELONE_ERROR_INVALID_ARGUMENT,
+            "measure.hausdorff needs a second mesh: a second input or the 'reference' parameter");
       if (services->mesh_read(ref.c_str(), nullptr, &owned) != DELONE_OK)
         throw PluginError(DELONE_ERROR_BAD_INPUT, "cannot read reference mesh '" + ref + "'");
       b = owned;
@@ -101,7 +105,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     const size_t samples = p["samples"].get<size_t>();
     const uint64_t seed = p["seed"].get<uint64_t>();
     if (mb.triangles.empty())
-      throw PluginError(DELONE_ERROR_BAD_INPUT, "measure.hausdorff: mesh B is a point set; it needs triangles");
+      throw PluginError(DELONE_ERROR_BAD_INPUT,
+                        "measure.hausdorff: mesh B is a point set; it needs triangles");
     host.progress(0, "hausdorff");
     const OneSided ab = one_sided(host, ma, b, samples, seed, 0.0);
     nlohmann::json h;

@@ -11,7 +11,7 @@ extern "C" DELONE_PLUGIN_EXPORT const delone_plugin_desc* delone_plugin_entry(co
   delone::measure::services = s;
   static const delone_operation_desc operations[] = {delone::measure::hausdorff_operation,
                                                      delone::measure::quality_operation};
-  static const delone_plugin_desc desc = {sizeof(delone_plugin_desc), DELONE_ABI_MAJOR, DELONE_ABI_MINOR,
-                                          "measure", "0.1.0", 2, operations};
+  static const delone_plugin_desc desc = {
+      sizeof(delone_plugin_desc), DELONE_ABI_MAJOR, DELONE_ABI_MINOR, "measure", "0.1.0", 2, operations};
   return &desc;
 }

@@ -16,7 +16,9 @@ constexpr const char* kSchema = R"({
   "properties": {}
 })";
 
-nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+nlohmann::json finite_or_null(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
 
 delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs, size_t,
                   delone_mesh*) {
@@ -35,7 +37,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       q = summarize_quality(m);
     }
     nlohmann::json hist = nlohmann::json::array();
-    for (size_t c : q.angle_histogram) hist.push_back(c);
+    for (size_t c : q.angle_histogram)
+      hist.push_back(c);
     nlohmann::json quality = {
         {"vertices", m.vertex_count()},
         {"triangles", m.triangle_count()},
@@ -43,12 +46,15 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         {"max_angle", q.max_angle},
         {"mean_min_angle", q.mean_min_angle},
         {"min_angle_histogram", {{"bin_degrees", 10}, {"counts", hist}}},
-        {"aspect_ratio", {{"min", finite_or_null(q.min_aspect)}, {"mean", q.mean_aspect},
-                          {"max", finite_or_null(q.max_aspect)}}},
+        {"aspect_ratio",
+         {{"min", finite_or_null(q.min_aspect)},
+          {"mean", q.mean_aspect},
+          {"max", finite_or_null(q.max_aspect)}}},
         {"degenerate_triangles", q.degenerate},
         {"area", q.area},
-        {"volume", t.closed() && t.manifold() && t.consistently_oriented ? nlohmann::json(std::abs(q.signed_volume))
-                                                                          : nlohmann::json(nullptr)},
+        {"volume", t.closed() && t.manifold() && t.consistently_oriented
+                       ? nlohmann::json(std::abs(q.signed_volume))
+                       : nlohmann::json(nullptr)},
     };
     nlohmann::json topology = {
         {"manifold", t.manifold()},

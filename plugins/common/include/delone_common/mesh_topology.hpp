@@ -13,17 +13,19 @@ struct Topology {
   size_t isolated_vertices = 0; // referenced by none
   size_t edges = 0;
   size_t faces = 0;
-  size_t boundary_edges = 0;       // edges with one triangle
-  size_t non_manifold_edges = 0;   // edges with three or more triangles
+  size_t boundary_edges = 0;        // edges with one triangle
+  size_t non_manifold_edges = 0;    // edges with three or more triangles
   size_t non_manifold_vertices = 0; // whose triangle fan is not a single disk or half-disk
-  size_t degenerate_faces = 0;     // a repeated vertex index
+  size_t degenerate_faces = 0;      // a repeated vertex index
   size_t boundary_loops = 0;
-  size_t components = 0;      // connected through shared edges
-  bool orientable = true;     // consistent orientation exists (manifold part)
+  size_t components = 0;  // connected through shared edges
+  bool orientable = true; // consistent orientation exists (manifold part)
   bool consistently_oriented = true;
-  long euler = 0;             // V - E + F
-  long genus = -1;            // sum over components, -1 when not a manifold surface
-  bool manifold() const { return non_manifold_edges == 0 && non_manifold_vertices == 0 && degenerate_faces == 0; }
+  long euler = 0;  // V - E + F
+  long genus = -1; // sum over components, -1 when not a manifold surface
+  bool manifold() const {
+    return non_manifold_edges == 0 && non_manifold_vertices == 0 && degenerate_faces == 0;
+  }
   bool closed() const { return boundary_edges == 0; }
 };
 

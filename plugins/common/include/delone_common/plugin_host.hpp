@@ -54,7 +54,8 @@ public:
   StageTimer(const Host& host, const char* stage)
       : host_(host), stage_(stage), start_(std::chrono::steady_clock::now()) {}
   ~StageTimer() {
-    host_.stage_time(stage_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+    host_.stage_time(stage_,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
   }
 
 private:
@@ -65,8 +66,8 @@ private:
 
 // Runs `body(host, params)` catching everything, so no exception crosses the C boundary.
 template <class Body>
-delone_status run_operation(const delone_services* services, delone_context* ctx,
-                            const char* params_json, Body&& body) noexcept {
+delone_status run_operation(const delone_services* services, delone_context* ctx, const char* params_json,
+                            Body&& body) noexcept {
   Host host(services, ctx);
   try {
     const nlohmann::json params = nlohmann::json::parse(params_json ? params_json : "{}");
