@@ -75,7 +75,8 @@ expect 4 "test.fail could not do it" "$cli" "${misbehaving[@]}" run test.fail -i
 expect 1 "failed with an exception: boom" "$cli" "${misbehaving[@]}" run test.throw -i "$fan"
 expect 5 "cannot write '/nonexistent-dir/out.glb" "$cli" "${misbehaving[@]}" run test.echo -i "$fan" --set mode=fast -o /nonexistent-dir/out.glb
 [ "$(md5sum <"$work/keep.glb")" = "$before" ] && ok || fail "existing output changed"
-ls "$work" | grep -q '\.tmp' && fail "temporary files left: $(ls "$work")" || ok
+leftovers=$(find "$work" -maxdepth 1 -name '*.tmp*')
+[ -z "$leftovers" ] && ok || fail "temporary files left: $leftovers"
 
 # A mesh-producing run, with JSON progress lines on stderr, and its glTF validated.
 "$cli" "${misbehaving[@]}" run test.echo -i "$fan" --set mode=exact -o "$work/echo.glb" --progress=json \
