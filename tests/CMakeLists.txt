@@ -28,7 +28,7 @@ endforeach()
 add_library(delone_test_not_a_plugin MODULE plugins/not_a_plugin.c)
 set_target_properties(delone_test_not_a_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DELONE_TEST_PLUGIN_DIR}/not_a_plugin)
 
-add_library(delone_test_support STATIC support/analytic_shapes.cpp support/test_paths.cpp)
+add_library(delone_test_support STATIC support/analytic_shapes.cpp support/test_paths.cpp support/noisy_samples.cpp)
 delone_strict(delone_test_support)
 target_include_directories(delone_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(delone_test_support PUBLIC delone_headers GTest::gtest)
@@ -97,3 +97,7 @@ add_test(NAME install.consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${PROJECT_BINARY_DIR}
           ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${DELONE_MESHES}/fandisk.off)
 set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
+add_executable(delone_normals_explore unit/normals_explore.cpp)
+target_link_libraries(delone_normals_explore PRIVATE delone::delone delone_test_support nlohmann_json::nlohmann_json)
+add_executable(delone_normals_explore2 unit/normals_explore2.cpp)
+target_link_libraries(delone_normals_explore2 PRIVATE delone::delone delone_test_support nlohmann_json::nlohmann_json)

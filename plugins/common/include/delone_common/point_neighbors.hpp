@@ -1,0 +1,42 @@
+// Nearest neighbours of 3D points (a nanoflann kd-tree) and the k-nearest-neighbour graph
+// that normal estimation, orientation and later samplings are built on.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace delone {
+
+// Called with the fraction done; may throw to cancel.
+using ProgressFn = std::function<void(double)>;
+
+class PointIndex {
+public:
+  explicit PointIndex(const std::vector<double>& xyz); // 3 doubles per point, kept by reference
+  ~PointIndex();
+  PointIndex(const PointIndex&) = delete;
+  PointIndex& operator=(const PointIndex&) = delete;
+
+  size_t size() const;
+  // The k nearest points to q (q itself first when it is a point of the set), nearest first.
+  size_t knn(const double* q, size_t k, uint32_t* indices, double* squared_distances) const;
+
+private:
+  struct Tree;
+  std::unique_ptr<Tree> tree_;
+};
+
+// For every point, its k nearest neighbours including itself (row i: idx[i*k .. i*k+k)).
+struct NeighborGraph {
+  size_t k = 0;
+  std::vector<uint32_t> idx;
+  std::vector<float> d2; // squared distances, same layout
+  const uint32_t* row(size_t i) const { return idx.data() + i * k; }
+};
+
+NeighborGraph knn_graph(const PointIndex& index, const std::vector<double>& xyz, size_t k,
+                        const ProgressFn& progress = {});
+
+} // namespace delone

@@ -1,0 +1,3 @@
+delone_add_plugin(normals
+  src/normals_plugin.cpp
+  src/estimate_operation.cpp)

@@ -1,0 +1,231 @@
+// normals.estimate: unoriented normals by PCA, jets, Voronoi poles or robust PCA (point sets
+// and mesh vertices) or from the faces (meshes), then a consistent orientation.
+#include "operations.hpp"
+
+#include <delone_common/normal_estimation.hpp>
+#include <delone_common/normal_orientation.hpp>
+#include <delone_common/plugin_host.hpp>
+#include <delone_common/vertex_normals.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace delone::normals {
+namespace {
+
+constexpr const char* kSchema = R"json({
+  "type": "object",
+  "title": "Estimate normals",
+  "properties": {
+    "method": {"type": "string", "enum": ["auto", "pca", "jet", "poles", "robust", "faces"], "default": "auto",
+      "title": "Method",
+      "description": "pca: least-squares plane of the k nearest neighbours; jet: osculating jet of the given degree; poles: direction to the Voronoi pole; robust: PCA reweighted against outliers and across thin features; faces: from a mesh's triangles. auto: faces for meshes, robust for point sets."},
+    "k": {"type": "integer", "default": 18, "minimum": 3, "maximum": 512,
+      "title": "Neighbours", "description": "Number of nearest neighbours (the point itself included)."},
+    "jet_degree": {"type": "integer", "default": 2, "minimum": 1, "maximum": 4,
+      "title": "Jet degree", "description": "Degree of the polynomial fitted by the jet method."},
+    "iterations": {"type": "integer", "default": 3, "minimum": 0, "maximum": 20,
+      "title": "Robust iterations", "description": "Reweighting passes of the robust method."},
+    "orientation": {"type": "string", "enum": ["auto", "mst", "viewpoint", "outward", "none"], "default": "auto",
+      "title": "Orientation",
+      "description": "mst: propagate along a minimum spanning tree of the neighbour graph (Hoppe); viewpoint: towards the viewpoint; outward: out of a closed mesh, by the surface oracle's inside test; none: as estimated. auto: outward for closed meshes, the winding for open ones, mst for point sets."},
+    "viewpoint": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3, "default": [0, 0, 0],
+      "title": "Viewpoint", "description": "Scanner position for orientation = viewpoint; with mst, the seed of each component faces it."},
+    "weighting": {"type": "string", "enum": ["angle", "area", "uniform"], "default": "angle",
+      "title": "Face weighting", "description": "How the faces around a vertex are weighted (method = faces)."},
+    "feature_angle": {"type": "number", "default": 0, "minimum": 0, "maximum": 180,
+      "title": "Feature angle (degrees)",
+      "description": "method = faces: where adjacent faces differ by more than this, the vertex is split and each side gets its own normal; 0 keeps one normal per vertex."},
+    "reference": {"type": "string", "default": "NORMAL",
+      "title": "Reference attribute",
+      "description": "If the input has this float x3 vertex attribute, the report compares the estimate with it (angular error, orientation agreement)."}
+  }
+})json";
+
+std::vector<float> to_float(const std::vector<double>& v) { return std::vector<float>(v.begin(), v.end()); }
+
+// Mean and 90th percentile of the unoriented angle (degrees) between estimate and reference,
+// and the fraction of points whose normals point the same way.
+nlohmann::json compare(const std::vector<double>& est, const std::vector<float>& ref) {
+  const size_t n = est.size() / 3;
+  std::vector<double> angles;
+  angles.reserve(n);
+  size_t same = 0, counted = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const double* a = &est[3 * i];
+    const float* b = &ref[3 * i];
+    const double la = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    const double lb = std::sqrt(double(b[0]) * b[0] + double(b[1]) * b[1] + double(b[2]) * b[2]);
+    if (!(la > 0) || !(lb > 0)) continue;
+    const double c = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (la * lb);
+    angles.push_back(std::acos(std::min(1.0, std::abs(c))) * 180.0 / M_PI);
+    same += c > 0;
+    ++counted;
+  }
+  if (angles.empty()) return {{"compared", 0}};
+  const double mean = std::accumulate(angles.begin(), angles.end(), 0.0) / double(angles.size());
+  std::nth_element(angles.begin(), angles.begin() + size_t(0.9 * double(angles.size() - 1)), angles.end());
+  return {{"compared", counted},
+          {"mean_error_degrees", mean},
+          {"p90_error_degrees", angles[size_t(0.9 * double(angles.size() - 1))]},
+          {"oriented_like_reference", double(same) / double(counted)}};
+}
+
+// For a closed mesh: flip everything if most normals point inwards (p + e n inside).
+bool make_outward(const Host& host, delone_mesh surface, const std::vector<double>& xyz, std::vector<double>& normals,
+                  double diagonal) {
+  const delone_services& s = host.services();
+  delone_oracle* oracle = nullptr;
+  host.check(s.oracle_acquire(host.context(), surface, &oracle), "building the surface oracle");
+  const size_t n = xyz.size() / 3, step = std::max<size_t>(1, n / 2000);
+  std::vector<double> probes;
+  for (size_t i = 0; i < n; i += step) {
+    if (normals[3 * i] == 0 && normals[3 * i + 1] == 0 && normals[3 * i + 2] == 0) continue;
+    for (int k = 0; k < 3; ++k) probes.push_back(xyz[3 * i + k] + 1e-4 * diagonal * normals[3 * i + k]);
+  }
+  std::vector<uint8_t> inside(probes.size() / 3);
+  const delone_status st = s.oracle_inside(oracle, probes.data(), inside.size(), inside.data());
+  s.oracle_release(oracle);
+  host.check(st, "inside test");
+  const size_t in = std::count(inside.begin(), inside.end(), 1);
+  if (2 * in <= inside.size()) return false;
+  for (double& x : normals) x = -x;
+  return true;
+}
+
+delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs, size_t,
+                  delone_mesh* output) {
+  return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& p) {
+    const SurfaceMesh in = host.read(inputs[0]);
+    const bool is_mesh = !in.triangles.empty();
+    std::string method = p["method"];
+    if (method == "auto") method = is_mesh ? "faces" : "robust";
+    if (method == "faces" && !is_mesh)
+      throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
+                        "method 'faces' needs a triangle mesh; the input is a point set (use pca, jet, poles or robust)");
+    std::string orientation = p["orientation"];
+    const double diagonal = in.diagonal();
+    size_t k = std::min<size_t>(p["k"].get<size_t>(), in.vertex_count());
+    const std::vector<float> reference =
+        host.read_float_attribute(inputs[0], p["reference"].get<std::string>().c_str(), DELONE_DOMAIN_VERTEX, 3);
+
+    nlohmann::json report = {{"method", method}, {"points", in.vertex_count()}};
+    std::vector<double> normals;
+    SurfaceMesh out_mesh = in;
+    std::vector<uint32_t> source;
+    OrientationSummary summary;
+    bool oriented = false;
+
+    if (method == "faces") {
+      host.progress(0, "faces");
+      StageTimer t(host, "estimate");
+      const std::string w = p["weighting"];
+      VertexNormals vn = vertex_normals(
+          in, w == "area" ? NormalWeighting::Area : w == "uniform" ? NormalWeighting::Uniform : NormalWeighting::Angle,
+          p["feature_angle"].get<double>());
+      normals = std::move(vn.normals);
+      out_mesh = std::move(vn.mesh);
+      source = std::move(vn.source);
+      report["weighting"] = w;
+      report["feature_angle"] = p["feature_angle"];
+      report["split_vertices"] = vn.split_vertices;
+      oriented = true; // by the winding
+      summary.components = 0;
+    } else {
+      if (in.vertex_count() < 3) throw PluginError(DELONE_ERROR_BAD_INPUT, "normals.estimate needs at least 3 points");
+      NeighborGraph graph;
+      const PointIndex index(in.positions);
+      if (method != "poles" || orientation == "mst" || orientation == "auto") {
+        StageTimer t(host, "neighbours");
+        graph = knn_graph(index, in.positions, k, [&](double f) { host.progress(0.3 * f, "neighbours"); });
+      }
+      {
+        StageTimer t(host, "estimate");
+        auto prog = [&](double f) { host.progress(0.3 + 0.4 * f, method.c_str()); };
+        if (method == "pca")
+          normals = pca_normals(in.positions, graph, prog);
+        else if (method == "jet")
+          normals = jet_normals(in.positions, graph, p["jet_degree"].get<int>(), prog);
+        else if (method == "poles")
+          normals = pole_normals(in.positions, prog);
+        else
+          normals = robust_normals(in.positions, graph, p["iterations"].get<int>(), prog);
+      }
+      report["k"] = k;
+      if (method == "jet") report["jet_degree"] = p["jet_degree"];
+      if (method == "robust") report["iterations"] = p["iterations"];
+      source.resize(in.vertex_count());
+      std::iota(source.begin(), source.end(), 0u);
+      if (orientation == "auto") orientation = "mst";
+      StageTimer t(host, "orient");
+      const std::vector<double> vp = p["viewpoint"].get<std::vector<double>>();
+      if (orientation == "mst" || orientation == "outward") {
+        summary = orient_normals_mst(in.positions, graph, normals, nullptr,
+                                     [&](double f) { host.progress(0.7 + 0.3 * f, "orient"); });
+        oriented = true;
+      } else if (orientation == "viewpoint") {
+        summary = orient_towards(in.positions, normals, vp.data());
+        oriented = true;
+      }
+    }
+
+    // Outward: for closed meshes, by the oracle's inside test (the "auto" choice for meshes).
+    if (orientation == "outward" || (orientation == "auto" && is_mesh)) {
+      if (!is_mesh)
+        throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
+                          "orientation 'outward' needs a closed triangle mesh; the input is a point set (use mst or viewpoint)");
+      StageTimer t(host, "orient");
+      report["flipped_outward"] = make_outward(host, inputs[0], out_mesh.positions, normals, diagonal);
+    }
+    if (orientation == "viewpoint" && method == "faces") {
+      const std::vector<double> vp = p["viewpoint"].get<std::vector<double>>();
+      summary = orient_towards(out_mesh.positions, normals, vp.data());
+    }
+
+    size_t missing = 0;
+    for (size_t i = 0; i < normals.size() / 3; ++i)
+      missing += normals[3 * i] == 0 && normals[3 * i + 1] == 0 && normals[3 * i + 2] == 0;
+    report["orientation"] = oriented ? orientation : "none";
+    report["not_estimated"] = missing;
+    report["unoriented"] = oriented ? summary.unoriented : normals.size() / 3;
+    report["components"] = summary.components;
+    if (!reference.empty()) {
+      std::vector<float> ref(3 * source.size());
+      for (size_t i = 0; i < source.size(); ++i)
+        for (int c = 0; c < 3; ++c) ref[3 * i + c] = reference[3 * source[i] + c];
+      report["reference"] = compare(normals, ref);
+      report["reference"]["attribute"] = p["reference"];
+    }
+
+    delone_mesh out = host.create(out_mesh);
+    try {
+      host.copy_vertex_attributes(inputs[0], out, source, "NORMAL");
+      host.set_attribute(out, "NORMAL", DELONE_DOMAIN_VERTEX, 3, to_float(normals));
+    } catch (...) {
+      services->mesh_destroy(out);
+      throw;
+    }
+    host.report({{"normals", report}});
+    host.progress(1, "done");
+    *output = out;
+  });
+}
+
+} // namespace
+
+const delone_operation_desc estimate_operation = {
+    sizeof(delone_operation_desc),
+    "normals.estimate",
+    "Estimate normals",
+    "Per-point normals of a point set (PCA, osculating jets, Voronoi poles, robust reweighted PCA) or per-vertex "
+    "normals of a mesh (angle- or area-weighted faces, split at creases), oriented consistently by a minimum "
+    "spanning tree, towards a viewpoint, or outward of a closed mesh. Writes the NORMAL attribute; with a reference "
+    "normal attribute in the input, reports the angular error and the orientation agreement.",
+    kSchema,
+    DELONE_OP_CONCURRENT | DELONE_OP_PRODUCES_MESH,
+    1,
+    1,
+    run};
+
+} // namespace delone::normals
