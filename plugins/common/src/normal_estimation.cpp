@@ -93,17 +93,25 @@ std::vector<double> jet_normals(const std::vector<double>& xyz, const NeighborGr
     double h = 0;
     for (size_t j = 0; j < graph.k; ++j) h = std::max(h, (point(xyz, nb[j]) - p).norm());
     if (h <= 0) return;
-    Eigen::MatrixXd A(graph.k, m);
-    Eigen::VectorXd b(graph.k);
+    // Normal equations in fixed-capacity matrices (no allocation per point): the
+    // coordinates are preconditioned to [-1, 1], which keeps them well conditioned.
+    using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 15, 15>;
+    using Col = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 15, 1>;
+    Mat ata = Mat::Zero(m, m);
+    Col atb = Col::Zero(m);
+    Col row(m);
     for (size_t j = 0; j < graph.k; ++j) {
-      const Vec d = (point(xyz, nb[j]) - p) / h; // preconditioned: coordinates in [-1, 1]
+      const Vec d = (point(xyz, nb[j]) - p) / h;
       const double u = d.dot(f.col(2)), v = d.dot(f.col(1));
       int col = 0;
+      double upow[5] = {1, u, u * u, u * u * u, u * u * u * u}, vpow[5] = {1, v, v * v, v * v * v, v * v * v * v};
       for (int deg = 0; deg <= degree; ++deg)
-        for (int a = deg; a >= 0; --a) A(j, col++) = std::pow(u, a) * std::pow(v, deg - a);
-      b[j] = d.dot(f.col(0));
+        for (int a = deg; a >= 0; --a) row[col++] = upow[a] * vpow[deg - a];
+      ata.selfadjointView<Eigen::Lower>().rankUpdate(row);
+      atb += d.dot(f.col(0)) * row;
     }
-    const Eigen::VectorXd coeff = A.colPivHouseholderQr().solve(b);
+    ata.triangularView<Eigen::StrictlyUpper>() = ata.transpose();
+    const Col coeff = ata.ldlt().solve(atb);
     // J = c0 + c1 u + c2 v + ...; the normal at the origin is (-c1, -c2, 1) in (u, v, w).
     const Vec normal = -coeff[1] * f.col(2) - coeff[2] * f.col(1) + f.col(0);
     store(out, i, normal);
@@ -137,7 +145,8 @@ std::vector<double> robust_normals(const std::vector<double>& xyz, const Neighbo
     // Outliers sit far from the measure: a neighbour with twice the median DTM weighs e^-1.
     for (size_t j = 0; j < k; ++j) {
       const double t = dtm_median > 0 ? std::max(0.0, dtm[nb[j]] / dtm_median - 1.0) : 0.0;
-      w[j] = std::exp(-t * t);
+      // The floor keeps a neighbourhood made only of outliers estimable (as plain PCA).
+      w[j] = std::max(std::exp(-t * t), 1e-8);
     }
     std::vector<double> w0 = w;
     Vec c;
@@ -152,7 +161,7 @@ std::vector<double> robust_normals(const std::vector<double>& xyz, const Neighbo
       const double sigma = 1.5 * rs[k / 2] + 1e-300;
       for (size_t j = 0; j < k; ++j) {
         const double t = r[j] / sigma;
-        w[j] = w0[j] * std::exp(-0.5 * t * t);
+        w[j] = std::max(w0[j] * std::exp(-0.5 * t * t), 1e-12);
       }
       Vec c2;
       Eigen::Matrix3d f2;

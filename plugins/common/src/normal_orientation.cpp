@@ -75,6 +75,7 @@ OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const Neig
   int lowest = kBuckets;
   size_t queued = 0;
   size_t reached = 0;
+  std::vector<uint32_t> members;
   for (uint32_t seed : order) {
     if (visited[seed]) continue;
     if (!has_normal(normals, seed)) {
@@ -90,6 +91,7 @@ OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const Neig
     if (dot3(&normals[3 * seed], towards) < 0) flip(normals, seed), ++s.flipped;
     visited[seed] = 1;
     size_t size = 1;
+    members.push_back(seed);
     auto push_neighbours = [&](uint32_t i) {
       for (uint32_t e = degree[i]; e < degree[i + 1]; ++e) {
         const uint32_t o = adj[e];
@@ -111,11 +113,30 @@ OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const Neig
       if (visited[node]) continue;
       visited[node] = 1;
       ++size;
+      members.push_back(node);
       if (dot3(&normals[3 * parent], &normals[3 * node]) < 0) flip(normals, node), ++s.flipped;
       push_neighbours(node);
       if (progress && (++reached & 0xfffff) == 0) progress(0.2 + 0.8 * double(reached) / double(n));
     }
     if (size == 1) ++s.unoriented;
+    // The seed's normal decides the sign of the whole component, and under heavy noise it
+    // can lie nearly horizontal. When the component clearly faces away from (or towards) its
+    // centroid, as a closed surface does, let the majority decide instead.
+    if (!viewpoint && size > 16) {
+      double c[3] = {0, 0, 0};
+      for (uint32_t i : members)
+        for (int k = 0; k < 3; ++k) c[k] += xyz[3 * i + k] / double(members.size());
+      double signed_sum = 0, total = 0;
+      for (uint32_t i : members) {
+        const double d[3] = {xyz[3 * i] - c[0], xyz[3 * i + 1] - c[1], xyz[3 * i + 2] - c[2]};
+        const double v = dot3(&normals[3 * i], d);
+        signed_sum += v;
+        total += std::abs(v);
+      }
+      if (signed_sum < -0.2 * total)
+        for (uint32_t i : members) flip(normals, i);
+    }
+    members.clear();
   }
   for (size_t i = 0; i < n; ++i)
     if (!visited[i]) ++s.unoriented;

@@ -2,6 +2,7 @@
 // and mesh vertices) or from the faces (meshes), then a consistent orientation.
 #include "operations.hpp"
 
+#include <delone_common/mesh_topology.hpp>
 #include <delone_common/normal_estimation.hpp>
 #include <delone_common/normal_orientation.hpp>
 #include <delone_common/plugin_host.hpp>
@@ -105,6 +106,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
                         "method 'faces' needs a triangle mesh; the input is a point set (use pca, jet, poles or robust)");
     std::string orientation = p["orientation"];
+    const bool auto_orientation = orientation == "auto";
     const double diagonal = in.diagonal();
     size_t k = std::min<size_t>(p["k"].get<size_t>(), in.vertex_count());
     const std::vector<float> reference =
@@ -170,11 +172,14 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       }
     }
 
-    // Outward: for closed meshes, by the oracle's inside test (the "auto" choice for meshes).
-    if (orientation == "outward" || (orientation == "auto" && is_mesh)) {
-      if (!is_mesh)
+    // Outward: for closed meshes, by the oracle's inside test (the "auto" choice for closed
+    // meshes; open ones keep the orientation of their winding).
+    const bool closed = is_mesh && compute_topology(in).closed();
+    if (orientation == "outward" || (auto_orientation && closed)) {
+      if (!closed)
         throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
-                          "orientation 'outward' needs a closed triangle mesh; the input is a point set (use mst or viewpoint)");
+                          std::string("orientation 'outward' needs a closed triangle mesh; the input is ") +
+                              (is_mesh ? "open" : "a point set") + " (use mst or viewpoint)");
       StageTimer t(host, "orient");
       report["flipped_outward"] = make_outward(host, inputs[0], out_mesh.positions, normals, diagonal);
     }
@@ -186,6 +191,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     size_t missing = 0;
     for (size_t i = 0; i < normals.size() / 3; ++i)
       missing += normals[3 * i] == 0 && normals[3 * i + 1] == 0 && normals[3 * i + 2] == 0;
+    if (auto_orientation) orientation = closed ? "outward" : (method == "faces" ? "winding" : "mst");
     report["orientation"] = oriented ? orientation : "none";
     report["not_estimated"] = missing;
     report["unoriented"] = oriented ? summary.unoriented : normals.size() / 3;

@@ -15,8 +15,10 @@ struct OrientationSummary {
 
 // Hoppe et al. 1992: propagate an orientation along a minimum spanning tree of the
 // neighbour graph weighted by 1 - |n_i . n_j|, so it crosses smooth regions first. In each
-// component the seed is the point with the largest z, oriented towards +z (outward for a
-// closed surface), or towards `viewpoint` when one is given.
+// component the seed is the highest point that is not an outlier, oriented towards +z, or
+// towards `viewpoint` when one is given; without a viewpoint, a component whose normals then
+// mostly face its centroid is flipped whole (for a closed surface the sum of n . (p - c) over
+// a uniform sample is about 3 x volume / density, positive when outward).
 OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const NeighborGraph& graph,
                                       std::vector<double>& normals, const double* viewpoint = nullptr,
                                       const ProgressFn& progress = {});

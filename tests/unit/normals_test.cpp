@@ -1,0 +1,194 @@
+// normals.estimate on points sampled from a sphere, a torus and armadillo with their true
+// normals, clean, noisy (0.1% and 0.5% of the bounding-box diagonal) and with 5% outliers;
+// per-vertex normals of meshes; orientation.
+#include "noisy_samples.hpp"
+#include "shape_mesh.hpp"
+#include "test_paths.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+using namespace delone;
+
+namespace {
+
+Engine& engine() {
+  static Engine e(test::plugin_dir().c_str(), DELONE_ENGINE_NO_DEFAULT_PLUGINS);
+  return e;
+}
+
+nlohmann::json estimate(const Mesh& m, const std::string& params) {
+  RunResult r = engine().run("normals.estimate", params, {&m});
+  EXPECT_EQ(r.status, DELONE_OK) << r.message;
+  if (r.status != DELONE_OK) return {};
+  EXPECT_TRUE(r.has_output);
+  EXPECT_TRUE(r.output.has_attribute("NORMAL"));
+  return nlohmann::json::parse(r.report_json)["normals"];
+}
+
+Mesh points_of(const test::PointSample& s) {
+  Mesh m;
+  m.set_positions(s.xyz);
+  m.set_attribute("NORMAL", DELONE_DOMAIN_VERTEX, 3, s.normals);
+  return m;
+}
+
+struct Case {
+  const char* shape;
+  double noise, outliers;
+  const char* method;
+  int k;
+  double max_mean, max_p90; // degrees, unoriented angle to the true normal
+};
+
+test::PointSample sample(const std::string& shape, double noise, double outliers) {
+  if (shape == "sphere") {
+    const auto s = test::icosphere(1, 5);
+    return test::sample_points(s.positions, s.triangles, s.normals, 20000, noise, outliers, 7);
+  }
+  if (shape == "torus") {
+    const auto s = test::torus(2, 0.5, 200, 100);
+    return test::sample_points(s.positions, s.triangles, s.normals, 40000, noise, outliers, 7);
+  }
+  static const Mesh arm = Mesh::read(test::mesh_path("armadillo.off"));
+  return test::sample_points(arm.positions(), arm.triangles(), {}, 100000, noise, outliers, 7);
+}
+
+class PointNormals : public ::testing::TestWithParam<Case> {};
+
+// Thresholds: about 1.4 times what each method achieved when the test was written (k = 18),
+// so a regression of a few degrees fails; outliers are excluded from the error, not from
+// the input. On clean closed shapes 99% of the normals must be oriented like the truth.
+TEST_P(PointNormals, AngularErrorAndOrientation) {
+  const Case c = GetParam();
+  const Mesh m = points_of(sample(c.shape, c.noise, c.outliers));
+  const auto n = estimate(m, nlohmann::json{{"method", c.method}, {"k", c.k}}.dump());
+  const auto ref = n["reference"];
+  EXPECT_LE(ref["mean_error_degrees"].get<double>(), c.max_mean);
+  EXPECT_LE(ref["p90_error_degrees"].get<double>(), c.max_p90);
+  EXPECT_EQ(n["not_estimated"], 0);
+  if (c.noise <= 0.001) {
+    EXPECT_GE(ref["oriented_like_reference"].get<double>(), 0.99);
+  }
+  if (c.noise == 0 && c.outliers == 0) {
+    EXPECT_EQ(n["unoriented"], 0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Shapes, PointNormals,
+    ::testing::Values(
+        Case{"sphere", 0, 0, "pca", 18, 0.6, 1.0}, Case{"sphere", 0, 0, "jet", 18, 0.1, 0.15},
+        Case{"sphere", 0, 0, "robust", 18, 0.8, 1.4}, Case{"sphere", 0, 0, "poles", 18, 0.7, 1.2},
+        Case{"sphere", 0.001, 0, "pca", 18, 3.5, 6}, Case{"sphere", 0.001, 0, "jet", 18, 4.3, 7.7},
+        Case{"sphere", 0.001, 0, "robust", 18, 4, 7}, Case{"sphere", 0.001, 0, "poles", 18, 8, 17},
+        Case{"sphere", 0.005, 0, "pca", 18, 21, 38}, Case{"sphere", 0.005, 0, "robust", 64, 8, 14},
+        Case{"sphere", 0.001, 0.05, "robust", 18, 4, 7}, Case{"sphere", 0.001, 0.05, "pca", 18, 4, 7},
+        Case{"torus", 0, 0, "pca", 18, 1.3, 2.4}, Case{"torus", 0, 0, "jet", 18, 0.12, 0.2},
+        Case{"torus", 0, 0, "robust", 18, 1.8, 3.3}, Case{"torus", 0, 0, "poles", 18, 1, 2},
+        Case{"torus", 0.001, 0, "pca", 18, 6, 10.5}, Case{"torus", 0.001, 0, "jet", 18, 7, 12.7},
+        Case{"torus", 0.001, 0, "robust", 18, 7, 12}, Case{"torus", 0.005, 0, "robust", 64, 16, 30},
+        Case{"torus", 0.001, 0.05, "robust", 18, 7, 12},
+        Case{"armadillo", 0, 0, "pca", 18, 12.7, 24}, Case{"armadillo", 0, 0, "jet", 18, 11.7, 22.3},
+        Case{"armadillo", 0, 0, "robust", 18, 12.3, 24}, Case{"armadillo", 0, 0, "poles", 18, 12.2, 26},
+        Case{"armadillo", 0.001, 0, "pca", 18, 17.8, 32}, Case{"armadillo", 0.001, 0, "robust", 18, 19, 34},
+        Case{"armadillo", 0.005, 0, "robust", 64, 40, 70}, Case{"armadillo", 0.001, 0.05, "robust", 18, 19, 34}),
+    [](const auto& info) {
+      std::string n = std::string(info.param.shape) + "_" + info.param.method + "_k" + std::to_string(info.param.k) +
+                      "_noise" + std::to_string(int(info.param.noise * 10000)) + "_outliers" +
+                      std::to_string(int(info.param.outliers * 100));
+      return n;
+    });
+
+TEST(MeshNormals, FaceNormalsOfASphereAreRadialAndOutward) {
+  const auto s = test::icosphere(1, 4);
+  const Mesh m = test::to_mesh(s, true);
+  const auto n = estimate(m, R"({"method": "faces"})");
+  EXPECT_LT(n["reference"]["mean_error_degrees"].get<double>(), 0.5);
+  EXPECT_EQ(n["reference"]["oriented_like_reference"], 1.0);
+  EXPECT_EQ(n["orientation"], "outward");
+  EXPECT_EQ(n["flipped_outward"], false);
+  // An inside-out sphere (every triangle's winding reversed) comes back outward.
+  auto t = s.triangles;
+  for (size_t i = 0; i < t.size(); i += 3) std::swap(t[i + 1], t[i + 2]);
+  Mesh inverted = test::to_mesh(s, true);
+  inverted.set_triangles(t);
+  inverted.set_attribute("NORMAL", DELONE_DOMAIN_VERTEX, 3, s.normals);
+  const auto back = estimate(inverted, R"({"method": "faces", "weighting": "area"})");
+  EXPECT_EQ(back["flipped_outward"], true);
+  EXPECT_EQ(back["reference"]["oriented_like_reference"], 1.0);
+}
+
+TEST(MeshNormals, PointMethodsOnMeshVerticesAreOrientedOutward) {
+  const Mesh arm = Mesh::read(test::mesh_path("armadillo.off"));
+  RunResult faces = engine().run("normals.estimate", R"({"method": "faces"})", {&arm});
+  ASSERT_EQ(faces.status, DELONE_OK);
+  const auto n = estimate(faces.output, R"({"method": "jet"})");
+  EXPECT_EQ(n["orientation"], "outward");
+  EXPECT_GE(n["reference"]["oriented_like_reference"].get<double>(), 0.99);
+  EXPECT_LT(n["reference"]["mean_error_degrees"].get<double>(), 10.0);
+}
+
+TEST(MeshNormals, FeatureAngleSplitsACubesCorners) {
+  Mesh cube;
+  cube.set_positions({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1});
+  cube.set_triangles({0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7});
+  RunResult r = engine().run("normals.estimate", R"({"method": "faces", "feature_angle": 45})", {&cube});
+  ASSERT_EQ(r.status, DELONE_OK) << r.message;
+  EXPECT_EQ(r.output.vertex_count(), 24u); // each corner once per incident face
+  EXPECT_EQ(r.output.triangle_count(), 12u);
+  const auto normals = r.output.attribute<float>("NORMAL");
+  for (size_t i = 0; i < normals.size(); i += 3) {
+    const float big = std::max({std::abs(normals[i]), std::abs(normals[i + 1]), std::abs(normals[i + 2])});
+    EXPECT_NEAR(big, 1.0f, 1e-6f); // axis-aligned
+  }
+  EXPECT_EQ(nlohmann::json::parse(r.report_json)["normals"]["split_vertices"], 8);
+  RunResult smooth = engine().run("normals.estimate", R"({"method": "faces"})", {&cube});
+  ASSERT_EQ(smooth.status, DELONE_OK);
+  EXPECT_EQ(smooth.output.vertex_count(), 8u);
+  const auto d = smooth.output.attribute<float>("NORMAL");
+  EXPECT_NEAR(std::abs(d[0]), 1 / std::sqrt(3.0f), 0.2f); // a corner averages its three faces
+}
+
+TEST(PointOrientation, TowardsAViewpoint) {
+  const Mesh m = points_of(sample("sphere", 0, 0));
+  // From the centre, every normal turns inwards: exactly opposite to the truth.
+  const auto n = estimate(m, R"({"method": "pca", "orientation": "viewpoint", "viewpoint": [0, 0, 0]})");
+  EXPECT_EQ(n["reference"]["oriented_like_reference"], 0.0);
+  const auto out = estimate(m, R"({"method": "pca", "orientation": "viewpoint", "viewpoint": [0, 0, 50]})");
+  EXPECT_LT(out["reference"]["oriented_like_reference"].get<double>(), 0.6); // the far side faces away
+}
+
+TEST(PointOrientation, ClearErrorsForImpossibleRequests) {
+  const Mesh m = points_of(sample("sphere", 0, 0));
+  RunResult r = engine().run("normals.estimate", R"({"method": "faces"})", {&m});
+  EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(r.message, "method 'faces' needs a triangle mesh; the input is a point set (use pca, jet, poles or robust)");
+  r = engine().run("normals.estimate", R"({"orientation": "outward"})", {&m});
+  EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(r.message,
+            "orientation 'outward' needs a closed triangle mesh; the input is a point set (use mst or viewpoint)");
+  r = engine().run("normals.estimate", R"({"k": 2})", {&m});
+  EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(r.message, "parameter 'k' of 'normals.estimate': 2 is below the minimum 3");
+  Mesh two;
+  two.set_positions({0, 0, 0, 1, 0, 0});
+  r = engine().run("normals.estimate", R"({"method": "pca"})", {&two});
+  EXPECT_EQ(r.status, DELONE_ERROR_BAD_INPUT);
+  EXPECT_EQ(r.message, "normals.estimate needs at least 3 points");
+}
+
+TEST(PointOrientation, DegenerateNeighbourhoodsAreCountedNotInvented) {
+  // Points on a line have no normal: they must be reported, not given an arbitrary one.
+  std::vector<double> line;
+  for (int i = 0; i < 50; ++i) line.insert(line.end(), {double(i), 0, 0});
+  Mesh m;
+  m.set_positions(line);
+  const auto n = estimate(m, R"({"method": "pca", "k": 5})");
+  EXPECT_EQ(n["not_estimated"], 50);
+  EXPECT_EQ(n["unoriented"], 50);
+}
+
+} // namespace
