@@ -98,7 +98,3 @@ add_test(NAME install.consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${PROJECT_BINARY_DIR}
           ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${DELONE_MESHES}/fandisk.off)
 set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
-add_executable(delone_normals_explore unit/normals_explore.cpp)
-target_link_libraries(delone_normals_explore PRIVATE delone::delone delone_test_support nlohmann_json::nlohmann_json)
-add_executable(delone_normals_explore2 unit/normals_explore2.cpp)
-target_link_libraries(delone_normals_explore2 PRIVATE delone::delone delone_test_support nlohmann_json::nlohmann_json)

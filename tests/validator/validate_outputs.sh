@@ -24,5 +24,9 @@ for s in "BoxTextured-glTF-Binary/BoxTextured.glb" "2CylinderEngine-glTF-Binary/
   "$cli" convert "$assimp/$s" "$out/$name.glb" >/dev/null
   files+=("$out/$name.glb")
 done
+# Normals estimated on a point set and on a mesh, written as glTF POINTS and TRIANGLES.
+"$cli" run normals.estimate -i "$meshes/../points_3/kitten.xyz" -o "$out/kitten_normals.glb" --set method=pca --progress none >/dev/null
+"$cli" run normals.estimate -i "$meshes/fandisk.off" -o "$out/fandisk_normals.gltf" --set feature_angle=40 --progress none >/dev/null
+files+=("$out/kitten_normals.glb" "$out/fandisk_normals.gltf")
 node "$validator/validate.mjs" "${files[@]}"
 echo "gltf.khronos_validator: ${#files[@]} files, 0 errors, 0 warnings"
