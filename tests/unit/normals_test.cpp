@@ -102,6 +102,21 @@ INSTANTIATE_TEST_SUITE_P(
       return n;
     });
 
+TEST(PointNormalsRadius, OnlyNeighboursWithinTheRadiusCount) {
+  const Mesh m = points_of(sample("sphere", 0.001, 0));
+  // Spacing is about 0.025: a radius of 0.08 keeps about 30 of the 64 nearest, which averages
+  // the noise better than the 18 nearest but worse than all 64.
+  const auto wide = estimate(m, R"({"method": "pca", "k": 64})");
+  const auto limited = estimate(m, R"({"method": "pca", "k": 64, "radius": 0.08})");
+  const auto narrow = estimate(m, R"({"method": "pca", "k": 18})");
+  EXPECT_EQ(limited["radius"], 0.08);
+  const double w = wide["reference"]["mean_error_degrees"], l = limited["reference"]["mean_error_degrees"],
+               n = narrow["reference"]["mean_error_degrees"];
+  EXPECT_LT(w, l);
+  EXPECT_LT(l, n);
+  EXPECT_EQ(limited["not_estimated"], 0);
+}
+
 TEST(MeshNormals, FaceNormalsOfASphereAreRadialAndOutward) {
   const auto s = test::icosphere(1, 4);
   const Mesh m = test::to_mesh(s, true);

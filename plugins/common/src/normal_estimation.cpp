@@ -67,7 +67,7 @@ std::vector<double> pca_normals(const std::vector<double>& xyz, const NeighborGr
     Vec c;
     Eigen::Matrix3d f;
     Eigen::Vector3d ev;
-    if (weighted_frame(xyz, graph.row(i), graph.k, nullptr, c, f, ev)) store(out, i, f.col(0));
+    if (weighted_frame(xyz, graph.row(i), graph.count(i), nullptr, c, f, ev)) store(out, i, f.col(0));
   });
   return out;
 }
@@ -83,15 +83,16 @@ std::vector<double> jet_normals(const std::vector<double>& xyz, const NeighborGr
     Vec c;
     Eigen::Matrix3d f;
     Eigen::Vector3d ev;
-    if (!weighted_frame(xyz, nb, graph.k, nullptr, c, f, ev)) return;
-    if (graph.k < size_t(m)) {
+    const size_t count = graph.count(i);
+    if (!weighted_frame(xyz, nb, count, nullptr, c, f, ev)) return;
+    if (count < size_t(m)) {
       store(out, i, f.col(0));
       return;
     }
     // Frame: u, v along the two largest eigenvectors, w along the smallest; origin at the point.
     const Vec p = point(xyz, i);
     double h = 0;
-    for (size_t j = 0; j < graph.k; ++j) h = std::max(h, (point(xyz, nb[j]) - p).norm());
+    for (size_t j = 0; j < count; ++j) h = std::max(h, (point(xyz, nb[j]) - p).norm());
     if (h <= 0) return;
     // Normal equations in fixed-capacity matrices (no allocation per point): the
     // coordinates are preconditioned to [-1, 1], which keeps them well conditioned.
@@ -100,7 +101,7 @@ std::vector<double> jet_normals(const std::vector<double>& xyz, const NeighborGr
     Mat ata = Mat::Zero(m, m);
     Col atb = Col::Zero(m);
     Col row(m);
-    for (size_t j = 0; j < graph.k; ++j) {
+    for (size_t j = 0; j < count; ++j) {
       const Vec d = (point(xyz, nb[j]) - p) / h;
       const double u = d.dot(f.col(2)), v = d.dot(f.col(1));
       int col = 0;
@@ -138,9 +139,9 @@ std::vector<double> robust_normals(const std::vector<double>& xyz, const Neighbo
   std::vector<double> sorted = dtm;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   const double dtm_median = sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
-  const size_t k = graph.k;
   for_points(n, progress, [&](size_t i) {
     const uint32_t* nb = graph.row(i);
+    const size_t k = graph.count(i);
     std::vector<double> w(k), r(k);
     // Outliers sit far from the measure: a neighbour with twice the median DTM weighs e^-1.
     for (size_t j = 0; j < k; ++j) {

@@ -26,7 +26,7 @@ OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const Neig
   // others' lists must still be reached.
   std::vector<uint32_t> degree(n + 1, 0);
   for (size_t i = 0; i < n; ++i)
-    for (size_t j = 1; j < kk; ++j) {
+    for (size_t j = 1; j < std::min(kk, graph.count(i)); ++j) {
       const uint32_t o = graph.row(i)[j];
       if (o == i) continue;
       ++degree[i + 1];
@@ -37,7 +37,7 @@ OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const Neig
   {
     std::vector<uint32_t> fill(degree.begin(), degree.end() - 1);
     for (size_t i = 0; i < n; ++i)
-      for (size_t j = 1; j < kk; ++j) {
+      for (size_t j = 1; j < std::min(kk, graph.count(i)); ++j) {
         const uint32_t o = graph.row(i)[j];
         if (o == i) continue;
         adj[fill[i]++] = o;

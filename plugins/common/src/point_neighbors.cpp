@@ -85,4 +85,15 @@ NeighborGraph knn_graph(const PointIndex& index, const std::vector<double>& xyz,
   return g;
 }
 
+void limit_to_radius(NeighborGraph& graph, double radius, size_t min_count) {
+  const size_t n = graph.k ? graph.idx.size() / graph.k : 0;
+  graph.counts.assign(n, uint32_t(graph.k));
+  const float r2 = float(radius * radius);
+  for (size_t i = 0; i < n; ++i) {
+    size_t c = 0;
+    while (c < graph.k && graph.d2[i * graph.k + c] <= r2) ++c;
+    graph.counts[i] = uint32_t(std::min(graph.k, std::max(c, min_count)));
+  }
+}
+
 } // namespace delone

@@ -24,6 +24,8 @@ constexpr const char* kSchema = R"json({
       "description": "pca: least-squares plane of the k nearest neighbours; jet: osculating jet of the given degree; poles: direction to the Voronoi pole; robust: PCA reweighted against outliers and across thin features; faces: from a mesh's triangles. auto: faces for meshes, robust for point sets."},
     "k": {"type": "integer", "default": 18, "minimum": 3, "maximum": 512,
       "title": "Neighbours", "description": "Number of nearest neighbours (the point itself included)."},
+    "radius": {"type": "number", "default": 0, "minimum": 0,
+      "title": "Radius", "description": "When above 0, only neighbours within this distance count (still at most k, and at least 6 so sparse regions get a fit); 0 uses the k nearest."},
     "jet_degree": {"type": "integer", "default": 2, "minimum": 1, "maximum": 4,
       "title": "Jet degree", "description": "Degree of the polynomial fitted by the jet method."},
     "iterations": {"type": "integer", "default": 3, "minimum": 0, "maximum": 20,
@@ -141,6 +143,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       if (method != "poles" || orientation == "mst" || orientation == "auto") {
         StageTimer t(host, "neighbours");
         graph = knn_graph(index, in.positions, k, [&](double f) { host.progress(0.3 * f, "neighbours"); });
+        if (p["radius"].get<double>() > 0) limit_to_radius(graph, p["radius"].get<double>(), std::min<size_t>(6, k));
       }
       {
         StageTimer t(host, "estimate");
@@ -155,6 +158,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
           normals = robust_normals(in.positions, graph, p["iterations"].get<int>(), prog);
       }
       report["k"] = k;
+      if (p["radius"].get<double>() > 0) report["radius"] = p["radius"];
       if (method == "jet") report["jet_degree"] = p["jet_degree"];
       if (method == "robust") report["iterations"] = p["iterations"];
       source.resize(in.vertex_count());

@@ -32,9 +32,15 @@ private:
 struct NeighborGraph {
   size_t k = 0;
   std::vector<uint32_t> idx;
-  std::vector<float> d2; // squared distances, same layout
+  std::vector<float> d2;        // squared distances, same layout
+  std::vector<uint32_t> counts; // when limited by a radius: valid neighbours of each row
   const uint32_t* row(size_t i) const { return idx.data() + i * k; }
+  size_t count(size_t i) const { return counts.empty() ? k : counts[i]; }
 };
+
+// Keeps, in each row, only the neighbours within `radius` (at least `min_count`, so a
+// sparse region still gets a neighbourhood to fit).
+void limit_to_radius(NeighborGraph& graph, double radius, size_t min_count);
 
 NeighborGraph knn_graph(const PointIndex& index, const std::vector<double>& xyz, size_t k,
                         const ProgressFn& progress = {});
