@@ -14,7 +14,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libnanoflann-dev abigail-tools
   libcgal-demo assimp-testmodels
-  python3-numpy
+  python3-numpy blender
 )
 # Node.js and npm run the Khronos glTF validator; a machine that has them already keeps its own.
 command -v node >/dev/null 2>&1 || packages+=(nodejs)

@@ -98,3 +98,10 @@ add_test(NAME install.consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${PROJECT_BINARY_DIR}
           ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${DELONE_MESHES}/fandisk.off)
 set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
+
+# The Blender add-on in Debian's Blender (background mode), installed from its zip.
+add_test(NAME blender.addon
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender_tests.sh
+          ${PROJECT_BINARY_DIR}/share/delone/blender/delone.zip $<TARGET_FILE:delone_cli> ${DELONE_MESHES}
+          ${DELONE_TEST_PLUGIN_DIR}/misbehaving)
+set_tests_properties(blender.addon PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "FAIL - ")

@@ -9,5 +9,6 @@ add_executable(delone_cli
 delone_strict(delone_cli)
 target_link_libraries(delone_cli PRIVATE delone::delone CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(delone_cli PROPERTIES OUTPUT_NAME delone
-  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}"
+  BUILD_RPATH "$ORIGIN/../lib")
 install(TARGETS delone_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
