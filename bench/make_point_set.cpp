@@ -14,8 +14,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   const delone::Mesh mesh = delone::Mesh::read(argv[1]);
-  const auto s = delone::test::sample_points(mesh.positions(), mesh.triangles(), {}, std::stoul(argv[2]),
-                                             std::stod(argv[3]), std::stod(argv[4]), argc > 6 ? std::stoul(argv[6]) : 7);
+  const auto s =
+      delone::test::sample_points(mesh.positions(), mesh.triangles(), {}, std::stoul(argv[2]),
+                                  std::stod(argv[3]), std::stod(argv[4]), argc > 6 ? std::stoul(argv[6]) : 7);
   delone::Mesh out;
   out.set_positions(s.xyz);
   out.set_attribute("NORMAL", DELONE_DOMAIN_VERTEX, 3, s.normals);

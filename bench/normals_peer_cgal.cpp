@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
   {
     std::ifstream in(argv[1]);
     double x, y, z, a, b, c;
-    while (in >> x >> y >> z >> a >> b >> c) points.emplace_back(K::Point_3(x, y, z), K::Vector_3(0, 0, 0), K::Vector_3(a, b, c));
+    while (in >> x >> y >> z >> a >> b >> c)
+      points.emplace_back(K::Point_3(x, y, z), K::Vector_3(0, 0, 0), K::Vector_3(a, b, c));
   }
   const auto params = CGAL::parameters::point_map(PointMap()).normal_map(NormalMap());
   using clock = std::chrono::steady_clock;

@@ -10,7 +10,7 @@ cmake --install "$build" --prefix "$p/prefix" >/dev/null
 P="$p/prefix"
 for f in bin/delone lib/libdelone.so lib/libdelone.so.1 lib/delone/plugins/libdelone_measure.so \
          include/delone/delone.h include/delone/plugin.h include/delone/delone.hpp \
-         lib/cmake/delone/deloneConfig.cmake lib/pkgconfig/delone.pc; do
+         lib/cmake/delone/deloneConfig.cmake lib/pkgconfig/delone.pc share/delone/blender/delone.zip; do
   [ -e "$P/$f" ] || { echo "missing $P/$f"; exit 1; }
 done
 dyn=$(objdump -p "$P/lib/libdelone.so")

@@ -53,17 +53,22 @@ delone_status run_echo(delone_context* ctx, const char* params, const delone_mes
 
 // Copies the input and adds a float vertex attribute (_EPSILON) and a uint face attribute
 // (_REGION), as remeshing and Voronoi operations will: hosts must carry both.
-delone_status run_attributes(delone_context*, const char*, const delone_mesh* inputs, size_t, delone_mesh* output) {
+delone_status run_attributes(delone_context*, const char*, const delone_mesh* inputs, size_t,
+                             delone_mesh* output) {
   delone_status s = services->mesh_clone(inputs[0], output);
   if (s != DELONE_OK) return s;
   const size_t nv = services->mesh_vertex_count(*output), nf = services->mesh_triangle_count(*output);
   std::vector<float> eps(nv);
-  for (size_t i = 0; i < nv; ++i) eps[i] = 0.5f * float(i);
+  for (size_t i = 0; i < nv; ++i)
+    eps[i] = 0.5f * float(i);
   std::vector<uint32_t> region(nf);
-  for (size_t i = 0; i < nf; ++i) region[i] = uint32_t(i % 7);
-  s = services->mesh_set_attribute(*output, "_EPSILON", DELONE_DOMAIN_VERTEX, DELONE_SCALAR_FLOAT32, 1, eps.data(), nv);
+  for (size_t i = 0; i < nf; ++i)
+    region[i] = uint32_t(i % 7);
+  s = services->mesh_set_attribute(*output, "_EPSILON", DELONE_DOMAIN_VERTEX, DELONE_SCALAR_FLOAT32, 1,
+                                   eps.data(), nv);
   if (s == DELONE_OK && nf)
-    s = services->mesh_set_attribute(*output, "_REGION", DELONE_DOMAIN_FACE, DELONE_SCALAR_UINT32, 1, region.data(), nf);
+    s = services->mesh_set_attribute(*output, "_REGION", DELONE_DOMAIN_FACE, DELONE_SCALAR_UINT32, 1,
+                                     region.data(), nf);
   return s;
 }
 
@@ -87,8 +92,9 @@ const delone_operation_desc operations[] = {
      1, 1, run_slow},
     {sizeof(delone_operation_desc), "test.echo", "Echo", "Copies its input.", kEcho,
      DELONE_OP_PRODUCES_MESH | DELONE_OP_CONCURRENT, 1, 1, run_echo},
-    {sizeof(delone_operation_desc), "test.attributes", "Attributes", "Copies its input with _EPSILON and _REGION.",
-     kEmpty, DELONE_OP_PRODUCES_MESH | DELONE_OP_CONCURRENT, 1, 1, run_attributes},
+    {sizeof(delone_operation_desc), "test.attributes", "Attributes",
+     "Copies its input with _EPSILON and _REGION.", kEmpty, DELONE_OP_PRODUCES_MESH | DELONE_OP_CONCURRENT, 1,
+     1, run_attributes},
 };
 
 } // namespace

@@ -18,7 +18,7 @@ struct PointSample {
 // replaced by points uniform in the bounding box. True normals: the vertex normals
 // interpolated (when given, e.g. exact normals of an analytic shape), else the face normal.
 PointSample sample_points(const std::vector<double>& positions, const std::vector<uint32_t>& triangles,
-                          const std::vector<float>& vertex_normals, size_t count, double noise, double outliers,
-                          uint64_t seed);
+                          const std::vector<float>& vertex_normals, size_t count, double noise,
+                          double outliers, uint64_t seed);
 
 } // namespace delone::test

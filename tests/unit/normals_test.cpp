@@ -90,14 +90,15 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"torus", 0, 0, "robust", 18, 1.8, 3.3}, Case{"torus", 0, 0, "poles", 18, 1, 2},
         Case{"torus", 0.001, 0, "pca", 18, 6, 10.5}, Case{"torus", 0.001, 0, "jet", 18, 7, 12.7},
         Case{"torus", 0.001, 0, "robust", 18, 7, 12}, Case{"torus", 0.005, 0, "robust", 64, 16, 30},
-        Case{"torus", 0.001, 0.05, "robust", 18, 7, 12},
-        Case{"armadillo", 0, 0, "pca", 18, 12.7, 24}, Case{"armadillo", 0, 0, "jet", 18, 11.7, 22.3},
-        Case{"armadillo", 0, 0, "robust", 18, 12.3, 24}, Case{"armadillo", 0, 0, "poles", 18, 12.2, 26},
-        Case{"armadillo", 0.001, 0, "pca", 18, 17.8, 32}, Case{"armadillo", 0.001, 0, "robust", 18, 19, 34},
-        Case{"armadillo", 0.005, 0, "robust", 64, 40, 70}, Case{"armadillo", 0.001, 0.05, "robust", 18, 19, 34}),
+        Case{"torus", 0.001, 0.05, "robust", 18, 7, 12}, Case{"armadillo", 0, 0, "pca", 18, 12.7, 24},
+        Case{"armadillo", 0, 0, "jet", 18, 11.7, 22.3}, Case{"armadillo", 0, 0, "robust", 18, 12.3, 24},
+        Case{"armadillo", 0, 0, "poles", 18, 12.2, 26}, Case{"armadillo", 0.001, 0, "pca", 18, 17.8, 32},
+        Case{"armadillo", 0.001, 0, "robust", 18, 19, 34}, Case{"armadillo", 0.005, 0, "robust", 64, 40, 70},
+        Case{"armadillo", 0.001, 0.05, "robust", 18, 19, 34}),
     [](const auto& info) {
-      std::string n = std::string(info.param.shape) + "_" + info.param.method + "_k" + std::to_string(info.param.k) +
-                      "_noise" + std::to_string(int(info.param.noise * 10000)) + "_outliers" +
+      std::string n = std::string(info.param.shape) + "_" + info.param.method + "_k" +
+                      std::to_string(info.param.k) + "_noise" +
+                      std::to_string(int(info.param.noise * 10000)) + "_outliers" +
                       std::to_string(int(info.param.outliers * 100));
       return n;
     });
@@ -127,7 +128,8 @@ TEST(MeshNormals, FaceNormalsOfASphereAreRadialAndOutward) {
   EXPECT_EQ(n["flipped_outward"], false);
   // An inside-out sphere (every triangle's winding reversed) comes back outward.
   auto t = s.triangles;
-  for (size_t i = 0; i < t.size(); i += 3) std::swap(t[i + 1], t[i + 2]);
+  for (size_t i = 0; i < t.size(); i += 3)
+    std::swap(t[i + 1], t[i + 2]);
   Mesh inverted = test::to_mesh(s, true);
   inverted.set_triangles(t);
   inverted.set_attribute("NORMAL", DELONE_DOMAIN_VERTEX, 3, s.normals);
@@ -149,7 +151,8 @@ TEST(MeshNormals, PointMethodsOnMeshVerticesAreOrientedOutward) {
 TEST(MeshNormals, FeatureAngleSplitsACubesCorners) {
   Mesh cube;
   cube.set_positions({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1});
-  cube.set_triangles({0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7});
+  cube.set_triangles({0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
+                      1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7});
   RunResult r = engine().run("normals.estimate", R"({"method": "faces", "feature_angle": 45})", {&cube});
   ASSERT_EQ(r.status, DELONE_OK) << r.message;
   EXPECT_EQ(r.output.vertex_count(), 24u); // each corner once per incident face
@@ -180,11 +183,13 @@ TEST(PointOrientation, ClearErrorsForImpossibleRequests) {
   const Mesh m = points_of(sample("sphere", 0, 0));
   RunResult r = engine().run("normals.estimate", R"({"method": "faces"})", {&m});
   EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
-  EXPECT_EQ(r.message, "method 'faces' needs a triangle mesh; the input is a point set (use pca, jet, poles or robust)");
+  EXPECT_EQ(r.message,
+            "method 'faces' needs a triangle mesh; the input is a point set (use pca, jet, poles or robust)");
   r = engine().run("normals.estimate", R"({"orientation": "outward"})", {&m});
   EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
-  EXPECT_EQ(r.message,
-            "orientation 'outward' needs a closed triangle mesh; the input is a point set (use mst or viewpoint)");
+  EXPECT_EQ(
+      r.message,
+      "orientation 'outward' needs a closed triangle mesh; the input is a point set (use mst or viewpoint)");
   r = engine().run("normals.estimate", R"({"k": 2})", {&m});
   EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(r.message, "parameter 'k' of 'normals.estimate': 2 is below the minimum 3");
@@ -198,7 +203,8 @@ TEST(PointOrientation, ClearErrorsForImpossibleRequests) {
 TEST(PointOrientation, DegenerateNeighbourhoodsAreCountedNotInvented) {
   // Points on a line have no normal: they must be reported, not given an arbitrary one.
   std::vector<double> line;
-  for (int i = 0; i < 50; ++i) line.insert(line.end(), {double(i), 0, 0});
+  for (int i = 0; i < 50; ++i)
+    line.insert(line.end(), {double(i), 0, 0});
   Mesh m;
   m.set_positions(line);
   const auto n = estimate(m, R"({"method": "pca", "k": 5})");

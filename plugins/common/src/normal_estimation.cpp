@@ -12,7 +12,9 @@ namespace {
 
 using Vec = Eigen::Vector3d;
 
-Vec point(const std::vector<double>& xyz, size_t i) { return Vec(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]); }
+Vec point(const std::vector<double>& xyz, size_t i) {
+  return Vec(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+}
 
 // Runs body(i) over all points in parallel, reporting progress between blocks.
 template <class Body> void for_points(size_t n, const ProgressFn& progress, Body&& body) {
@@ -20,15 +22,16 @@ template <class Body> void for_points(size_t n, const ProgressFn& progress, Body
   for (size_t begin = 0; begin < n; begin += block) {
     const size_t end = std::min(n, begin + block);
     tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 1024), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t i = r.begin(); i != r.end(); ++i) body(i);
+      for (size_t i = r.begin(); i != r.end(); ++i)
+        body(i);
     });
     if (progress) progress(double(end) / double(n));
   }
 }
 
 // Weighted covariance eigenvectors; returns false when the neighbourhood is degenerate.
-bool weighted_frame(const std::vector<double>& xyz, const uint32_t* nb, size_t k, const double* w, Vec& centroid,
-                    Eigen::Matrix3d& frame, Eigen::Vector3d& eigenvalues) {
+bool weighted_frame(const std::vector<double>& xyz, const uint32_t* nb, size_t k, const double* w,
+                    Vec& centroid, Eigen::Matrix3d& frame, Eigen::Vector3d& eigenvalues) {
   double total = 0;
   centroid.setZero();
   for (size_t j = 0; j < k; ++j) {
@@ -54,7 +57,8 @@ bool weighted_frame(const std::vector<double>& xyz, const uint32_t* nb, size_t k
 void store(std::vector<double>& out, size_t i, const Vec& n) {
   const double l = n.norm();
   if (!(l > 0) || !std::isfinite(l)) return; // stays zero: could not be estimated
-  for (int k = 0; k < 3; ++k) out[3 * i + k] = n[k] / l;
+  for (int k = 0; k < 3; ++k)
+    out[3 * i + k] = n[k] / l;
 }
 
 } // namespace
@@ -92,7 +96,8 @@ std::vector<double> jet_normals(const std::vector<double>& xyz, const NeighborGr
     // Frame: u, v along the two largest eigenvectors, w along the smallest; origin at the point.
     const Vec p = point(xyz, i);
     double h = 0;
-    for (size_t j = 0; j < count; ++j) h = std::max(h, (point(xyz, nb[j]) - p).norm());
+    for (size_t j = 0; j < count; ++j)
+      h = std::max(h, (point(xyz, nb[j]) - p).norm());
     if (h <= 0) return;
     // Normal equations in fixed-capacity matrices (no allocation per point): the
     // coordinates are preconditioned to [-1, 1], which keeps them well conditioned.
@@ -105,9 +110,11 @@ std::vector<double> jet_normals(const std::vector<double>& xyz, const NeighborGr
       const Vec d = (point(xyz, nb[j]) - p) / h;
       const double u = d.dot(f.col(2)), v = d.dot(f.col(1));
       int col = 0;
-      double upow[5] = {1, u, u * u, u * u * u, u * u * u * u}, vpow[5] = {1, v, v * v, v * v * v, v * v * v * v};
+      double upow[5] = {1, u, u * u, u * u * u, u * u * u * u},
+             vpow[5] = {1, v, v * v, v * v * v, v * v * v * v};
       for (int deg = 0; deg <= degree; ++deg)
-        for (int a = deg; a >= 0; --a) row[col++] = upow[a] * vpow[deg - a];
+        for (int a = deg; a >= 0; --a)
+          row[col++] = upow[a] * vpow[deg - a];
       ata.selfadjointView<Eigen::Lower>().rankUpdate(row);
       atb += d.dot(f.col(0)) * row;
     }
@@ -125,7 +132,8 @@ std::vector<double> distance_to_measure(const NeighborGraph& graph) {
   std::vector<double> d(n, 0.0);
   tbb::parallel_for(size_t(0), n, [&](size_t i) {
     double s = 0;
-    for (size_t j = 0; j < graph.k; ++j) s += graph.d2[i * graph.k + j];
+    for (size_t j = 0; j < graph.k; ++j)
+      s += graph.d2[i * graph.k + j];
     d[i] = std::sqrt(s / double(graph.k));
   });
   return d;
@@ -156,7 +164,8 @@ std::vector<double> robust_normals(const std::vector<double>& xyz, const Neighbo
     if (!weighted_frame(xyz, nb, k, w.data(), c, f, ev)) return;
     for (int it = 0; it < iterations; ++it) {
       const Vec normal = f.col(0);
-      for (size_t j = 0; j < k; ++j) r[j] = std::abs((point(xyz, nb[j]) - c).dot(normal));
+      for (size_t j = 0; j < k; ++j)
+        r[j] = std::abs((point(xyz, nb[j]) - c).dot(normal));
       std::vector<double> rs = r;
       std::nth_element(rs.begin(), rs.begin() + k / 2, rs.end());
       const double sigma = 1.5 * rs[k / 2] + 1e-300;

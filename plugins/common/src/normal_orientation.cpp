@@ -6,10 +6,15 @@
 namespace delone {
 namespace {
 
-double dot3(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-bool has_normal(const std::vector<double>& n, size_t i) { return n[3 * i] != 0 || n[3 * i + 1] != 0 || n[3 * i + 2] != 0; }
+double dot3(const double* a, const double* b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+bool has_normal(const std::vector<double>& n, size_t i) {
+  return n[3 * i] != 0 || n[3 * i + 1] != 0 || n[3 * i + 2] != 0;
+}
 void flip(std::vector<double>& n, size_t i) {
-  for (int k = 0; k < 3; ++k) n[3 * i + k] = -n[3 * i + k];
+  for (int k = 0; k < 3; ++k)
+    n[3 * i + k] = -n[3 * i + k];
 }
 
 } // namespace
@@ -32,7 +37,8 @@ OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const Neig
       ++degree[i + 1];
       ++degree[o + 1];
     }
-  for (size_t i = 0; i < n; ++i) degree[i + 1] += degree[i];
+  for (size_t i = 0; i < n; ++i)
+    degree[i + 1] += degree[i];
   std::vector<uint32_t> adj(degree[n]);
   {
     std::vector<uint32_t> fill(degree.begin(), degree.end() - 1);
@@ -53,14 +59,16 @@ OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const Neig
   std::vector<double> dtm(n, 0.0);
   for (size_t i = 0; i < n; ++i) {
     double sum = 0;
-    for (size_t j = 0; j < graph.k; ++j) sum += graph.d2[i * graph.k + j];
+    for (size_t j = 0; j < graph.k; ++j)
+      sum += graph.d2[i * graph.k + j];
     dtm[i] = sum;
   }
   std::vector<double> sorted_dtm = dtm;
   std::nth_element(sorted_dtm.begin(), sorted_dtm.begin() + n / 2, sorted_dtm.end());
   const double far = n ? 4.0 * sorted_dtm[n / 2] : 0.0; // squared: twice the RMS distance
   std::vector<uint32_t> order(n);
-  for (uint32_t i = 0; i < n; ++i) order[i] = i;
+  for (uint32_t i = 0; i < n; ++i)
+    order[i] = i;
   std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
     const bool oa = dtm[a] > far, ob = dtm[b] > far;
     if (oa != ob) return ob; // inliers first
@@ -87,7 +95,8 @@ OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const Neig
     const double up[3] = {0, 0, 1};
     double towards[3] = {up[0], up[1], up[2]};
     if (viewpoint)
-      for (int k = 0; k < 3; ++k) towards[k] = viewpoint[k] - xyz[3 * seed + k];
+      for (int k = 0; k < 3; ++k)
+        towards[k] = viewpoint[k] - xyz[3 * seed + k];
     if (dot3(&normals[3 * seed], towards) < 0) flip(normals, seed), ++s.flipped;
     visited[seed] = 1;
     size_t size = 1;
@@ -105,7 +114,8 @@ OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const Neig
     };
     push_neighbours(seed);
     while (queued) {
-      while (buckets[lowest].empty()) ++lowest;
+      while (buckets[lowest].empty())
+        ++lowest;
       const uint64_t edge = buckets[lowest].back();
       buckets[lowest].pop_back();
       --queued;
@@ -125,7 +135,8 @@ OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const Neig
     if (!viewpoint && size > 16) {
       double c[3] = {0, 0, 0};
       for (uint32_t i : members)
-        for (int k = 0; k < 3; ++k) c[k] += xyz[3 * i + k] / double(members.size());
+        for (int k = 0; k < 3; ++k)
+          c[k] += xyz[3 * i + k] / double(members.size());
       double signed_sum = 0, total = 0;
       for (uint32_t i : members) {
         const double d[3] = {xyz[3 * i] - c[0], xyz[3 * i + 1] - c[1], xyz[3 * i + 2] - c[2]};
@@ -134,7 +145,8 @@ OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const Neig
         total += std::abs(v);
       }
       if (signed_sum < -0.2 * total)
-        for (uint32_t i : members) flip(normals, i);
+        for (uint32_t i : members)
+          flip(normals, i);
     }
     members.clear();
   }
@@ -152,7 +164,8 @@ OrientationSummary orient_towards(const std::vector<double>& xyz, std::vector<do
       ++s.unoriented;
       continue;
     }
-    const double d[3] = {viewpoint[0] - xyz[3 * i], viewpoint[1] - xyz[3 * i + 1], viewpoint[2] - xyz[3 * i + 2]};
+    const double d[3] = {viewpoint[0] - xyz[3 * i], viewpoint[1] - xyz[3 * i + 1],
+                         viewpoint[2] - xyz[3 * i + 2]};
     if (dot3(&normals[3 * i], d) < 0) flip(normals, i), ++s.flipped;
   }
   return s;

@@ -65,9 +65,10 @@ void Host::copy_vertex_attributes(delone_mesh from, delone_mesh to, const std::v
     check(s_->mesh_get_attribute(from, name.c_str(), DELONE_DOMAIN_VERTEX, raw.data(), raw.size() * 4),
           "reading attribute " + name);
     for (size_t i = 0; i < source.size(); ++i)
-      for (uint32_t c = 0; c < info.components; ++c) out[i * info.components + c] = raw[source[i] * info.components + c];
-    check(s_->mesh_set_attribute(to, name.c_str(), DELONE_DOMAIN_VERTEX, info.scalar, info.components, out.data(),
-                                 source.size()),
+      for (uint32_t c = 0; c < info.components; ++c)
+        out[i * info.components + c] = raw[source[i] * info.components + c];
+    check(s_->mesh_set_attribute(to, name.c_str(), DELONE_DOMAIN_VERTEX, info.scalar, info.components,
+                                 out.data(), source.size()),
           "writing attribute " + name);
   }
 }

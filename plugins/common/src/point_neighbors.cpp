@@ -15,7 +15,8 @@ struct Cloud {
   double kdtree_get_pt(size_t i, size_t d) const { return xyz[3 * i + d]; }
   template <class Box> bool kdtree_get_bbox(Box&) const { return false; }
 };
-using Tree3 = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3, uint32_t>;
+using Tree3 =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3, uint32_t>;
 
 } // namespace
 
@@ -30,7 +31,9 @@ struct PointIndex::Tree {
 
 PointIndex::PointIndex(const std::vector<double>& xyz) : tree_(std::make_unique<Tree>(xyz)) {}
 PointIndex::~PointIndex() = default;
-size_t PointIndex::size() const { return tree_->cloud.kdtree_get_point_count(); }
+size_t PointIndex::size() const {
+  return tree_->cloud.kdtree_get_point_count();
+}
 
 size_t PointIndex::knn(const double* q, size_t k, uint32_t* indices, double* squared_distances) const {
   return tree_->tree.knnSearch(q, k, indices, squared_distances);
@@ -48,38 +51,43 @@ NeighborGraph knn_graph(const PointIndex& index, const std::vector<double>& xyz,
   std::vector<uint32_t> order(n);
   {
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    for (size_t i = 0; i < xyz.size(); ++i) lo[i % 3] = std::min(lo[i % 3], xyz[i]), hi[i % 3] = std::max(hi[i % 3], xyz[i]);
+    for (size_t i = 0; i < xyz.size(); ++i)
+      lo[i % 3] = std::min(lo[i % 3], xyz[i]), hi[i % 3] = std::max(hi[i % 3], xyz[i]);
     std::vector<uint64_t> key(n);
     tbb::parallel_for(size_t(0), n, [&](size_t i) {
       uint64_t code = 0;
       for (int k = 0; k < 3; ++k) {
         const double extent = hi[k] - lo[k];
-        const uint64_t q = extent > 0 ? std::min<uint64_t>(uint64_t((xyz[3 * i + k] - lo[k]) / extent * 2097151.0), 2097151)
-                                      : 0;
-        for (int b = 0; b < 21; ++b) code |= ((q >> b) & 1ull) << (3 * b + k);
+        const uint64_t q =
+            extent > 0 ? std::min<uint64_t>(uint64_t((xyz[3 * i + k] - lo[k]) / extent * 2097151.0), 2097151)
+                       : 0;
+        for (int b = 0; b < 21; ++b)
+          code |= ((q >> b) & 1ull) << (3 * b + k);
       }
       key[i] = code;
     });
-    for (uint32_t i = 0; i < n; ++i) order[i] = i;
+    for (uint32_t i = 0; i < n; ++i)
+      order[i] = i;
     std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key[a] < key[b]; });
   }
   const size_t grain = 4096;
   for (size_t begin = 0; begin < n; begin += 64 * grain) {
     const size_t end = std::min(n, begin + 64 * grain);
-    tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, grain), [&](const tbb::blocked_range<size_t>& r) {
-      std::vector<uint32_t> idx(g.k);
-      std::vector<double> d2(g.k);
-      for (size_t o = r.begin(); o != r.end(); ++o) {
-        const size_t i = order[o];
-        const size_t found = index.knn(&xyz[3 * i], g.k, idx.data(), d2.data());
-        for (size_t j = 0; j < g.k; ++j) {
-          // Fewer than k points found only in tiny sets: repeat the last neighbour.
-          const size_t s = std::min(j, found - 1);
-          g.idx[i * g.k + j] = idx[s];
-          g.d2[i * g.k + j] = static_cast<float>(d2[s]);
-        }
-      }
-    });
+    tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, grain),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                        std::vector<uint32_t> idx(g.k);
+                        std::vector<double> d2(g.k);
+                        for (size_t o = r.begin(); o != r.end(); ++o) {
+                          const size_t i = order[o];
+                          const size_t found = index.knn(&xyz[3 * i], g.k, idx.data(), d2.data());
+                          for (size_t j = 0; j < g.k; ++j) {
+                            // Fewer than k points found only in tiny sets: repeat the last neighbour.
+                            const size_t s = std::min(j, found - 1);
+                            g.idx[i * g.k + j] = idx[s];
+                            g.d2[i * g.k + j] = static_cast<float>(d2[s]);
+                          }
+                        }
+                      });
     if (progress) progress(double(end) / double(n));
   }
   return g;
@@ -91,7 +99,8 @@ void limit_to_radius(NeighborGraph& graph, double radius, size_t min_count) {
   const float r2 = float(radius * radius);
   for (size_t i = 0; i < n; ++i) {
     size_t c = 0;
-    while (c < graph.k && graph.d2[i * graph.k + c] <= r2) ++c;
+    while (c < graph.k && graph.d2[i * graph.k + c] <= r2)
+      ++c;
     graph.counts[i] = uint32_t(std::min(graph.k, std::max(c, min_count)));
   }
 }

@@ -8,12 +8,14 @@
 
 namespace delone {
 
-VertexNormals vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting, double feature_angle_degrees) {
+VertexNormals vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting,
+                             double feature_angle_degrees) {
   const size_t nv = mesh.vertex_count(), nf = mesh.triangle_count();
   std::vector<Vec3> face_normal(nf);
   for (size_t f = 0; f < nf; ++f) {
     const auto t = mesh.triangle(f);
-    const Vec3 n = cross(sub(mesh.vertex(t[1]), mesh.vertex(t[0])), sub(mesh.vertex(t[2]), mesh.vertex(t[0])));
+    const Vec3 n =
+        cross(sub(mesh.vertex(t[1]), mesh.vertex(t[0])), sub(mesh.vertex(t[2]), mesh.vertex(t[0])));
     const double l = norm(n);
     face_normal[f] = l > 0 ? scale(1.0 / l, n) : Vec3{0, 0, 0};
   }
@@ -21,7 +23,8 @@ VertexNormals vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting,
     const auto t = mesh.triangle(f);
     if (weighting == NormalWeighting::Uniform) return 1.0;
     if (weighting == NormalWeighting::Area)
-      return 0.5 * norm(cross(sub(mesh.vertex(t[1]), mesh.vertex(t[0])), sub(mesh.vertex(t[2]), mesh.vertex(t[0]))));
+      return 0.5 * norm(cross(sub(mesh.vertex(t[1]), mesh.vertex(t[0])),
+                              sub(mesh.vertex(t[2]), mesh.vertex(t[0]))));
     const Vec3 u = sub(mesh.vertex(t[(c + 1) % 3]), mesh.vertex(t[c]));
     const Vec3 v = sub(mesh.vertex(t[(c + 2) % 3]), mesh.vertex(t[c]));
     return std::atan2(norm(cross(u, v)), dot(u, v));
@@ -29,12 +32,14 @@ VertexNormals vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting,
 
   // Faces around each vertex.
   std::vector<uint32_t> start(nv + 1, 0);
-  for (uint32_t v : mesh.triangles) ++start[v + 1];
+  for (uint32_t v : mesh.triangles)
+    ++start[v + 1];
   std::partial_sum(start.begin(), start.end(), start.begin());
   std::vector<uint32_t> corners(mesh.triangles.size()); // face * 3 + corner
   {
     std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-    for (size_t i = 0; i < mesh.triangles.size(); ++i) corners[fill[mesh.triangles[i]]++] = uint32_t(i);
+    for (size_t i = 0; i < mesh.triangles.size(); ++i)
+      corners[fill[mesh.triangles[i]]++] = uint32_t(i);
   }
 
   VertexNormals out;
@@ -49,7 +54,9 @@ VertexNormals vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting,
     // Group the fan: two faces sharing an edge at v join when their normals are close.
     std::vector<uint32_t> group(e - b);
     std::iota(group.begin(), group.end(), 0u);
-    std::function<uint32_t(uint32_t)> find = [&](uint32_t x) { return group[x] == x ? x : group[x] = find(group[x]); };
+    std::function<uint32_t(uint32_t)> find = [&](uint32_t x) {
+      return group[x] == x ? x : group[x] = find(group[x]);
+    };
     if (feature_angle_degrees > 0) {
       std::unordered_map<uint32_t, uint32_t> by_other; // other vertex of an edge at v -> local face
       for (uint32_t i = b; i < e; ++i) {
@@ -76,7 +83,8 @@ VertexNormals vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting,
         if (!vertex_of_group.empty()) {
           // A new fan at a crease: a copy of the vertex.
           target = uint32_t(out.mesh.vertex_count());
-          for (int k = 0; k < 3; ++k) out.mesh.positions.push_back(mesh.positions[3 * v + k]);
+          for (int k = 0; k < 3; ++k)
+            out.mesh.positions.push_back(mesh.positions[3 * v + k]);
           out.normals.insert(out.normals.end(), {0.0, 0.0, 0.0});
           out.source.push_back(uint32_t(v));
           if (vertex_of_group.size() == 1) ++out.split_vertices;
@@ -86,14 +94,17 @@ VertexNormals vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting,
       const uint32_t f = corners[i] / 3, c = corners[i] % 3;
       out.mesh.triangles[3 * f + c] = target;
       const double w = corner_weight(f, int(c));
-      for (int k = 0; k < 3; ++k) out.normals[3 * target + k] += w * face_normal[f][k];
+      for (int k = 0; k < 3; ++k)
+        out.normals[3 * target + k] += w * face_normal[f][k];
     }
   }
   for (size_t v = 0; v < out.mesh.vertex_count(); ++v) {
-    const double l = std::sqrt(out.normals[3 * v] * out.normals[3 * v] + out.normals[3 * v + 1] * out.normals[3 * v + 1] +
-                               out.normals[3 * v + 2] * out.normals[3 * v + 2]);
+    const double l =
+        std::sqrt(out.normals[3 * v] * out.normals[3 * v] + out.normals[3 * v + 1] * out.normals[3 * v + 1] +
+                  out.normals[3 * v + 2] * out.normals[3 * v + 2]);
     if (l > 0)
-      for (int k = 0; k < 3; ++k) out.normals[3 * v + k] /= l;
+      for (int k = 0; k < 3; ++k)
+        out.normals[3 * v + k] /= l;
   }
   return out;
 }

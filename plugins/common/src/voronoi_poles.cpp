@@ -19,13 +19,15 @@ std::vector<double> pole_normals(const std::vector<double>& xyz, const ProgressF
   const size_t n = xyz.size() / 3;
   std::vector<std::pair<K::Point_3, uint32_t>> points;
   points.reserve(n);
-  for (size_t i = 0; i < n; ++i) points.emplace_back(K::Point_3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]), uint32_t(i));
+  for (size_t i = 0; i < n; ++i)
+    points.emplace_back(K::Point_3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]), uint32_t(i));
   Dt dt(points.begin(), points.end()); // spatially sorted insertion
   if (progress) progress(0.5);
 
   // The convex hull contains the centroid: hull facet normals point away from it.
   K::Vector_3 centroid(0, 0, 0);
-  for (const auto& pi : points) centroid = centroid + (pi.first - CGAL::ORIGIN);
+  for (const auto& pi : points)
+    centroid = centroid + (pi.first - CGAL::ORIGIN);
   const K::Point_3 inside = CGAL::ORIGIN + centroid / double(std::max<size_t>(n, 1));
   std::vector<double> out(3 * n, 0.0);
   std::vector<char> done(n, 0);
@@ -60,7 +62,8 @@ std::vector<double> pole_normals(const std::vector<double>& xyz, const ProgressF
     const K::Vector_3 chosen = on_hull ? hull : dir;
     const double l = std::sqrt(chosen.squared_length());
     if (l > 0 && std::isfinite(l) && !done[i])
-      for (int k = 0; k < 3; ++k) out[3 * i + k] = chosen[k] / l;
+      for (int k = 0; k < 3; ++k)
+        out[3 * i + k] = chosen[k] / l;
     done[i] = 1;
     if (progress && ++visited % 65536 == 0) progress(0.5 + 0.5 * double(visited) / double(n));
   }
@@ -69,7 +72,8 @@ std::vector<double> pole_normals(const std::vector<double>& xyz, const ProgressF
     if (done[i]) continue;
     const auto v = dt.nearest_vertex(points[i].first);
     if (v != Dt::Vertex_handle() && !dt.is_infinite(v))
-      for (int k = 0; k < 3; ++k) out[3 * i + k] = out[3 * v->info() + k];
+      for (int k = 0; k < 3; ++k)
+        out[3 * i + k] = out[3 * v->info() + k];
   }
   return out;
 }

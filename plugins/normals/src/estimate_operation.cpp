@@ -46,7 +46,9 @@ constexpr const char* kSchema = R"json({
   }
 })json";
 
-std::vector<float> to_float(const std::vector<double>& v) { return std::vector<float>(v.begin(), v.end()); }
+std::vector<float> to_float(const std::vector<double>& v) {
+  return std::vector<float>(v.begin(), v.end());
+}
 
 // Mean and 90th percentile of the unoriented angle (degrees) between estimate and reference,
 // and the fraction of points whose normals point the same way.
@@ -76,8 +78,8 @@ nlohmann::json compare(const std::vector<double>& est, const std::vector<float>&
 }
 
 // For a closed mesh: flip everything if most normals point inwards (p + e n inside).
-bool make_outward(const Host& host, delone_mesh surface, const std::vector<double>& xyz, std::vector<double>& normals,
-                  double diagonal) {
+bool make_outward(const Host& host, delone_mesh surface, const std::vector<double>& xyz,
+                  std::vector<double>& normals, double diagonal) {
   const delone_services& s = host.services();
   delone_oracle* oracle = nullptr;
   host.check(s.oracle_acquire(host.context(), surface, &oracle), "building the surface oracle");
@@ -85,7 +87,8 @@ bool make_outward(const Host& host, delone_mesh surface, const std::vector<doubl
   std::vector<double> probes;
   for (size_t i = 0; i < n; i += step) {
     if (normals[3 * i] == 0 && normals[3 * i + 1] == 0 && normals[3 * i + 2] == 0) continue;
-    for (int k = 0; k < 3; ++k) probes.push_back(xyz[3 * i + k] + 1e-4 * diagonal * normals[3 * i + k]);
+    for (int k = 0; k < 3; ++k)
+      probes.push_back(xyz[3 * i + k] + 1e-4 * diagonal * normals[3 * i + k]);
   }
   std::vector<uint8_t> inside(probes.size() / 3);
   const delone_status st = s.oracle_inside(oracle, probes.data(), inside.size(), inside.data());
@@ -93,7 +96,8 @@ bool make_outward(const Host& host, delone_mesh surface, const std::vector<doubl
   host.check(st, "inside test");
   const size_t in = std::count(inside.begin(), inside.end(), 1);
   if (2 * in <= inside.size()) return false;
-  for (double& x : normals) x = -x;
+  for (double& x : normals)
+    x = -x;
   return true;
 }
 
@@ -105,14 +109,15 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     std::string method = p["method"];
     if (method == "auto") method = is_mesh ? "faces" : "robust";
     if (method == "faces" && !is_mesh)
-      throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
-                        "method 'faces' needs a triangle mesh; the input is a point set (use pca, jet, poles or robust)");
+      throw PluginError(
+          DELONE_ERROR_INVALID_ARGUMENT,
+          "method 'faces' needs a triangle mesh; the input is a point set (use pca, jet, poles or robust)");
     std::string orientation = p["orientation"];
     const bool auto_orientation = orientation == "auto";
     const double diagonal = in.diagonal();
     size_t k = std::min<size_t>(p["k"].get<size_t>(), in.vertex_count());
-    const std::vector<float> reference =
-        host.read_float_attribute(inputs[0], p["reference"].get<std::string>().c_str(), DELONE_DOMAIN_VERTEX, 3);
+    const std::vector<float> reference = host.read_float_attribute(
+        inputs[0], p["reference"].get<std::string>().c_str(), DELONE_DOMAIN_VERTEX, 3);
 
     nlohmann::json report = {{"method", method}, {"points", in.vertex_count()}};
     std::vector<double> normals;
@@ -125,9 +130,11 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       host.progress(0, "faces");
       StageTimer t(host, "estimate");
       const std::string w = p["weighting"];
-      VertexNormals vn = vertex_normals(
-          in, w == "area" ? NormalWeighting::Area : w == "uniform" ? NormalWeighting::Uniform : NormalWeighting::Angle,
-          p["feature_angle"].get<double>());
+      VertexNormals vn = vertex_normals(in,
+                                        w == "area"      ? NormalWeighting::Area
+                                        : w == "uniform" ? NormalWeighting::Uniform
+                                                         : NormalWeighting::Angle,
+                                        p["feature_angle"].get<double>());
       normals = std::move(vn.normals);
       out_mesh = std::move(vn.mesh);
       source = std::move(vn.source);
@@ -137,13 +144,15 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       oriented = true; // by the winding
       summary.components = 0;
     } else {
-      if (in.vertex_count() < 3) throw PluginError(DELONE_ERROR_BAD_INPUT, "normals.estimate needs at least 3 points");
+      if (in.vertex_count() < 3)
+        throw PluginError(DELONE_ERROR_BAD_INPUT, "normals.estimate needs at least 3 points");
       NeighborGraph graph;
       const PointIndex index(in.positions);
       if (method != "poles" || orientation == "mst" || orientation == "auto") {
         StageTimer t(host, "neighbours");
         graph = knn_graph(index, in.positions, k, [&](double f) { host.progress(0.3 * f, "neighbours"); });
-        if (p["radius"].get<double>() > 0) limit_to_radius(graph, p["radius"].get<double>(), std::min<size_t>(6, k));
+        if (p["radius"].get<double>() > 0)
+          limit_to_radius(graph, p["radius"].get<double>(), std::min<size_t>(6, k));
       }
       {
         StageTimer t(host, "estimate");
@@ -203,7 +212,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     if (!reference.empty()) {
       std::vector<float> ref(3 * source.size());
       for (size_t i = 0; i < source.size(); ++i)
-        for (int c = 0; c < 3; ++c) ref[3 * i + c] = reference[3 * source[i] + c];
+        for (int c = 0; c < 3; ++c)
+          ref[3 * i + c] = reference[3 * source[i] + c];
       report["reference"] = compare(normals, ref);
       report["reference"]["attribute"] = p["reference"];
     }
@@ -228,9 +238,11 @@ const delone_operation_desc estimate_operation = {
     sizeof(delone_operation_desc),
     "normals.estimate",
     "Estimate normals",
-    "Per-point normals of a point set (PCA, osculating jets, Voronoi poles, robust reweighted PCA) or per-vertex "
+    "Per-point normals of a point set (PCA, osculating jets, Voronoi poles, robust reweighted PCA) or "
+    "per-vertex "
     "normals of a mesh (angle- or area-weighted faces, split at creases), oriented consistently by a minimum "
-    "spanning tree, towards a viewpoint, or outward of a closed mesh. Writes the NORMAL attribute; with a reference "
+    "spanning tree, towards a viewpoint, or outward of a closed mesh. Writes the NORMAL attribute; with a "
+    "reference "
     "normal attribute in the input, reports the angular error and the orientation agreement.",
     kSchema,
     DELONE_OP_CONCURRENT | DELONE_OP_PRODUCES_MESH,

@@ -8,8 +8,8 @@
 namespace delone {
 
 struct OrientationSummary {
-  size_t components = 0;  // connected components of the neighbour graph
-  size_t unoriented = 0;  // points left unoriented: no normal, or alone in their component
+  size_t components = 0; // connected components of the neighbour graph
+  size_t unoriented = 0; // points left unoriented: no normal, or alone in their component
   size_t flipped = 0;
 };
 

@@ -10,16 +10,17 @@ namespace delone {
 enum class NormalWeighting { Angle, Area, Uniform };
 
 struct VertexNormals {
-  SurfaceMesh mesh;              // the input, with crease vertices duplicated when splitting
-  std::vector<double> normals;   // 3 per vertex of `mesh`
-  std::vector<uint32_t> source;  // for each vertex of `mesh`, the input vertex it came from
-  size_t split_vertices = 0;     // input vertices duplicated at creases
+  SurfaceMesh mesh;             // the input, with crease vertices duplicated when splitting
+  std::vector<double> normals;  // 3 per vertex of `mesh`
+  std::vector<uint32_t> source; // for each vertex of `mesh`, the input vertex it came from
+  size_t split_vertices = 0;    // input vertices duplicated at creases
 };
 
 // Face normals (by the triangles' winding) averaged at each vertex with the chosen weights
 // (angle weighting: Thuermer and Wuethrich 1998). With feature_angle_degrees > 0, the faces
 // around a vertex are grouped into fans whose adjacent faces differ by less than that angle,
 // and each fan gets its own copy of the vertex and its own normal.
-VertexNormals vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting, double feature_angle_degrees);
+VertexNormals vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting,
+                             double feature_angle_degrees);
 
 } // namespace delone
