@@ -1,3 +1,4 @@
 add_subdirectory(common)
 add_subdirectory(measure)
 add_subdirectory(normals)
+add_subdirectory(surface)

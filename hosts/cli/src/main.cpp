@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
   std::string progress = "auto";
   auto* run = app.add_subcommand("run", "Run an operation on mesh files");
   run->add_option("OP", run_args.op, "Operation id (see 'delone ops')")->required();
-  run->add_option("-i,--input", run_args.inputs, "Input mesh (repeat for operations taking two)")->required();
+  run->add_option("-i,--input", run_args.inputs, "Input mesh (repeat for operations taking two)");
   run->add_option("-o,--output", run_args.output, "Output mesh (written atomically)");
   run->add_option("--set", run_args.sets, "Parameter key=value (repeatable)");
   run->add_option("--params", run_args.params_file, "JSON file with parameters (--set overrides)");

@@ -156,4 +156,25 @@ Topology compute_topology(const SurfaceMesh& mesh) {
   return t;
 }
 
+std::vector<uint32_t> face_components(const SurfaceMesh& mesh) {
+  const size_t nf = mesh.triangle_count();
+  UnionFind uf(nf);
+  std::unordered_map<uint64_t, uint32_t> first;
+  first.reserve(nf * 2);
+  for (size_t f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const uint64_t key = edge_key(mesh.triangles[3 * f + k], mesh.triangles[3 * f + (k + 1) % 3]);
+      auto [it, fresh] = first.emplace(key, uint32_t(f));
+      if (!fresh) uf.unite(uint32_t(f), it->second);
+    }
+  std::vector<uint32_t> label(nf), id(nf, UINT32_MAX);
+  uint32_t next = 0;
+  for (size_t f = 0; f < nf; ++f) {
+    const uint32_t r = uf.find(uint32_t(f));
+    if (id[r] == UINT32_MAX) id[r] = next++;
+    label[f] = id[r];
+  }
+  return label;
+}
+
 } // namespace delone

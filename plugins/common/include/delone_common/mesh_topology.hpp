@@ -5,6 +5,8 @@
 #include <delone_common/surface_mesh.hpp>
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 namespace delone {
 
@@ -30,5 +32,8 @@ struct Topology {
 };
 
 Topology compute_topology(const SurfaceMesh& mesh);
+
+// The connected component (through shared edges) of each triangle, numbered from 0.
+std::vector<uint32_t> face_components(const SurfaceMesh& mesh);
 
 } // namespace delone

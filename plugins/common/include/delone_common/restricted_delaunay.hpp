@@ -1,0 +1,52 @@
+// Surface meshing by Delaunay refinement of the restricted Delaunay triangulation
+// (Boissonnat and Oudot; paper 000, section 7.5, Algorithm 1, Theorem 7.2, Exercise 7.12):
+// keep the facets of Del(P) whose dual Voronoi edge meets the surface and, while one is bad,
+// insert the centre of its surface Delaunay ball. The surface is known only through a domain
+// oracle.
+#pragma once
+
+#include <delone_common/point_neighbors.hpp>
+#include <delone_common/surface_mesh.hpp>
+
+#include <limits>
+#include <vector>
+
+namespace delone {
+
+// What the refinement asks of a surface.
+class SurfaceDomain {
+public:
+  virtual ~SurfaceDomain() = default;
+  // A point where the segment a-b meets the surface, if it does (for implicit surfaces: the
+  // bipolar test, an odd number of crossings, paper 000 Exercise 7.13).
+  virtual bool intersect(const Vec3& a, const Vec3& b, Vec3& hit) const = 0;
+  // Whether p is inside the closed surface (orients the output outward).
+  virtual bool inside(const Vec3& p) const = 0;
+  // Points on the surface, on every connected component (Theorem 7.2 needs them).
+  virtual std::vector<Vec3> initial_points() const = 0;
+  // A ball containing the surface (clips the unbounded dual rays of hull facets).
+  virtual Vec3 centre() const = 0;
+  virtual double radius() const = 0;
+};
+
+struct RefinementCriteria {
+  double angle_degrees = 30; // facets with a smaller angle are bad (at most 30: termination)
+  double size = std::numeric_limits<double>::infinity();     // surface Delaunay ball radius bound
+  double distance = std::numeric_limits<double>::infinity(); // ball centre to facet circumcentre
+  size_t max_points = 2000000;                               // a safety stop; reported as not converged
+  bool manifold = true; // also refine facets at boundary and non-manifold edges
+};
+
+struct RefinementResult {
+  SurfaceMesh mesh;  // the restricted facets, oriented outward
+  size_t points = 0; // vertices of Del(P)
+  size_t steps = 0;  // refinement insertions
+  size_t manifold_steps = 0;
+  bool converged = true; // no bad facet left (false: max_points reached)
+  double min_angle = 0, max_radius = 0, max_distance = 0;
+};
+
+RefinementResult refine_restricted_delaunay(const SurfaceDomain& domain, const RefinementCriteria& criteria,
+                                            const ProgressFn& progress = {});
+
+} // namespace delone

@@ -1,0 +1,239 @@
+#include <delone_common/mesh_topology.hpp>
+#include <delone_common/restricted_delaunay.hpp>
+#include <delone_common/triangle_quality.hpp>
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <queue>
+#include <unordered_map>
+
+namespace delone {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Dt = CGAL::Delaunay_triangulation_3<K>;
+using Point = K::Point_3;
+using Vh = Dt::Vertex_handle;
+using Ch = Dt::Cell_handle;
+
+Vec3 v3(const Point& p) {
+  return {p.x(), p.y(), p.z()};
+}
+Point pt(const Vec3& v) {
+  return Point(v[0], v[1], v[2]);
+}
+
+struct FacetEval {
+  bool restricted = false;
+  Vec3 centre{};        // surface Delaunay ball centre
+  double radius = 0;    // its radius
+  double min_angle = 0; // degrees
+  double distance = 0;  // centre to the facet's circumcentre
+  Vec3 outward{};       // along the dual edge, from its inside end to its outside end
+};
+
+class Refiner {
+public:
+  Refiner(const SurfaceDomain& d, const RefinementCriteria& c) : domain_(d), criteria_(c) {}
+
+  FacetEval evaluate(const Dt::Facet& f) const {
+    FacetEval e;
+    const Ch c = f.first;
+    const int i = f.second;
+    const Dt::Facet m = dt_.mirror_facet(f);
+    const bool c_inf = dt_.is_infinite(c), m_inf = dt_.is_infinite(m.first);
+    if (c_inf && m_inf) return e;
+    Vec3 a, b;
+    if (!c_inf && !m_inf) {
+      a = v3(dt_.dual(c));
+      b = v3(dt_.dual(m.first));
+    } else {
+      // A hull facet: its dual is a ray from the finite cell's circumcentre, away from the
+      // cell; clip it at the domain's ball.
+      const Ch fin = c_inf ? m.first : c;
+      const int fi = c_inf ? m.second : i;
+      const Point p0 = fin->vertex((fi + 1) & 3)->point(), p1 = fin->vertex((fi + 2) & 3)->point(),
+                  p2 = fin->vertex((fi + 3) & 3)->point();
+      Vec3 n = v3(CGAL::ORIGIN + CGAL::cross_product(p1 - p0, p2 - p0));
+      const Vec3 opposite = v3(fin->vertex(fi)->point());
+      if (dot(n, sub(opposite, v3(p0))) > 0) n = scale(-1, n);
+      const double l = norm(n);
+      if (!(l > 0)) return e;
+      a = v3(dt_.dual(fin));
+      const double reach = norm(sub(a, domain_.centre())) + 2 * domain_.radius();
+      b = add(a, scale(reach / l, n));
+    }
+    Vec3 hit;
+    if (!domain_.intersect(a, b, hit)) return e;
+    e.restricted = true;
+    e.centre = hit;
+    const Vec3 p0 = v3(c->vertex((i + 1) & 3)->point()), p1 = v3(c->vertex((i + 2) & 3)->point()),
+               p2 = v3(c->vertex((i + 3) & 3)->point());
+    e.radius = norm(sub(hit, p0));
+    const auto ang = triangle_angles(p0, p1, p2);
+    e.min_angle = *std::min_element(ang.begin(), ang.end());
+    const Point cc = CGAL::circumcenter(pt(p0), pt(p1), pt(p2));
+    e.distance = norm(sub(hit, v3(cc)));
+    // Both ends of the dual edge may lie on the same side of the facet's plane, so orient
+    // by the direction in which the edge leaves the inside, not by either end.
+    e.outward = domain_.inside(a) ? sub(b, a) : sub(a, b);
+    return e;
+  }
+
+  // How bad a restricted facet is: > 1 means it must be refined.
+  double badness(const FacetEval& e) const {
+    double b = 0;
+    if (e.min_angle < criteria_.angle_degrees)
+      b = std::max(b, criteria_.angle_degrees / std::max(e.min_angle, 1e-3));
+    if (e.radius > criteria_.size) b = std::max(b, e.radius / criteria_.size);
+    if (e.distance > criteria_.distance) b = std::max(b, e.distance / criteria_.distance);
+    return b;
+  }
+
+  struct Entry {
+    double priority;
+    Vh v[3];
+    bool operator<(const Entry& o) const { return priority < o.priority; }
+  };
+
+  void consider(const Dt::Facet& f) {
+    const FacetEval e = evaluate(f);
+    if (!e.restricted) return;
+    const double b = badness(e);
+    if (b <= 1) return;
+    Entry entry{b,
+                {f.first->vertex((f.second + 1) & 3), f.first->vertex((f.second + 2) & 3),
+                 f.first->vertex((f.second + 3) & 3)}};
+    queue_.push(entry);
+  }
+
+  // Inserts p; returns false if it was already a vertex (then nothing changes).
+  bool insert(const Vec3& p) {
+    const size_t before = dt_.number_of_vertices();
+    const Vh v = dt_.insert(pt(p), hint_);
+    if (dt_.number_of_vertices() == before) return false;
+    hint_ = v->cell();
+    std::vector<Ch> cells;
+    dt_.incident_cells(v, std::back_inserter(cells));
+    for (const Ch& c : cells)
+      for (int i = 0; i < 4; ++i)
+        consider(Dt::Facet(c, i));
+    return true;
+  }
+
+  RefinementResult run(const ProgressFn& progress) {
+    RefinementResult r;
+    for (const Vec3& p : domain_.initial_points())
+      dt_.insert(pt(p));
+    for (auto f = dt_.finite_facets_begin(); f != dt_.finite_facets_end(); ++f)
+      consider(*f);
+    size_t since_report = 0;
+    auto refine_queue = [&](size_t& counter) {
+      while (!queue_.empty()) {
+        const Entry e = queue_.top();
+        queue_.pop();
+        Ch c;
+        int i, j, k;
+        if (!dt_.is_facet(e.v[0], e.v[1], e.v[2], c, i, j, k)) continue; // no longer a facet
+        const Dt::Facet f(c, 6 - i - j - k);
+        const FacetEval ev = evaluate(f);
+        if (!ev.restricted || badness(ev) <= 1) continue;
+        if (dt_.number_of_vertices() >= criteria_.max_points) {
+          r.converged = false;
+          return;
+        }
+        if (insert(ev.centre)) ++counter;
+        if (progress && ++since_report == 1000) {
+          since_report = 0;
+          progress(std::min(0.95, double(dt_.number_of_vertices()) / double(criteria_.max_points)));
+        }
+      }
+    };
+    refine_queue(r.steps);
+    // Topological refinement: facets on boundary or non-manifold edges of the restricted
+    // triangulation are refined too, until it is a closed 2-manifold (as CGAL's manifold
+    // criterion does). Their ball centres are surface points at positive distance, so this
+    // only adds points.
+    for (int round = 0; criteria_.manifold && r.converged && round < 50; ++round) {
+      const auto facets = restricted_facets();
+      std::map<std::pair<Vh, Vh>, int> edge_count;
+      for (const auto& [f, e] : facets)
+        for (int k = 0; k < 3; ++k) {
+          Vh a = f.first->vertex((f.second + 1 + k) & 3),
+             b = f.first->vertex((f.second + 1 + (k + 1) % 3) & 3);
+          if (b < a) std::swap(a, b);
+          edge_count[{a, b}]++;
+        }
+      size_t added = 0;
+      for (const auto& [f, e] : facets) {
+        bool bad = false;
+        for (int k = 0; k < 3 && !bad; ++k) {
+          Vh a = f.first->vertex((f.second + 1 + k) & 3),
+             b = f.first->vertex((f.second + 1 + (k + 1) % 3) & 3);
+          if (b < a) std::swap(a, b);
+          bad = edge_count[{a, b}] != 2;
+        }
+        if (bad && insert(e.centre)) ++added;
+      }
+      if (!added) break;
+      r.manifold_steps += added;
+      refine_queue(r.steps);
+    }
+
+    // The output: restricted facets, oriented so the normal points to the outer side.
+    std::unordered_map<const void*, uint32_t> index;
+    r.min_angle = 180;
+    for (const auto& [f, e] : restricted_facets()) {
+      uint32_t ids[3];
+      for (int k = 0; k < 3; ++k) {
+        const Vh v = f.first->vertex((f.second + 1 + k) & 3);
+        auto it = index.find(&*v);
+        if (it == index.end()) {
+          it = index.emplace(&*v, uint32_t(r.mesh.vertex_count())).first;
+          const Vec3 p = v3(v->point());
+          r.mesh.positions.insert(r.mesh.positions.end(), p.begin(), p.end());
+        }
+        ids[k] = it->second;
+      }
+      const Vec3 a = r.mesh.vertex(ids[0]), b = r.mesh.vertex(ids[1]), c = r.mesh.vertex(ids[2]);
+      if (dot(cross(sub(b, a), sub(c, a)), e.outward) < 0) std::swap(ids[1], ids[2]);
+      r.mesh.triangles.insert(r.mesh.triangles.end(), {ids[0], ids[1], ids[2]});
+      r.min_angle = std::min(r.min_angle, e.min_angle);
+      r.max_radius = std::max(r.max_radius, e.radius);
+      r.max_distance = std::max(r.max_distance, e.distance);
+    }
+    r.points = dt_.number_of_vertices();
+    if (progress) progress(1.0);
+    return r;
+  }
+
+  std::vector<std::pair<Dt::Facet, FacetEval>> restricted_facets() const {
+    std::vector<std::pair<Dt::Facet, FacetEval>> out;
+    for (auto f = dt_.finite_facets_begin(); f != dt_.finite_facets_end(); ++f) {
+      const FacetEval e = evaluate(*f);
+      if (e.restricted) out.emplace_back(*f, e);
+    }
+    return out;
+  }
+
+private:
+  const SurfaceDomain& domain_;
+  const RefinementCriteria& criteria_;
+  Dt dt_;
+  Ch hint_;
+  std::priority_queue<Entry> queue_;
+};
+
+} // namespace
+
+RefinementResult refine_restricted_delaunay(const SurfaceDomain& domain, const RefinementCriteria& criteria,
+                                            const ProgressFn& progress) {
+  Refiner refiner(domain, criteria);
+  return refiner.run(progress);
+}
+
+} // namespace delone

@@ -1,0 +1,77 @@
+// A closed triangle mesh as a surface domain, through the engine's Embree oracle.
+#include "domains.hpp"
+
+#include <delone_common/mesh_topology.hpp>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+namespace delone::surface {
+namespace {
+
+class MeshDomain : public SurfaceDomain {
+public:
+  MeshDomain(const Host& host, delone_mesh mesh, size_t per_component) : host_(host), mesh_(host.read(mesh)) {
+    host.check(services->oracle_acquire(host.context(), mesh, &oracle_), "building the surface oracle");
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (size_t i = 0; i < mesh_.positions.size(); ++i)
+      lo[i % 3] = std::min(lo[i % 3], mesh_.positions[i]),
+             hi[i % 3] = std::max(hi[i % 3], mesh_.positions[i]);
+    centre_ = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+    radius_ = 0.5 * norm(sub(Vec3{hi[0], hi[1], hi[2]}, Vec3{lo[0], lo[1], lo[2]})) * 1.05;
+    // Initial points: vertices of every connected component.
+    const std::vector<uint32_t> label = face_components(mesh_);
+    std::vector<std::vector<uint32_t>> by_component;
+    for (size_t f = 0; f < label.size(); ++f) {
+      if (label[f] >= by_component.size()) by_component.resize(label[f] + 1);
+      by_component[label[f]].push_back(mesh_.triangles[3 * f]);
+    }
+    std::mt19937 rng(1);
+    for (auto& verts : by_component) {
+      std::shuffle(verts.begin(), verts.end(), rng);
+      for (size_t i = 0; i < std::min(per_component, verts.size()); ++i)
+        initial_.push_back(mesh_.vertex(verts[i]));
+    }
+  }
+  ~MeshDomain() override { services->oracle_release(oracle_); }
+
+  bool intersect(const Vec3& a, const Vec3& b, Vec3& hit) const override {
+    const double seg[6] = {a[0], a[1], a[2], b[0], b[1], b[2]};
+    delone_hit h;
+    if (services->oracle_segments(oracle_, seg, 1, &h) != DELONE_OK || h.triangle == UINT32_MAX) return false;
+    hit = {h.point[0], h.point[1], h.point[2]};
+    return true;
+  }
+  bool inside(const Vec3& p) const override {
+    uint8_t in = 0;
+    services->oracle_inside(oracle_, p.data(), 1, &in);
+    return in != 0;
+  }
+  std::vector<Vec3> initial_points() const override { return initial_; }
+  Vec3 centre() const override { return centre_; }
+  double radius() const override { return radius_; }
+
+private:
+  const Host& host_;
+  SurfaceMesh mesh_;
+  delone_oracle* oracle_ = nullptr;
+  Vec3 centre_{};
+  double radius_ = 1;
+  std::vector<Vec3> initial_;
+};
+
+} // namespace
+
+std::unique_ptr<SurfaceDomain> make_mesh_domain(const Host& host, delone_mesh mesh, size_t per_component) {
+  const SurfaceMesh m = host.read(mesh);
+  const Topology t = compute_topology(m);
+  if (!t.closed())
+    throw PluginError(DELONE_ERROR_BAD_INPUT,
+                      "surface.mesh with domain 'mesh' needs a closed mesh: the input has " +
+                          std::to_string(t.boundary_edges) + " boundary edges in " +
+                          std::to_string(t.boundary_loops) + " loops");
+  return std::make_unique<MeshDomain>(host, mesh, per_component);
+}
+
+} // namespace delone::surface

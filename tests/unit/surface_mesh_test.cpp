@@ -1,0 +1,121 @@
+// surface.mesh: restricted Delaunay refinement on implicit surfaces with known topology and
+// on real closed meshes; the guarantees of paper 000 Theorem 7.2 and Exercise 7.12 checked
+// independently with measure.quality and measure.hausdorff.
+#include "shape_mesh.hpp"
+#include "test_paths.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+using namespace delone;
+
+namespace {
+
+Engine& engine() {
+  static Engine e(test::plugin_dir().c_str(), DELONE_ENGINE_NO_DEFAULT_PLUGINS);
+  return e;
+}
+
+struct Meshed {
+  Mesh mesh{nullptr};
+  nlohmann::json report, quality;
+};
+
+Meshed mesh_surface(const std::string& params, std::vector<const Mesh*> inputs) {
+  Meshed m;
+  RunResult r = engine().run("surface.mesh", params, inputs);
+  EXPECT_EQ(r.status, DELONE_OK) << r.message;
+  if (r.status != DELONE_OK) return m;
+  m.report = nlohmann::json::parse(r.report_json)["surface"];
+  m.mesh = std::move(r.output);
+  RunResult q = engine().run("measure.quality", "{}", {&m.mesh});
+  m.quality = nlohmann::json::parse(q.report_json);
+  return m;
+}
+
+void expect_closed_manifold(const Meshed& m, int genus) {
+  const auto& t = m.quality["topology"];
+  EXPECT_EQ(t["closed"], true);
+  EXPECT_EQ(t["manifold"], true);
+  EXPECT_EQ(t["consistently_oriented"], true);
+  EXPECT_EQ(t["components"], 1);
+  EXPECT_EQ(t["genus"], genus);
+  EXPECT_EQ(m.report["converged"], true);
+}
+
+struct ImplicitCase {
+  const char* surface;
+  int genus;
+};
+
+class Implicit : public ::testing::TestWithParam<ImplicitCase> {};
+
+TEST_P(Implicit, ClosedManifoldOfTheRightGenusWithTheAngleBound) {
+  const auto c = GetParam();
+  const Meshed m = mesh_surface(nlohmann::json{{"domain", "implicit"}, {"surface", c.surface}}.dump(), {});
+  expect_closed_manifold(m, c.genus);
+  // Every facet angle at least the bound (measured independently of the refinement).
+  EXPECT_GE(m.quality["quality"]["min_angle"].get<double>(), 30.0 - 1e-9);
+  EXPECT_LE(m.report["max_ball_radius"].get<double>(), m.report["size_bound"].get<double>());
+  EXPECT_LE(m.report["max_centre_distance"].get<double>(), m.report["distance_bound"].get<double>());
+  // The distance criterion bounds each surface ball centre's distance to its facet's
+  // circumcentre; the whole facet stays within twice that of the surface (first-order |f|/|grad f|).
+  EXPECT_LE(m.report["max_distance_to_surface"].get<double>(),
+            2.0 * m.report["distance_bound"].get<double>());
+}
+
+INSTANTIATE_TEST_SUITE_P(Surfaces, Implicit,
+                         ::testing::Values(ImplicitCase{"sphere", 0}, ImplicitCase{"torus", 1},
+                                           ImplicitCase{"ellipsoid", 0}, ImplicitCase{"genus3", 3}),
+                         [](const auto& info) { return std::string(info.param.surface); });
+
+TEST(Implicit, FinerBoundsGiveMoreVerticesAndSmallerBalls) {
+  const Meshed coarse = mesh_surface(R"({"domain": "implicit", "surface": "torus", "size": 0.05})", {});
+  const Meshed fine = mesh_surface(R"({"domain": "implicit", "surface": "torus", "size": 0.02})", {});
+  EXPECT_GT(fine.report["vertices"].get<int>(), 3 * coarse.report["vertices"].get<int>());
+  EXPECT_LE(fine.report["max_ball_radius"].get<double>(), fine.report["size_bound"].get<double>());
+  expect_closed_manifold(fine, 1);
+}
+
+class MeshDomain : public ::testing::TestWithParam<std::pair<const char*, int>> {};
+
+TEST_P(MeshDomain, RealMeshesKeepTheirTopologyAndStayClose) {
+  const auto [name, genus] = GetParam();
+  const Mesh input = Mesh::read(test::mesh_path(name));
+  const Meshed m = mesh_surface(R"({"size": 0.02, "distance": 0.002})", {&input});
+  expect_closed_manifold(m, genus);
+  EXPECT_GE(m.quality["quality"]["min_angle"].get<double>(), 30.0 - 1e-9);
+  // Hausdorff distance both ways, measured by measure.hausdorff: within the size bound (the
+  // Frechet bound of Theorem 7.2 is phi0 rch(S); the ball radius is the practical proxy).
+  RunResult h = engine().run("measure.hausdorff", R"({"samples": 50000})", {&m.mesh, &input});
+  ASSERT_EQ(h.status, DELONE_OK) << h.message;
+  const auto hd = nlohmann::json::parse(h.report_json)["hausdorff"];
+  EXPECT_LE(hd["max"].get<double>(), m.report["size_bound"].get<double>());
+}
+
+// fandisk has sharp creases; without protection they are sampled, not followed, so the
+// output is a closed manifold of the right genus whose creases are rounded within the bounds.
+INSTANTIATE_TEST_SUITE_P(Cgal, MeshDomain,
+                         ::testing::Values(std::make_pair("armadillo.off", 0),
+                                           std::make_pair("elephant.off", 3),
+                                           std::make_pair("fandisk.off", 0)),
+                         [](const auto& info) {
+                           std::string n = info.param.first;
+                           return n.substr(0, n.find('.'));
+                         });
+
+TEST(MeshDomainErrors, OpenMeshesAndMissingInputsAreRefused) {
+  const Mesh grid = test::to_mesh(test::grid(4));
+  RunResult r = engine().run("surface.mesh", "{}", {&grid});
+  EXPECT_EQ(r.status, DELONE_ERROR_BAD_INPUT);
+  EXPECT_EQ(
+      r.message,
+      "surface.mesh with domain 'mesh' needs a closed mesh: the input has 16 boundary edges in 1 loops");
+  r = engine().run("surface.mesh", "{}", {});
+  EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(r.message, "surface.mesh with domain 'mesh' needs a closed triangle mesh as input");
+  r = engine().run("surface.mesh", R"({"domain": "implicit", "angle": 35})", {});
+  EXPECT_EQ(r.message, "parameter 'angle' of 'surface.mesh': 35 is above the maximum 30");
+}
+
+} // namespace
