@@ -20,3 +20,7 @@ include(CGAL_TBB_support)
 include(CGAL_Eigen3_support)
 add_executable(delone_bench_normals_cgal normals_peer_cgal.cpp)
 target_link_libraries(delone_bench_normals_cgal PRIVATE CGAL::CGAL CGAL::TBB_support CGAL::Eigen3_support)
+
+add_executable(delone_bench_surface_cgal surface_peer_cgal.cpp)
+target_link_libraries(delone_bench_surface_cgal PRIVATE CGAL::CGAL CGAL::TBB_support)
+target_compile_definitions(delone_bench_surface_cgal PRIVATE CGAL_CONCURRENT_MESH_3)

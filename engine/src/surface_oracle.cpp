@@ -239,7 +239,18 @@ bool SurfaceOracle::is_inside(const double p[3]) const {
   return votes >= 2;
 }
 
+// Small batches run on the calling thread: a task launch costs more than a few queries.
+constexpr size_t kParallelBatch = 64;
+
 void SurfaceOracle::segments(const double* s, size_t n, delone_hit* hits) const {
+  if (n < kParallelBatch) {
+    for (size_t i = 0; i < n; ++i) {
+      const double* a = s + 6 * i;
+      const double d[3] = {a[3] - a[0], a[4] - a[1], a[5] - a[2]};
+      hits[i] = first_hit(a, d, 0.0, 1.0);
+    }
+    return;
+  }
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t i = r.begin(); i != r.end(); ++i) {
       const double* a = s + 6 * i;
@@ -250,6 +261,10 @@ void SurfaceOracle::segments(const double* s, size_t n, delone_hit* hits) const 
 }
 
 void SurfaceOracle::rays(const double* rays, size_t n, double t_max, delone_hit* hits) const {
+  if (n < kParallelBatch) {
+    for (size_t i = 0; i < n; ++i) hits[i] = first_hit(rays + 6 * i, rays + 6 * i + 3, 0.0, t_max);
+    return;
+  }
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t i = r.begin(); i != r.end(); ++i)
       hits[i] = first_hit(rays + 6 * i, rays + 6 * i + 3, 0.0, t_max);
@@ -257,6 +272,10 @@ void SurfaceOracle::rays(const double* rays, size_t n, double t_max, delone_hit*
 }
 
 void SurfaceOracle::closest(const double* p, size_t n, delone_closest* out) const {
+  if (n < kParallelBatch) {
+    for (size_t i = 0; i < n; ++i) out[i] = closest_point(p + 3 * i);
+    return;
+  }
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t i = r.begin(); i != r.end(); ++i)
       out[i] = closest_point(p + 3 * i);
@@ -264,6 +283,10 @@ void SurfaceOracle::closest(const double* p, size_t n, delone_closest* out) cons
 }
 
 void SurfaceOracle::inside(const double* p, size_t n, uint8_t* in) const {
+  if (n < kParallelBatch) {
+    for (size_t i = 0; i < n; ++i) in[i] = is_inside(p + 3 * i) ? 1 : 0;
+    return;
+  }
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t i = r.begin(); i != r.end(); ++i)
       in[i] = is_inside(p + 3 * i) ? 1 : 0;

@@ -177,4 +177,20 @@ std::vector<uint32_t> face_components(const SurfaceMesh& mesh) {
   return label;
 }
 
+size_t boundary_edge_count(const SurfaceMesh& mesh) {
+  std::vector<uint64_t> keys;
+  keys.reserve(mesh.triangles.size());
+  for (size_t f = 0; f < mesh.triangle_count(); ++f)
+    for (int k = 0; k < 3; ++k) keys.push_back(edge_key(mesh.triangles[3 * f + k], mesh.triangles[3 * f + (k + 1) % 3]));
+  std::sort(keys.begin(), keys.end());
+  size_t boundary = 0;
+  for (size_t i = 0; i < keys.size();) {
+    size_t j = i;
+    while (j < keys.size() && keys[j] == keys[i]) ++j;
+    boundary += (j - i) == 1;
+    i = j;
+  }
+  return boundary;
+}
+
 } // namespace delone

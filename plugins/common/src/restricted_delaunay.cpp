@@ -33,7 +33,7 @@ struct FacetEval {
   double radius = 0;    // its radius
   double min_angle = 0; // degrees
   double distance = 0;  // centre to the facet's circumcentre
-  Vec3 outward{};       // along the dual edge, from its inside end to its outside end
+  Vec3 dual_a{}, dual_b{}; // the dual edge's ends (orientation is decided only for the output)
 };
 
 class Refiner {
@@ -78,9 +78,8 @@ public:
     e.min_angle = *std::min_element(ang.begin(), ang.end());
     const Point cc = CGAL::circumcenter(pt(p0), pt(p1), pt(p2));
     e.distance = norm(sub(hit, v3(cc)));
-    // Both ends of the dual edge may lie on the same side of the facet's plane, so orient
-    // by the direction in which the edge leaves the inside, not by either end.
-    e.outward = domain_.inside(a) ? sub(b, a) : sub(a, b);
+    e.dual_a = a;
+    e.dual_b = b;
     return e;
   }
 
@@ -200,7 +199,10 @@ public:
         ids[k] = it->second;
       }
       const Vec3 a = r.mesh.vertex(ids[0]), b = r.mesh.vertex(ids[1]), c = r.mesh.vertex(ids[2]);
-      if (dot(cross(sub(b, a), sub(c, a)), e.outward) < 0) std::swap(ids[1], ids[2]);
+      // Both ends of the dual edge may lie on the same side of the facet's plane, so orient by
+      // the direction in which the edge leaves the inside, not by either end.
+      const Vec3 outward = domain_.inside(e.dual_a) ? sub(e.dual_b, e.dual_a) : sub(e.dual_a, e.dual_b);
+      if (dot(cross(sub(b, a), sub(c, a)), outward) < 0) std::swap(ids[1], ids[2]);
       r.mesh.triangles.insert(r.mesh.triangles.end(), {ids[0], ids[1], ids[2]});
       r.min_angle = std::min(r.min_angle, e.min_angle);
       r.max_radius = std::max(r.max_radius, e.radius);

@@ -33,6 +33,9 @@ struct Topology {
 
 Topology compute_topology(const SurfaceMesh& mesh);
 
+// Edges used by exactly one triangle (0 for a closed mesh); cheaper than compute_topology.
+size_t boundary_edge_count(const SurfaceMesh& mesh);
+
 // The connected component (through shared edges) of each triangle, numbered from 0.
 std::vector<uint32_t> face_components(const SurfaceMesh& mesh);
 
