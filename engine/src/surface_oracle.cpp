@@ -163,6 +163,16 @@ SurfaceOracle::~SurfaceOracle() {
 }
 
 delone_hit SurfaceOracle::first_hit(const double o[3], const double d[3], double t_min, double t_max) const {
+  delone_hit miss{};
+  miss.triangle = UINT32_MAX;
+  miss.t = INFINITY;
+  // Embree asserts on invalid rays (and aborts the process): non-finite values, also those
+  // that only overflow in float, never reach it.
+  for (int k = 0; k < 3; ++k)
+    if (!std::isfinite(float(o[k])) || !std::isfinite(float(d[k]))) return miss;
+  if (!(d[0] != 0 || d[1] != 0 || d[2] != 0) || std::isnan(t_min) || std::isnan(t_max) || !(t_min <= t_max) ||
+      t_min < 0)
+    return miss;
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh;

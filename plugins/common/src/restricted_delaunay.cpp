@@ -67,6 +67,19 @@ public:
       const double reach = norm(sub(a, domain_.centre())) + 2 * domain_.radius();
       b = add(a, scale(reach / l, n));
     }
+    // The surface lies in the domain's ball: clip the dual edge to it (circumcentres of flat
+    // cells can be arbitrarily far, beyond what an oracle in float can take).
+    {
+      const Vec3 d = sub(b, a), m = sub(a, domain_.centre());
+      const double A = dot(d, d), B = 2 * dot(m, d), C = dot(m, m) - domain_.radius() * domain_.radius();
+      const double disc = B * B - 4 * A * C;
+      if (!(A > 0) || !(disc >= 0)) return e;
+      const double sq = std::sqrt(disc);
+      const double t0 = std::max(0.0, (-B - sq) / (2 * A)), t1 = std::min(1.0, (-B + sq) / (2 * A));
+      if (!(t0 <= t1)) return e;
+      const Vec3 a2 = add(a, scale(t0, d)), b2 = add(a, scale(t1, d));
+      a = a2, b = b2;
+    }
     Vec3 hit;
     if (!domain_.intersect(a, b, hit)) return e;
     e.restricted = true;
@@ -157,7 +170,15 @@ public:
     // triangulation are refined too, until it is a closed 2-manifold (as CGAL's manifold
     // criterion does). Their ball centres are surface points at positive distance, so this
     // only adds points.
+    // A safety stop: when this would more than double the sample, something is wrong (a
+    // feature below the sampling's resolution, or an oracle that answers inconsistently);
+    // stop and report not converged rather than run away.
+    const size_t before_manifold = dt_.number_of_vertices();
     for (int round = 0; criteria_.manifold && r.converged && round < 50; ++round) {
+      if (r.manifold_steps > before_manifold) {
+        r.converged = false;
+        break;
+      }
       const auto facets = restricted_facets();
       std::map<std::pair<Vh, Vh>, int> edge_count;
       for (const auto& [f, e] : facets)

@@ -85,7 +85,7 @@ ImplicitFunction named_implicit(const std::string& name) {
               double phi = -(4.0 - x * x - y * y);
               for (double c : {-1.1, 0.0, 1.1})
                 phi *= (x - c) * (x - c) + y * y - 0.16;
-              return p[2] * p[2] + 0.25 * phi;
+              return p[2] * p[2] + 0.05 * phi;
             },
             {0, 0, 0},
             2.5};
