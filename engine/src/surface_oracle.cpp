@@ -197,8 +197,12 @@ delone_hit SurfaceOracle::first_hit(const double o[3], const double d[3], double
   const double denom = dot(n, dir);
   double tt = rh.ray.tfar;
   if (std::abs(denom) > 1e-300) {
+    // For a grazing ray the plane intersection is ill-conditioned and can land far from the
+    // hit; keep Embree's parameter then, so the point stays on the surface.
     const double exact = dot(n, a - org) / denom;
-    if (std::isfinite(exact)) tt = std::clamp(exact, t_min, t_max);
+    const double tolerance = 1e-4 * std::max(1.0, std::abs(double(rh.ray.tfar)));
+    if (std::isfinite(exact) && std::abs(exact - rh.ray.tfar) <= tolerance)
+      tt = std::clamp(exact, t_min, t_max);
   }
   hit.t = tt;
   const V3 p = org + tt * dir;
@@ -272,7 +276,8 @@ void SurfaceOracle::segments(const double* s, size_t n, delone_hit* hits) const 
 
 void SurfaceOracle::rays(const double* rays, size_t n, double t_max, delone_hit* hits) const {
   if (n < kParallelBatch) {
-    for (size_t i = 0; i < n; ++i) hits[i] = first_hit(rays + 6 * i, rays + 6 * i + 3, 0.0, t_max);
+    for (size_t i = 0; i < n; ++i)
+      hits[i] = first_hit(rays + 6 * i, rays + 6 * i + 3, 0.0, t_max);
     return;
   }
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& r) {
@@ -283,7 +288,8 @@ void SurfaceOracle::rays(const double* rays, size_t n, double t_max, delone_hit*
 
 void SurfaceOracle::closest(const double* p, size_t n, delone_closest* out) const {
   if (n < kParallelBatch) {
-    for (size_t i = 0; i < n; ++i) out[i] = closest_point(p + 3 * i);
+    for (size_t i = 0; i < n; ++i)
+      out[i] = closest_point(p + 3 * i);
     return;
   }
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& r) {
@@ -294,7 +300,8 @@ void SurfaceOracle::closest(const double* p, size_t n, delone_closest* out) cons
 
 void SurfaceOracle::inside(const double* p, size_t n, uint8_t* in) const {
   if (n < kParallelBatch) {
-    for (size_t i = 0; i < n; ++i) in[i] = is_inside(p + 3 * i) ? 1 : 0;
+    for (size_t i = 0; i < n; ++i)
+      in[i] = is_inside(p + 3 * i) ? 1 : 0;
     return;
   }
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& r) {

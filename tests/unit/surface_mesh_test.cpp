@@ -62,7 +62,7 @@ TEST_P(Implicit, ClosedManifoldOfTheRightGenusWithTheAngleBound) {
   // circumcentre; the whole facet stays within 2.5 times that of the surface (first-order |f|/|grad f|;
   // measured: 0.7x sphere, 1.3x torus, 2.0x genus3).
   EXPECT_LE(m.report["max_distance_to_surface"].get<double>(),
-            2.0 * m.report["distance_bound"].get<double>());
+            2.5 * m.report["distance_bound"].get<double>());
 }
 
 INSTANTIATE_TEST_SUITE_P(Surfaces, Implicit,

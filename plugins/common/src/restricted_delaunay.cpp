@@ -29,10 +29,10 @@ Point pt(const Vec3& v) {
 
 struct FacetEval {
   bool restricted = false;
-  Vec3 centre{};        // surface Delaunay ball centre
-  double radius = 0;    // its radius
-  double min_angle = 0; // degrees
-  double distance = 0;  // centre to the facet's circumcentre
+  Vec3 centre{};           // surface Delaunay ball centre
+  double radius = 0;       // its radius
+  double min_angle = 0;    // degrees
+  double distance = 0;     // centre to the facet's circumcentre
   Vec3 dual_a{}, dual_b{}; // the dual edge's ends (orientation is decided only for the output)
 };
 
@@ -99,7 +99,10 @@ public:
   // How bad a restricted facet is: > 1 means it must be refined.
   double badness(const FacetEval& e) const {
     double b = 0;
-    if (e.min_angle < criteria_.angle_degrees)
+    // The angle bound terminates on smooth surfaces (Exercise 7.12); at the creases of a
+    // piecewise-linear input it can cascade to ever smaller facets, so it applies only to
+    // facets whose ball is larger than angle_min_radius.
+    if (e.min_angle < criteria_.angle_degrees && e.radius > criteria_.angle_min_radius)
       b = std::max(b, criteria_.angle_degrees / std::max(e.min_angle, 1e-3));
     if (e.radius > criteria_.size) b = std::max(b, e.radius / criteria_.size);
     if (e.distance > criteria_.distance) b = std::max(b, e.distance / criteria_.distance);

@@ -54,6 +54,9 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     c.size = p["size"].get<double>() * scale;
     c.distance = p["distance"].get<double>() * scale;
     c.max_points = p["max_vertices"];
+    // Below a tenth of the size bound the angle bound is not enforced: a mesh input's creases
+    // would otherwise make it cascade (the report's min_angle shows what remains).
+    if (kind == "mesh") c.angle_min_radius = 0.1 * c.size;
     c.manifold = p["manifold"];
     host.progress(0, "refine");
     RefinementResult r;

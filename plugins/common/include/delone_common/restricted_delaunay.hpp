@@ -33,8 +33,9 @@ struct RefinementCriteria {
   double angle_degrees = 30; // facets with a smaller angle are bad (at most 30: termination)
   double size = std::numeric_limits<double>::infinity();     // surface Delaunay ball radius bound
   double distance = std::numeric_limits<double>::infinity(); // ball centre to facet circumcentre
-  size_t max_points = 2000000;                               // a safety stop; reported as not converged
-  bool manifold = true; // also refine facets at boundary and non-manifold edges
+  double angle_min_radius = 0; // facets with a smaller ball are not refined for their angle
+  size_t max_points = 2000000; // a safety stop; reported as not converged
+  bool manifold = true;        // also refine facets at boundary and non-manifold edges
 };
 
 struct RefinementResult {
