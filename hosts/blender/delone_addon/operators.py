@@ -130,23 +130,25 @@ class _DeloneRun:
         finally:
             self._cleanup(context)
 
-    def execute(self, context):
+    def _begin(self, context):
+        """Starts the job; False (with the error reported) when it cannot start."""
         try:
             self._start(context)
+            return True
         except (engine.EngineError, OSError, RuntimeError) as e:
             self.report({"ERROR"}, str(e))
             self._cleanup(context)
+            return False
+
+    def execute(self, context):
+        if not self._begin(context):
             return {"CANCELLED"}
         return self._finish(context, self._job.wait())
 
     def invoke(self, context, event):
         if bpy.app.background:
             return self.execute(context)
-        try:
-            self._start(context)
-        except (engine.EngineError, OSError, RuntimeError) as e:
-            self.report({"ERROR"}, str(e))
-            self._cleanup(context)
+        if not self._begin(context):
             return {"CANCELLED"}
         wm = context.window_manager
         self._timer = wm.event_timer_add(0.1, window=context.window)
