@@ -9,7 +9,8 @@ add_library(delone_plugin_common STATIC
   src/voronoi_poles.cpp
   src/normal_orientation.cpp
   src/vertex_normals.cpp
-  src/restricted_delaunay.cpp)
+  src/restricted_delaunay.cpp
+  src/consistent_orientation.cpp)
 delone_strict(delone_plugin_common)
 target_include_directories(delone_plugin_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(delone_plugin_common PUBLIC delone_headers nlohmann_json::nlohmann_json TBB::tbb Eigen3::Eigen

@@ -150,14 +150,16 @@ std::vector<double> robust_normals(const std::vector<double>& xyz, const Neighbo
   for_points(n, progress, [&](size_t i) {
     const uint32_t* nb = graph.row(i);
     const size_t k = graph.count(i);
-    std::vector<double> w(k), r(k);
+    // Per-thread scratch: this runs once per point, so no allocation per point.
+    thread_local std::vector<double> w, r, w0, rs;
+    w.resize(k), r.resize(k);
     // Outliers sit far from the measure: a neighbour with twice the median DTM weighs e^-1.
     for (size_t j = 0; j < k; ++j) {
       const double t = dtm_median > 0 ? std::max(0.0, dtm[nb[j]] / dtm_median - 1.0) : 0.0;
       // The floor keeps a neighbourhood made only of outliers estimable (as plain PCA).
       w[j] = std::max(std::exp(-t * t), 1e-8);
     }
-    std::vector<double> w0 = w;
+    w0.assign(w.begin(), w.end());
     Vec c;
     Eigen::Matrix3d f;
     Eigen::Vector3d ev;
@@ -166,7 +168,7 @@ std::vector<double> robust_normals(const std::vector<double>& xyz, const Neighbo
       const Vec normal = f.col(0);
       for (size_t j = 0; j < k; ++j)
         r[j] = std::abs((point(xyz, nb[j]) - c).dot(normal));
-      std::vector<double> rs = r;
+      rs.assign(r.begin(), r.end());
       std::nth_element(rs.begin(), rs.begin() + k / 2, rs.end());
       const double sigma = 1.5 * rs[k / 2] + 1e-300;
       for (size_t j = 0; j < k; ++j) {

@@ -1,3 +1,4 @@
+#include <delone_common/consistent_orientation.hpp>
 #include <delone_common/mesh_topology.hpp>
 #include <delone_common/restricted_delaunay.hpp>
 #include <delone_common/triangle_quality.hpp>
@@ -177,12 +178,14 @@ public:
     // feature below the sampling's resolution, or an oracle that answers inconsistently);
     // stop and report not converged rather than run away.
     const size_t before_manifold = dt_.number_of_vertices();
+    std::vector<std::pair<Dt::Facet, FacetEval>> facets;
+    bool facets_current = false; // the last round inserted nothing: its facets are the output's
     for (int round = 0; criteria_.manifold && r.converged && round < 50; ++round) {
       if (r.manifold_steps > before_manifold) {
         r.converged = false;
         break;
       }
-      const auto facets = restricted_facets();
+      facets = restricted_facets();
       std::map<std::pair<Vh, Vh>, int> edge_count;
       for (const auto& [f, e] : facets)
         for (int k = 0; k < 3; ++k) {
@@ -202,7 +205,10 @@ public:
         }
         if (bad && insert(e.centre)) ++added;
       }
-      if (!added) break;
+      if (!added) {
+        facets_current = true;
+        break;
+      }
       r.manifold_steps += added;
       refine_queue(r.steps);
     }
@@ -210,7 +216,8 @@ public:
     // The output: restricted facets, oriented so the normal points to the outer side.
     std::unordered_map<const void*, uint32_t> index;
     r.min_angle = 180;
-    for (const auto& [f, e] : restricted_facets()) {
+    if (!facets_current) facets = restricted_facets();
+    for (const auto& [f, e] : facets) {
       uint32_t ids[3];
       for (int k = 0; k < 3; ++k) {
         const Vh v = f.first->vertex((f.second + 1 + k) & 3);
@@ -232,6 +239,10 @@ public:
       r.max_radius = std::max(r.max_radius, e.radius);
       r.max_distance = std::max(r.max_distance, e.distance);
     }
+    // The per-facet inside test decides each facet alone and can err where the surface
+    // oracle's inside test grazes an edge; propagation makes the winding agree everywhere and
+    // the signed volume makes it outward.
+    orient_consistently(r.mesh);
     r.points = dt_.number_of_vertices();
     if (progress) progress(1.0);
     return r;

@@ -12,7 +12,8 @@ namespace {
 
 class MeshDomain : public SurfaceDomain {
 public:
-  MeshDomain(const Host& host, delone_mesh mesh, size_t per_component) : host_(host), mesh_(host.read(mesh)) {
+  MeshDomain(const Host& host, delone_mesh mesh, SurfaceMesh surface, size_t per_component)
+      : mesh_(std::move(surface)) {
     host.check(services->oracle_acquire(host.context(), mesh, &oracle_), "building the surface oracle");
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
     for (size_t i = 0; i < mesh_.positions.size(); ++i)
@@ -53,7 +54,6 @@ public:
   double radius() const override { return radius_; }
 
 private:
-  const Host& host_;
   SurfaceMesh mesh_;
   delone_oracle* oracle_ = nullptr;
   Vec3 centre_{};
@@ -64,14 +64,14 @@ private:
 } // namespace
 
 std::unique_ptr<SurfaceDomain> make_mesh_domain(const Host& host, delone_mesh mesh, size_t per_component) {
-  const SurfaceMesh m = host.read(mesh);
+  SurfaceMesh m = host.read(mesh);
   const Topology t = compute_topology(m);
   if (!t.closed())
     throw PluginError(DELONE_ERROR_BAD_INPUT,
                       "surface.mesh with domain 'mesh' needs a closed mesh: the input has " +
                           std::to_string(t.boundary_edges) + " boundary edges in " +
                           std::to_string(t.boundary_loops) + " loops");
-  return std::make_unique<MeshDomain>(host, mesh, per_component);
+  return std::make_unique<MeshDomain>(host, mesh, std::move(m), per_component);
 }
 
 } // namespace delone::surface
