@@ -10,7 +10,14 @@ add_library(delone_plugin_common STATIC
   src/normal_orientation.cpp
   src/vertex_normals.cpp
   src/restricted_delaunay.cpp
-  src/consistent_orientation.cpp)
+  src/consistent_orientation.cpp
+  src/curvature.cpp
+  src/surface_metric.cpp
+  src/metric_refinement.cpp
+  src/farthest_point_sampling.cpp
+  src/voronoi_dual.cpp
+  src/feature_edges.cpp
+  src/hausdorff_distance.cpp)
 delone_strict(delone_plugin_common)
 target_include_directories(delone_plugin_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(delone_plugin_common PUBLIC delone_headers nlohmann_json::nlohmann_json TBB::tbb Eigen3::Eigen

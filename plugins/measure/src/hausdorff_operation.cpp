@@ -3,8 +3,7 @@
 // distance to the other, found by the oracle's exact closest-point query.
 #include "operations.hpp"
 
-#include <delone_common/plugin_host.hpp>
-#include <delone_common/surface_sampling.hpp>
+#include <delone_common/hausdorff_distance.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -26,58 +25,6 @@ constexpr const char* kSchema = R"({
       "title": "Seed", "description": "Seed of the sampling; the same seed gives the same result."}
   }
 })";
-
-struct OneSided {
-  double max = 0, mean = 0, rms = 0;
-  size_t samples = 0;
-  double worst[3] = {0, 0, 0};
-};
-
-OneSided one_sided(const Host& host, const SurfaceMesh& from, delone_mesh to, size_t samples, uint64_t seed,
-                   double progress_base) {
-  const delone_services& s = host.services();
-  delone_oracle* oracle = nullptr;
-  host.check(s.oracle_acquire(host.context(), to, &oracle), "building the surface oracle");
-  struct Release {
-    const delone_services& s;
-    delone_oracle* o;
-    ~Release() { s.oracle_release(o); }
-  } release{s, oracle};
-  const std::vector<double> points = sample_surface(from, samples, seed);
-  const size_t n = points.size() / 3;
-  OneSided r;
-  r.samples = n;
-  std::vector<delone_closest> closest;
-  const size_t chunk = 1 << 16;
-  double sum = 0, sum2 = 0;
-  for (size_t begin = 0; begin < n; begin += chunk) {
-    const size_t count = std::min(chunk, n - begin);
-    closest.resize(count);
-    host.check(s.oracle_closest(oracle, points.data() + 3 * begin, count, closest.data()),
-               "closest-point query");
-    for (size_t i = 0; i < count; ++i) {
-      const double d = closest[i].distance;
-      sum += d;
-      sum2 += d * d;
-      if (d > r.max) {
-        r.max = d;
-        std::copy(points.begin() + 3 * (begin + i), points.begin() + 3 * (begin + i) + 3, r.worst);
-      }
-    }
-    host.progress(progress_base + 0.5 * double(begin + count) / double(n), "hausdorff");
-  }
-  r.mean = n ? sum / n : 0;
-  r.rms = n ? std::sqrt(sum2 / n) : 0;
-  return r;
-}
-
-nlohmann::json to_json(const OneSided& r) {
-  return {{"max", r.max},
-          {"mean", r.mean},
-          {"rms", r.rms},
-          {"samples", r.samples},
-          {"worst_point", {r.worst[0], r.worst[1], r.worst[2]}}};
-}
 
 delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs, size_t input_count,
                   delone_mesh*) {
@@ -108,13 +55,13 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       throw PluginError(DELONE_ERROR_BAD_INPUT,
                         "measure.hausdorff: mesh B is a point set; it needs triangles");
     host.progress(0, "hausdorff");
-    const OneSided ab = one_sided(host, ma, b, samples, seed, 0.0);
+    const OneSidedDistance ab = one_sided_distance(host, ma, b, samples, seed, 0.0, 0.5);
     nlohmann::json h;
-    h["a_to_b"] = to_json(ab);
+    h["a_to_b"] = ab.to_json();
     double both = ab.max;
     if (!ma.triangles.empty()) {
-      const OneSided ba = one_sided(host, mb, a, samples, seed + 1, 0.5);
-      h["b_to_a"] = to_json(ba);
+      const OneSidedDistance ba = one_sided_distance(host, mb, a, samples, seed + 1, 0.5, 0.5);
+      h["b_to_a"] = ba.to_json();
       both = std::max(both, ba.max);
     } else {
       h["b_to_a"] = nullptr; // A is a point set: only the distance from A's points to B

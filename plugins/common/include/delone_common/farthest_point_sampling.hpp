@@ -1,0 +1,65 @@
+// Greedy farthest-point sampling (Gonzalez 1985; paper 001 section 2) over the vertices of a
+// fine mesh, with distances geodesic in a metric: Dijkstra over the mesh's edges weighted by
+// their metric length.
+#pragma once
+
+#include <delone_common/metric_refinement.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace delone {
+
+// The fine mesh's edge graph in compressed rows, both directions. Constrained vertices (on a
+// boundary or a kept crease) are reached only along constrained edges, so the constraint
+// curves are sampled by distances measured along them and no cell crosses a crease.
+struct MetricGraph {
+  std::vector<uint32_t> offset; // vertex count + 1
+  std::vector<uint32_t> target;
+  std::vector<double> weight;
+  std::vector<uint8_t> edge_constrained;   // per entry of target
+  std::vector<uint8_t> vertex_constrained; // per vertex
+  size_t vertex_count() const { return offset.empty() ? 0 : offset.size() - 1; }
+};
+
+MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<MetricTensor>& metric,
+                               const std::vector<uint64_t>& constrained);
+
+// Incremental multi-source Dijkstra: inserting a site relaxes only the vertices it is now the
+// nearest site of, and a lazy max-heap of settled distances yields the farthest vertex.
+class FarthestPointSampler {
+public:
+  explicit FarthestPointSampler(const MetricGraph& graph);
+
+  // Makes vertex v a site; returns the number of vertices whose nearest site changed.
+  size_t insert(uint32_t v);
+  // The candidate vertex farthest from every site (infinite where no site reaches).
+  uint32_t farthest();
+  // Restricts farthest() to vertices with mask[v] != 0 (nullptr: every vertex); the mask must
+  // outlive its use.
+  void set_candidates(const std::vector<uint8_t>* mask);
+  double covering_radius() { return dist_[farthest()]; }
+
+  const std::vector<uint32_t>& sites() const { return sites_; }
+  const std::vector<uint32_t>& owner() const { return owner_; } // site index per vertex
+  const std::vector<double>& distance() const { return dist_; }
+  // Distance of each site, when it was inserted, to the sites before it.
+  const std::vector<double>& insertion_radius() const { return insertion_radius_; }
+
+private:
+  void rebuild_heap();
+  const MetricGraph& g_;
+  const std::vector<uint8_t>* mask_ = nullptr;
+  std::vector<double> dist_;
+  std::vector<uint32_t> owner_;
+  std::vector<uint32_t> sites_;
+  std::vector<double> insertion_radius_;
+  std::vector<std::pair<double, uint32_t>> queue_; // Dijkstra's min-heap, reused
+  std::vector<std::pair<double, uint32_t>> far_;   // lazy max-heap of (distance, vertex)
+};
+
+// Distance from each site to the nearest other site (Dijkstra from the site, stopped at the
+// first other site it settles): the packing radius is the minimum. Infinite for a lone site.
+std::vector<double> nearest_site_distances(const MetricGraph& graph, const std::vector<uint32_t>& sites);
+
+} // namespace delone

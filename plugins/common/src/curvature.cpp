@@ -1,0 +1,122 @@
+#include <delone_common/curvature.hpp>
+
+#include <Eigen/Dense>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace delone {
+namespace {
+
+Vec3 normalized(const Vec3& v) {
+  const double l = norm(v);
+  return l > 0 ? scale(1 / l, v) : Vec3{0, 0, 0};
+}
+
+// Any unit vector orthogonal to unit n.
+Vec3 orthogonal(const Vec3& n) {
+  const Vec3 a = std::abs(n[0]) < 0.6 ? Vec3{1, 0, 0} : (std::abs(n[1]) < 0.6 ? Vec3{0, 1, 0} : Vec3{0, 0, 1});
+  return normalized(cross(n, a));
+}
+
+int unknowns(int degree) {
+  return (degree + 1) * (degree + 2) / 2;
+}
+
+CurvatureFrame fit_vertex(const SurfaceMesh& mesh, const std::vector<double>& normals, const PointIndex& index,
+                          const CurvatureOptions& options, size_t i, size_t k, std::vector<uint32_t>& idx,
+                          std::vector<double>& d2, std::vector<std::array<double, 3>>& local) {
+  const Vec3 p = mesh.vertex(i);
+  const Vec3 nv = normalized({normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]});
+  CurvatureFrame c;
+  if (norm(nv) == 0) return c; // isolated vertex: a flat frame
+  const size_t found = index.knn(p.data(), k, idx.data(), d2.data());
+  const Vec3 t1 = orthogonal(nv), t2 = cross(nv, t1);
+  c.normal = nv, c.d1 = t1, c.d2 = t2;
+  // Local coordinates, scaled by the neighbourhood radius for a well-conditioned system.
+  const double h = std::sqrt(std::max(d2[found - 1], 1e-300));
+  local.clear();
+  for (size_t j = 0; j < found; ++j) {
+    const uint32_t q = idx[j];
+    const Vec3 nq = {normals[3 * q], normals[3 * q + 1], normals[3 * q + 2]};
+    if (q != i && dot(nq, nv) < 0.2 * norm(nq)) continue;
+    const Vec3 e = sub(mesh.vertex(q), p);
+    local.push_back({dot(e, t1) / h, dot(e, t2) / h, dot(e, nv) / h});
+  }
+  int degree = std::clamp(options.degree, 2, 4);
+  while (degree > 2 && local.size() < size_t(unknowns(degree)) + 3)
+    --degree;
+  if (local.size() < size_t(unknowns(2)) + 1) return c;
+  const int m = unknowns(degree);
+  Eigen::MatrixXd a(Eigen::Index(local.size()), m);
+  Eigen::VectorXd b(Eigen::Index(local.size()));
+  for (size_t r = 0; r < local.size(); ++r) {
+    int col = 0;
+    for (int d = 0; d <= degree; ++d)
+      for (int j = 0; j <= d; ++j) // x^(d-j) y^j
+        a(Eigen::Index(r), col++) = std::pow(local[r][0], d - j) * std::pow(local[r][1], j);
+    b[Eigen::Index(r)] = local[r][2];
+  }
+  const Eigen::VectorXd x = a.colPivHouseholderQr().solve(b);
+  // Coefficients in scaled units: f(x) = h F(x / h), so f_x = F_x and f_xx = F_xx / h.
+  c = shape_operator(t1, t2, nv, x[1], x[2], 2 * x[3] / h, x[4] / h, 2 * x[5] / h);
+  if (options.max_curvature > 0) {
+    c.k1 = std::clamp(c.k1, -options.max_curvature, options.max_curvature);
+    c.k2 = std::clamp(c.k2, -options.max_curvature, options.max_curvature);
+  }
+  return c;
+}
+
+} // namespace
+
+CurvatureFrame shape_operator(const Vec3& t1, const Vec3& t2, const Vec3& n, double fx, double fy, double fxx,
+                              double fxy, double fyy) {
+  // Graph surface X(u, v) = u t1 + v t2 + f n: first form I = Xu.Xu..., second form II = f_uv / W.
+  const double w = std::sqrt(1 + fx * fx + fy * fy);
+  Eigen::Matrix2d first, second;
+  first << 1 + fx * fx, fx * fy, fx * fy, 1 + fy * fy;
+  second << fxx, fxy, fxy, fyy;
+  second /= w;
+  // Curvature positive where the surface bends away from the normal: II measured against -N.
+  const Eigen::Matrix2d shape = -first.inverse() * second;
+  Eigen::EigenSolver<Eigen::Matrix2d> es(shape);
+  const Eigen::Vector2d values = es.eigenvalues().real();
+  const Eigen::Matrix2d vectors = es.eigenvectors().real();
+  const int i1 = values[0] >= values[1] ? 0 : 1;
+  const Vec3 xu = add(t1, scale(fx, n)), xv = add(t2, scale(fy, n));
+  CurvatureFrame c;
+  c.normal = normalized(add(n, scale(-1, add(scale(fx, t1), scale(fy, t2)))));
+  c.k1 = values[i1];
+  c.k2 = values[1 - i1];
+  Vec3 d1 = add(scale(vectors(0, i1), xu), scale(vectors(1, i1), xv));
+  d1 = sub(d1, scale(dot(d1, c.normal), c.normal));
+  if (norm(d1) < 1e-300) d1 = orthogonal(c.normal);
+  c.d1 = normalized(d1);
+  c.d2 = cross(c.normal, c.d1);
+  return c;
+}
+
+std::vector<CurvatureFrame> estimate_curvature(const SurfaceMesh& mesh, const std::vector<double>& normals,
+                                               const CurvatureOptions& options, const ProgressFn& progress) {
+  const size_t n = mesh.vertex_count();
+  std::vector<CurvatureFrame> frames(n);
+  if (n == 0) return frames;
+  const PointIndex index(mesh.positions);
+  const size_t k = std::min(std::max<size_t>(options.neighbors, 7), n);
+  const size_t block = 1 << 15;
+  for (size_t begin = 0; begin < n; begin += block) {
+    const size_t end = std::min(n, begin + block);
+    tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 256), [&](const tbb::blocked_range<size_t>& range) {
+      std::vector<uint32_t> idx(k);
+      std::vector<double> d2(k);
+      std::vector<std::array<double, 3>> local;
+      for (size_t i = range.begin(); i != range.end(); ++i)
+        frames[i] = fit_vertex(mesh, normals, index, options, i, k, idx, d2, local);
+    });
+    if (progress) progress(double(end) / double(n)); // between blocks: on this thread
+  }
+  return frames;
+}
+
+} // namespace delone

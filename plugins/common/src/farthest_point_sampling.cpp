@@ -1,0 +1,170 @@
+#include <delone_common/farthest_point_sampling.hpp>
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+
+namespace delone {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr uint32_t kNone = 0xffffffffu;
+} // namespace
+
+MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<MetricTensor>& metric,
+                               const std::vector<uint64_t>& constrained) {
+  const size_t n = mesh.vertex_count(), nt = mesh.triangle_count();
+  // Mesh edges only: shortcuts across faces would shorten paths but let a cell jump over its
+  // neighbour's vertices, making pieces the dual cannot see.
+  std::vector<std::pair<uint64_t, uint32_t>> half(3 * nt); // edge, apex
+  for (size_t t = 0; t < nt; ++t)
+    for (int j = 0; j < 3; ++j)
+      half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
+                         mesh.triangles[3 * t + (j + 2) % 3]};
+  std::sort(half.begin(), half.end());
+  std::vector<std::pair<uint64_t, uint8_t>> edges; // key, 1 if constrained
+  edges.reserve(2 * half.size());
+  for (size_t i = 0; i < half.size();) {
+    size_t j = i;
+    while (j < half.size() && half[j].first == half[i].first)
+      ++j;
+    const bool c = std::binary_search(constrained.begin(), constrained.end(), half[i].first);
+    edges.push_back({half[i].first, uint8_t(c ? 1 : 0)});
+    i = j;
+  }
+  std::sort(edges.begin(), edges.end());
+  MetricGraph g;
+  g.offset.assign(n + 1, 0);
+  for (const auto& [e, kind] : edges) {
+    ++g.offset[(e >> 32) + 1];
+    ++g.offset[(e & 0xffffffffu) + 1];
+  }
+  for (size_t i = 0; i < n; ++i)
+    g.offset[i + 1] += g.offset[i];
+  g.target.resize(g.offset[n]);
+  g.weight.resize(g.offset[n]);
+  g.edge_constrained.assign(g.offset[n], 0);
+  g.vertex_constrained.assign(n, 0);
+  std::vector<uint32_t> fill(g.offset.begin(), g.offset.end() - 1);
+  for (const auto& [e, kind] : edges) {
+    const uint32_t a = uint32_t(e >> 32), b = uint32_t(e & 0xffffffffu);
+    const uint8_t c = kind == 1;
+    if (c) g.vertex_constrained[a] = g.vertex_constrained[b] = 1;
+    const double w = metric_length(metric[a], metric[b], sub(mesh.vertex(a), mesh.vertex(b)));
+    g.target[fill[a]] = b, g.weight[fill[a]] = w, g.edge_constrained[fill[a]++] = c;
+    g.target[fill[b]] = a, g.weight[fill[b]] = w, g.edge_constrained[fill[b]++] = c;
+  }
+  return g;
+}
+
+FarthestPointSampler::FarthestPointSampler(const MetricGraph& graph)
+    : g_(graph), dist_(graph.vertex_count(), kInf), owner_(graph.vertex_count(), kNone) {
+  rebuild_heap(); // every vertex, unreached, so components without a site are found first
+}
+
+size_t FarthestPointSampler::insert(uint32_t v) {
+  const uint32_t site = uint32_t(sites_.size());
+  insertion_radius_.push_back(dist_[v]);
+  sites_.push_back(v);
+  size_t changed = 0;
+  auto greater = std::greater<>();
+  queue_.clear();
+  dist_[v] = 0;
+  owner_[v] = site;
+  queue_.push_back({0.0, v});
+  while (!queue_.empty()) {
+    std::pop_heap(queue_.begin(), queue_.end(), greater);
+    const auto [d, u] = queue_.back();
+    queue_.pop_back();
+    if (d > dist_[u] || owner_[u] != site) continue;
+    ++changed;
+    if (!mask_ || (*mask_)[u]) {
+      far_.push_back({d, u});
+      std::push_heap(far_.begin(), far_.end());
+    }
+    for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e) {
+      const uint32_t w = g_.target[e];
+      if (g_.vertex_constrained[w] && !g_.edge_constrained[e]) continue;
+      const double nd = d + g_.weight[e];
+      if (nd < dist_[w]) {
+        dist_[w] = nd;
+        owner_[w] = site;
+        queue_.push_back({nd, w});
+        std::push_heap(queue_.begin(), queue_.end(), greater);
+      }
+    }
+  }
+  if (far_.size() > 4 * dist_.size() + 1024) rebuild_heap();
+  return changed;
+}
+
+void FarthestPointSampler::rebuild_heap() {
+  far_.clear();
+  for (uint32_t i = 0; i < dist_.size(); ++i)
+    if (!mask_ || (*mask_)[i]) far_.push_back({dist_[i], i});
+  std::make_heap(far_.begin(), far_.end());
+}
+
+void FarthestPointSampler::set_candidates(const std::vector<uint8_t>* mask) {
+  mask_ = mask;
+  rebuild_heap();
+}
+
+uint32_t FarthestPointSampler::farthest() {
+  if (dist_.empty()) return 0;
+  // Unreached vertices (another component, a constraint curve without a site) come first.
+  for (;;) {
+    if (far_.empty()) return 0; // no candidate at all
+    const auto [d, u] = far_.front();
+    if (d == dist_[u]) return u;
+    std::pop_heap(far_.begin(), far_.end());
+    far_.pop_back();
+  }
+}
+
+std::vector<double> nearest_site_distances(const MetricGraph& g, const std::vector<uint32_t>& sites) {
+  const size_t n = g.vertex_count();
+  std::vector<int32_t> site_of(n, -1);
+  for (size_t s = 0; s < sites.size(); ++s)
+    site_of[sites[s]] = int32_t(s);
+  std::vector<double> result(sites.size(), kInf);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, sites.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
+    std::vector<double> dist(n, kInf); // reset sparsely after each site
+    std::vector<std::pair<double, uint32_t>> queue;
+    auto greater = std::greater<>();
+    for (size_t s = r.begin(); s != r.end(); ++s) {
+      queue.clear();
+      std::vector<uint32_t> seen;
+      dist[sites[s]] = 0;
+      seen.push_back(sites[s]);
+      queue.push_back({0.0, sites[s]});
+      while (!queue.empty()) {
+        std::pop_heap(queue.begin(), queue.end(), greater);
+        const auto [d, u] = queue.back();
+        queue.pop_back();
+        if (d > dist[u]) continue;
+        if (site_of[u] >= 0 && size_t(site_of[u]) != s) {
+          result[s] = d;
+          break;
+        }
+        for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e) {
+          const uint32_t w = g.target[e];
+          if (g.vertex_constrained[w] && !g.edge_constrained[e]) continue;
+          const double nd = d + g.weight[e];
+          if (nd < dist[w]) {
+            if (dist[w] == kInf) seen.push_back(w);
+            dist[w] = nd;
+            queue.push_back({nd, w});
+            std::push_heap(queue.begin(), queue.end(), greater);
+          }
+        }
+      }
+      for (uint32_t u : seen)
+        dist[u] = kInf;
+    }
+  });
+  return result;
+}
+
+} // namespace delone

@@ -1,0 +1,106 @@
+#include <delone_common/feature_edges.hpp>
+#include <delone_common/metric_refinement.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace delone {
+
+FeatureEdges feature_edges(const SurfaceMesh& mesh, double feature_angle_degrees, bool keep_boundary) {
+  FeatureEdges f;
+  const size_t nt = mesh.triangle_count();
+  std::vector<Vec3> normal(nt);
+  for (size_t t = 0; t < nt; ++t) {
+    const auto v = mesh.triangle(t);
+    const Vec3 c = cross(sub(mesh.vertex(v[1]), mesh.vertex(v[0])), sub(mesh.vertex(v[2]), mesh.vertex(v[0])));
+    const double l = norm(c);
+    normal[t] = l > 0 ? scale(1 / l, c) : Vec3{0, 0, 0};
+  }
+  std::vector<std::pair<uint64_t, uint32_t>> half(3 * nt);
+  for (size_t t = 0; t < nt; ++t)
+    for (int j = 0; j < 3; ++j)
+      half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]), uint32_t(t)};
+  std::sort(half.begin(), half.end());
+  const bool creases = feature_angle_degrees > 0 && feature_angle_degrees < 180;
+  const double cos_limit = std::cos(feature_angle_degrees * M_PI / 180);
+  for (size_t i = 0; i < half.size();) {
+    size_t j = i;
+    while (j < half.size() && half[j].first == half[i].first)
+      ++j;
+    if (j - i == 1) {
+      if (keep_boundary) {
+        f.edges.push_back(half[i].first);
+        ++f.boundary_edges;
+      }
+    } else if (j - i == 2 && creases) {
+      if (dot(normal[half[i].second], normal[half[i + 1].second]) < cos_limit) {
+        f.edges.push_back(half[i].first);
+        ++f.crease_edges;
+      }
+    }
+    i = j;
+  }
+  // Creases of fewer than three edges are noise (a scanned or coarse mesh), not features.
+  if (f.crease_edges > 0) {
+    std::vector<uint32_t> parent;
+    std::vector<uint32_t> verts;
+    for (uint64_t e : f.edges) {
+      verts.push_back(uint32_t(e >> 32));
+      verts.push_back(uint32_t(e & 0xffffffffu));
+    }
+    std::sort(verts.begin(), verts.end());
+    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+    parent.resize(verts.size());
+    for (uint32_t i = 0; i < parent.size(); ++i)
+      parent[i] = i;
+    auto idx = [&](uint32_t v) { return uint32_t(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin()); };
+    auto find = [&](uint32_t x) {
+      while (parent[x] != x)
+        x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (uint64_t e : f.edges) {
+      const uint32_t a = find(idx(uint32_t(e >> 32))), b = find(idx(uint32_t(e & 0xffffffffu)));
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+    std::vector<uint32_t> size(verts.size(), 0);
+    for (uint64_t e : f.edges)
+      ++size[find(idx(uint32_t(e >> 32)))];
+    std::vector<uint64_t> kept;
+    for (uint64_t e : f.edges)
+      if (size[find(idx(uint32_t(e >> 32)))] >= 3) kept.push_back(e);
+    f.crease_edges -= f.edges.size() - kept.size(); // boundary loops have at least 3 edges
+    f.edges.swap(kept);
+  }
+  std::vector<uint32_t> ends;
+  for (uint64_t e : f.edges) {
+    ends.push_back(uint32_t(e >> 32));
+    ends.push_back(uint32_t(e & 0xffffffffu));
+  }
+  std::sort(ends.begin(), ends.end());
+  for (size_t i = 0; i < ends.size();) {
+    size_t j = i;
+    while (j < ends.size() && ends[j] == ends[i])
+      ++j;
+    if (j - i != 2) f.corners.push_back(ends[i]);
+    i = j;
+  }
+  // Where a curve turns by more than the feature angle, its vertex is a corner too.
+  if (creases) {
+    std::vector<std::vector<uint32_t>> next(mesh.vertex_count());
+    for (uint64_t e : f.edges) {
+      next[e >> 32].push_back(uint32_t(e & 0xffffffffu));
+      next[e & 0xffffffffu].push_back(uint32_t(e >> 32));
+    }
+    for (uint32_t v = 0; v < mesh.vertex_count(); ++v) {
+      if (next[v].size() != 2) continue;
+      const Vec3 a = sub(mesh.vertex(v), mesh.vertex(next[v][0])), b = sub(mesh.vertex(next[v][1]), mesh.vertex(v));
+      const double la = norm(a), lb = norm(b);
+      if (la > 0 && lb > 0 && dot(a, b) < cos_limit * la * lb) f.corners.push_back(v);
+    }
+    std::sort(f.corners.begin(), f.corners.end());
+  }
+  return f;
+}
+
+} // namespace delone

@@ -1,0 +1,205 @@
+#include <delone_common/voronoi_dual.hpp>
+
+#include <algorithm>
+#include <array>
+#include <numeric>
+
+namespace delone {
+namespace {
+
+uint64_t key(uint32_t a, uint32_t b) {
+  return a < b ? (uint64_t(a) << 32 | b) : (uint64_t(b) << 32 | a);
+}
+
+struct UnionFind {
+  std::vector<uint32_t> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  uint32_t find(uint32_t x) {
+    while (parent[x] != x)
+      x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(uint32_t a, uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+} // namespace
+
+VoronoiDual voronoi_dual(const SurfaceMesh& fine, const std::vector<uint32_t>& owner,
+                         const std::vector<double>& distance, const std::vector<uint32_t>& sites) {
+  VoronoiDual d;
+  const size_t n = fine.vertex_count(), ns = sites.size(), nt = fine.triangle_count();
+  // Fine edges with their triangle counts (1: boundary).
+  std::vector<uint64_t> half(3 * nt);
+  for (size_t t = 0; t < nt; ++t)
+    for (int j = 0; j < 3; ++j)
+      half[3 * t + j] = key(fine.triangles[3 * t + j], fine.triangles[3 * t + (j + 1) % 3]);
+  std::sort(half.begin(), half.end());
+
+  // Cells: pieces through same-owner edges, and their Euler characteristics V - E + F.
+  UnionFind pieces(n);
+  std::vector<long> euler(ns, 0);
+  for (size_t v = 0; v < n; ++v)
+    if (owner[v] < ns) ++euler[owner[v]];
+  std::vector<uint64_t> boundary_dual; // dual edges along the fine mesh's boundary
+  for (size_t i = 0; i < half.size();) {
+    size_t j = i;
+    while (j < half.size() && half[j] == half[i])
+      ++j;
+    const uint32_t a = uint32_t(half[i] >> 32), b = uint32_t(half[i] & 0xffffffffu);
+    if (owner[a] == owner[b] && owner[a] < ns) {
+      pieces.unite(a, b);
+      --euler[owner[a]];
+    } else if (j - i == 1 && owner[a] < ns && owner[b] < ns) {
+      boundary_dual.push_back(key(owner[a], owner[b]));
+    }
+    i = j;
+  }
+  std::sort(boundary_dual.begin(), boundary_dual.end());
+  boundary_dual.erase(std::unique(boundary_dual.begin(), boundary_dual.end()), boundary_dual.end());
+
+  std::vector<std::array<uint32_t, 3>> tris;
+  for (size_t t = 0; t < nt; ++t) {
+    std::array<uint32_t, 3> o = {owner[fine.triangles[3 * t]], owner[fine.triangles[3 * t + 1]],
+                                 owner[fine.triangles[3 * t + 2]]};
+    if (o[0] >= ns || o[1] >= ns || o[2] >= ns) continue;
+    if (o[0] == o[1] && o[1] == o[2]) {
+      ++euler[o[0]];
+    } else if (o[0] != o[1] && o[1] != o[2] && o[2] != o[0]) {
+      std::rotate(o.begin(), std::min_element(o.begin(), o.end()), o.end());
+      tris.push_back(o);
+    }
+  }
+  std::sort(tris.begin(), tris.end());
+  tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
+
+  std::vector<uint8_t> bad_cell(ns, 0);
+  // Orphans: every piece not holding its site gets its farthest vertex as a new site.
+  {
+    std::vector<uint32_t> best(n, 0xffffffffu); // per piece root: farthest vertex
+    for (uint32_t v = 0; v < n; ++v) {
+      if (owner[v] >= ns) continue;
+      const uint32_t r = pieces.find(v);
+      if (best[r] == 0xffffffffu || distance[v] > distance[best[r]]) best[r] = v;
+    }
+    for (uint32_t v = 0; v < n; ++v) {
+      if (owner[v] >= ns || pieces.find(v) != v) continue;
+      if (pieces.find(sites[owner[v]]) == v) continue; // the site's own piece
+      ++d.orphan_pieces;
+      d.repairs.push_back(best[v]);
+      bad_cell[owner[v]] = 2; // repaired by its orphan pieces
+    }
+  }
+  for (size_t s = 0; s < ns; ++s)
+    if (!bad_cell[s] && euler[s] != 1) {
+      ++d.non_disk_cells;
+      bad_cell[s] = 1;
+    }
+
+  std::vector<double> radius(ns, 0); // farthest distance within each cell
+  for (size_t v = 0; v < n; ++v)
+    if (owner[v] < ns) radius[owner[v]] = std::max(radius[owner[v]], distance[v]);
+
+  // Dual edges: two triangles of opposite orientations, or one along the boundary.
+  std::vector<std::pair<uint64_t, int>> directed; // (undirected key, +1 if a < b else -1)
+  directed.reserve(3 * tris.size());
+  for (const auto& t : tris)
+    for (int j = 0; j < 3; ++j) {
+      const uint32_t a = t[size_t(j)], b = t[size_t(j + 1) % 3];
+      directed.push_back({key(a, b), a < b ? 1 : -1});
+    }
+  std::sort(directed.begin(), directed.end());
+  for (size_t i = 0; i < directed.size();) {
+    size_t j = i;
+    int sum = 0;
+    while (j < directed.size() && directed[j].first == directed[i].first)
+      sum += directed[j++].second;
+    const size_t count = j - i;
+    const uint64_t k = directed[i].first;
+    const uint32_t a = uint32_t(k >> 32), b = uint32_t(k & 0xffffffffu);
+    const bool on_boundary = std::binary_search(boundary_dual.begin(), boundary_dual.end(), k);
+    const bool ok = on_boundary ? count == 1 : (count == 2 && sum == 0);
+    if (!ok) {
+      ++d.non_manifold_edges;
+      // Split the larger of the two cells (unless one is being repaired already).
+      if (!bad_cell[a] && !bad_cell[b]) bad_cell[radius[a] >= radius[b] ? a : b] = 1;
+    }
+    i = j;
+  }
+
+  // Vertex links: the triangles around each site form one fan.
+  {
+    std::vector<uint32_t> offset(ns + 1, 0), incident(3 * tris.size());
+    for (const auto& t : tris)
+      for (uint32_t v : t)
+        ++offset[v + 1];
+    for (size_t s = 0; s < ns; ++s)
+      offset[s + 1] += offset[s];
+    std::vector<uint32_t> fill(offset.begin(), offset.end() - 1);
+    for (uint32_t i = 0; i < tris.size(); ++i)
+      for (uint32_t v : tris[i])
+        incident[fill[v]++] = i;
+    std::vector<std::pair<uint32_t, uint32_t>> link;
+    std::vector<uint32_t> verts, parent;
+    for (uint32_t s = 0; s < ns; ++s) {
+      if (offset[s] == offset[s + 1]) {
+        ++d.lonely_sites;
+        if (!bad_cell[s]) bad_cell[s] = 1;
+        continue;
+      }
+      link.clear();
+      verts.clear();
+      for (uint32_t e = offset[s]; e < offset[s + 1]; ++e) {
+        const auto& t = tris[incident[e]];
+        const int at = t[0] == s ? 0 : (t[1] == s ? 1 : 2);
+        const uint32_t b = t[size_t(at + 1) % 3], c = t[size_t(at + 2) % 3];
+        link.push_back({b, c});
+        verts.push_back(b);
+        verts.push_back(c);
+      }
+      std::sort(verts.begin(), verts.end());
+      verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+      parent.resize(verts.size());
+      std::iota(parent.begin(), parent.end(), 0u);
+      auto idx = [&](uint32_t v) { return uint32_t(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin()); };
+      auto find = [&](uint32_t x) {
+        while (parent[x] != x)
+          x = parent[x] = parent[parent[x]];
+        return x;
+      };
+      size_t components = verts.size();
+      for (const auto& [b, c] : link) {
+        const uint32_t rb = find(idx(b)), rc = find(idx(c));
+        if (rb != rc) parent[std::max(rb, rc)] = std::min(rb, rc), --components;
+      }
+      // One fan: connected, and a cycle (as many link edges as vertices) or a path.
+      const bool fan = components == 1 && (link.size() == verts.size() || link.size() + 1 == verts.size());
+      if (!fan) {
+        ++d.non_manifold_vertices;
+        if (!bad_cell[s]) bad_cell[s] = 1;
+      }
+    }
+  }
+
+  // One new site per offending cell (orphan pieces were queued above): its farthest vertex.
+  {
+    std::vector<uint32_t> best(ns, 0xffffffffu);
+    for (uint32_t v = 0; v < n; ++v) {
+      const uint32_t s = owner[v];
+      if (s >= ns || bad_cell[s] != 1) continue;
+      if (best[s] == 0xffffffffu || distance[v] > distance[best[s]]) best[s] = v;
+    }
+    for (size_t s = 0; s < ns; ++s)
+      if (bad_cell[s] == 1 && best[s] != 0xffffffffu && best[s] != sites[s]) d.repairs.push_back(best[s]);
+  }
+  std::sort(d.repairs.begin(), d.repairs.end());
+  d.repairs.erase(std::unique(d.repairs.begin(), d.repairs.end()), d.repairs.end());
+  d.triangles.reserve(3 * tris.size());
+  for (const auto& t : tris)
+    d.triangles.insert(d.triangles.end(), t.begin(), t.end());
+  return d;
+}
+
+} // namespace delone

@@ -1,0 +1,223 @@
+// remesh.enet: an epsilon-net of the input surface under a metric, connected as the dual of
+// its Voronoi diagram, with the guarantees measured in the report.
+#include "enet_remesher.hpp"
+#include "operations.hpp"
+
+#include <delone_common/hausdorff_distance.hpp>
+#include <delone_common/plugin_host.hpp>
+#include <delone_common/triangle_quality.hpp>
+
+#include <chrono>
+#include <cmath>
+
+namespace delone::remesh {
+namespace {
+
+constexpr const char* kSchema = R"json({
+  "type": "object",
+  "title": "Epsilon-net remesh",
+  "properties": {
+    "metric": {"type": "string", "enum": ["euclidean", "curvature", "isophotic", "graded"], "default": "curvature",
+      "title": "Metric",
+      "description": "euclidean: arc length; curvature: the root-curvature metric |II| + delta I (fewest vertices for a given Hausdorff error); isophotic: I + s^2 III (normals vary evenly); graded: arc length over a 1-Lipschitz local feature size."},
+    "vertices": {"type": "integer", "default": 5000, "minimum": 4, "maximum": 50000000,
+      "title": "Vertices", "description": "Target vertex count (the net's greedy size; repairs may add a few). Ignored when epsilon is above 0."},
+    "epsilon": {"type": "number", "default": 0, "minimum": 0,
+      "title": "Epsilon", "description": "Target covering radius in the metric's units (model units for euclidean; their square root for curvature; dimensionless for graded); 0 uses the vertex count."},
+    "delta": {"type": "number", "default": 1, "exclusiveMinimum": 0, "maximum": 1000000,
+      "title": "Delta", "description": "curvature: the convexification delta (paper 001 section 3), divided by the bounding-box diagonal; larger spends more vertices on flat parts."},
+    "isophotic_scale": {"type": "number", "default": 0.02, "exclusiveMinimum": 0, "maximum": 100,
+      "title": "Isophotic scale", "description": "isophotic: s in I + s^2 III, relative to the bounding-box diagonal."},
+    "max_anisotropy": {"type": "number", "default": 2, "minimum": 1, "maximum": 100,
+      "title": "Maximum anisotropy", "description": "Largest stretch of a metric's unit disk; bounds the output's angles (1: isotropic)."},
+    "seed": {"type": "integer", "default": 1, "minimum": 0, "maximum": 4294967295,
+      "title": "Seed", "description": "Picks the first site; the same seed gives the same output."},
+    "resolution": {"type": "number", "default": 4, "minimum": 1, "maximum": 64,
+      "title": "Resolution", "description": "Fine sampling density: its edges are at most epsilon / resolution in the metric (the input is refined where needed)."},
+    "max_samples": {"type": "integer", "default": 4000000, "minimum": 1000, "maximum": 200000000,
+      "title": "Sample limit", "description": "Most vertices of the fine sampling; refinement stops there (reported)."},
+    "preserve_boundary": {"type": "boolean", "default": true,
+      "title": "Preserve boundary", "description": "Boundary loops are sampled along themselves, so the output keeps the input's boundary."},
+    "feature_angle": {"type": "number", "default": 60, "minimum": 0, "maximum": 180,
+      "title": "Feature angle (degrees)", "description": "Creases whose faces' normals differ by more are kept as constraints; 0 keeps none."},
+    "subdivision": {"type": "string", "enum": ["none", "catmark", "loop"], "default": "none",
+      "title": "Subdivision", "description": "catmark or loop: the input is a control cage; positions and curvature come from its limit surface (OpenSubdiv)."},
+    "curvature_neighbors": {"type": "integer", "default": 24, "minimum": 8, "maximum": 256,
+      "title": "Curvature neighbours", "description": "Nearest vertices in each jet fit."},
+    "repair_rounds": {"type": "integer", "default": 60, "minimum": 0, "maximum": 10000,
+      "title": "Repair rounds", "description": "Rounds of site insertion that remove orphans and non-manifold dual parts."},
+    "hausdorff_samples": {"type": "integer", "default": 200000, "minimum": 0, "maximum": 100000000,
+      "title": "Hausdorff samples", "description": "Area-uniform samples per mesh for the reported Hausdorff distance (0: not measured)."}
+  }
+})json";
+
+nlohmann::json topology_json(const Topology& t) {
+  return {{"vertices", t.vertices},
+          {"faces", t.faces},
+          {"components", t.components},
+          {"boundary_loops", t.boundary_loops},
+          {"genus", t.genus >= 0 ? nlohmann::json(t.genus) : nlohmann::json(nullptr)},
+          {"manifold", t.manifold()},
+          {"closed", t.closed()},
+          {"orientable", t.orientable}};
+}
+
+delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs, size_t,
+                  delone_mesh* output) {
+  return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& p) {
+    EnetOptions o;
+    o.metric = parse_metric_kind(p["metric"]);
+    o.vertices = p["vertices"];
+    o.epsilon = p["epsilon"];
+    o.delta = p["delta"];
+    o.isophotic_scale = p["isophotic_scale"];
+    o.max_anisotropy = p["max_anisotropy"];
+    o.seed = p["seed"];
+    o.resolution = p["resolution"];
+    o.max_samples = p["max_samples"];
+    o.preserve_boundary = p["preserve_boundary"];
+    o.feature_angle = p["feature_angle"];
+    o.curvature_neighbors = p["curvature_neighbors"];
+    o.repair_rounds = p["repair_rounds"];
+    const std::string subdivision = p["subdivision"];
+    const size_t hausdorff_samples = p["hausdorff_samples"];
+
+    const SurfaceMesh input = host.read(inputs[0]);
+    if (input.triangle_count() == 0)
+      throw PluginError(DELONE_ERROR_BAD_INPUT, "remesh.enet needs a triangle mesh; the input has no triangles");
+    const Topology before = compute_topology(input);
+    if (!before.manifold())
+      throw PluginError(DELONE_ERROR_BAD_INPUT,
+                        "remesh.enet needs a 2-manifold input: it has " + std::to_string(before.non_manifold_edges) +
+                            " non-manifold edges, " + std::to_string(before.non_manifold_vertices) +
+                            " non-manifold vertices and " + std::to_string(before.degenerate_faces) +
+                            " faces with a repeated vertex");
+    const QualitySummary input_quality = summarize_quality(input);
+    if (input_quality.degenerate > 0)
+      throw PluginError(DELONE_ERROR_BAD_INPUT, "remesh.enet: the input has " +
+                                                    std::to_string(input_quality.degenerate) +
+                                                    " zero-area triangles; remove them first");
+    const double scale = input.diagonal();
+
+    const char* current = "curvature";
+    const StageFn stage = [&](const char* name, double f) {
+      static const std::pair<const char*, std::pair<double, double>> spans[] = {
+          {"curvature", {0.0, 0.1}}, {"sampling", {0.1, 0.2}}, {"farthest point", {0.2, 0.6}},
+          {"dual", {0.6, 0.62}},     {"repair", {0.62, 0.8}},  {"packing", {0.8, 0.85}}};
+      double base = 0.85, span = 0;
+      for (const auto& [n, s] : spans)
+        if (std::string(n) == name) base = s.first, span = s.second - s.first;
+      current = name;
+      host.progress(base + span * std::min(1.0, f), name);
+    };
+    auto clock = [] { return std::chrono::steady_clock::now(); };
+    auto seconds = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+
+    FineSurface fine;
+    double eps = 0;
+    auto t0 = clock();
+    if (subdivision != "none") {
+      throw PluginError(DELONE_ERROR_UNSUPPORTED, "remesh.enet: subdivision = " + subdivision +
+                                                       " is not available in this build");
+    }
+    fine = mesh_fine_surface(input, o, stage, &eps);
+    auto t1 = clock();
+    host.stage_time("fine sampling", seconds(t0, t1));
+    if (fine.refinement.limited)
+      host.log(DELONE_LOG_WARNING, "remesh.enet: the fine sampling reached max_samples (" +
+                                       std::to_string(o.max_samples) +
+                                       "); distances are coarser than resolution asks");
+    EnetResult r = build_enet(std::move(fine), o, eps, stage);
+    auto t2 = clock();
+    host.stage_time("net and dual", seconds(t1, t2));
+    (void)current;
+
+    const Topology after = compute_topology(r.mesh);
+    const QualitySummary q = summarize_quality(r.mesh);
+    const bool topology_kept = after.manifold() && after.components == before.components &&
+                               after.genus == before.genus && after.boundary_loops == before.boundary_loops;
+    if (!r.repaired || !topology_kept)
+      host.log(DELONE_LOG_WARNING, "remesh.enet: the dual is not a 2-manifold with the input's topology after " +
+                                       std::to_string(r.repair_rounds) +
+                                       " repair rounds; raise vertices, resolution or repair_rounds");
+
+    delone_mesh out = host.create(r.mesh);
+    struct Guard {
+      delone_mesh m;
+      ~Guard() {
+        if (m) services->mesh_destroy(m);
+      }
+    } guard{out};
+    host.set_attribute(out, "_EPSILON", DELONE_DOMAIN_VERTEX, 1, r.epsilon);
+
+    nlohmann::json report = {
+        {"metric", p["metric"]},
+        {"vertices", r.mesh.vertex_count()},
+        {"triangles", r.mesh.triangle_count()},
+        {"target_vertices", o.epsilon > 0 ? nlohmann::json(nullptr) : nlohmann::json(o.vertices)},
+        {"target_epsilon", o.epsilon > 0 ? nlohmann::json(o.epsilon) : nlohmann::json(nullptr)},
+        {"covering_radius", r.covering_radius},
+        {"packing_radius", r.packing_radius},
+        {"greedy_radius", r.greedy_radius},
+        {"estimated_epsilon", r.estimated_epsilon},
+        {"metric_area", r.metric_area},
+        {"sites", {{"seeds", r.seed_sites}, {"greedy", r.greedy_sites}, {"repairs", r.repair_sites}}},
+        {"repair", {{"rounds", r.repair_rounds},
+                    {"orphans", r.orphans_repaired},
+                    {"non_disk_cells", r.non_disk_repaired},
+                    {"non_manifold", r.non_manifold_repaired},
+                    {"manifold", r.repaired}}},
+        {"fine_sampling", {{"vertices", r.fine.mesh.vertex_count()},
+                           {"triangles", r.fine.mesh.triangle_count()},
+                           {"added_vertices", r.fine.refinement.added_vertices},
+                           {"longest_edge", r.fine.refinement.longest},
+                           {"limited", r.fine.refinement.limited},
+                           {"constrained_edges", r.fine.constrained.size()},
+                           {"corners", r.fine.corners.size()}}},
+        {"topology_before", topology_json(before)},
+        {"topology_after", topology_json(after)},
+        {"topology_preserved", topology_kept},
+        {"min_angle", q.min_angle},
+        {"mean_min_angle", q.mean_min_angle},
+        {"angle_histogram", q.angle_histogram},
+    };
+    if (hausdorff_samples > 0 && r.mesh.triangle_count() > 0) {
+      auto t3 = clock();
+      const OneSidedDistance to_input = one_sided_distance(host, r.mesh, inputs[0], hausdorff_samples, o.seed,
+                                                           0.85, 0.075, "hausdorff");
+      const OneSidedDistance to_output =
+          one_sided_distance(host, input, out, hausdorff_samples, o.seed + 1, 0.925, 0.075, "hausdorff");
+      const double h = std::max(to_input.max, to_output.max);
+      report["hausdorff"] = {{"max", h},
+                             {"relative", scale > 0 ? h / scale : 0.0},
+                             {"diagonal", scale},
+                             {"output_to_input", to_input.to_json()},
+                             {"input_to_output", to_output.to_json()}};
+      host.stage_time("hausdorff", seconds(t3, clock()));
+    }
+    host.report({{"remesh", report}});
+    *output = out;
+    guard.m = nullptr;
+    host.progress(1, "done");
+  });
+}
+
+} // namespace
+
+const delone_operation_desc enet_operation = {
+    sizeof(delone_operation_desc),
+    "remesh.enet",
+    "Epsilon-net remesh",
+    "Remeshes a surface into an epsilon-net (greedy farthest-point sampling, Gonzalez) under a metric "
+    "(euclidean, root-curvature, isophotic or graded; Clarkson), with geodesic distances by Dijkstra on a "
+    "fine sampling, connected as the dual of the net's Voronoi diagram in that metric; orphans and "
+    "non-manifold parts of the dual are repaired by adding sites. Reports the covering and packing radii, "
+    "the Hausdorff distance to the input, topology before and after and the minimum angle; the vertex "
+    "attribute _EPSILON holds each vertex's Voronoi cell radius.",
+    kSchema,
+    DELONE_OP_CONCURRENT | DELONE_OP_PRODUCES_MESH,
+    1,
+    1,
+    run};
+
+} // namespace delone::remesh

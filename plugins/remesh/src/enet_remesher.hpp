@@ -1,0 +1,75 @@
+// remesh.enet's algorithm on plain data: curvature, metric, fine sampling, greedy
+// farthest-point net, Voronoi dual and its repair. The operation (enet_operation.cpp) adds the
+// engine: parameters, progress, the report, the Hausdorff measurement.
+#pragma once
+
+#include <delone_common/farthest_point_sampling.hpp>
+#include <delone_common/mesh_topology.hpp>
+#include <delone_common/surface_metric.hpp>
+#include <delone_common/voronoi_dual.hpp>
+
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace delone::remesh {
+
+struct EnetOptions {
+  MetricKind metric = MetricKind::Curvature;
+  size_t vertices = 5000; // target, when epsilon is 0
+  double epsilon = 0;     // target covering radius in metric units (0: use vertices)
+  double delta = 1;       // curvature: delta = this / bounding-box diagonal
+  double isophotic_scale = 0.02; // isophotic: s = this * diagonal
+  double max_anisotropy = 2;
+  double feature_size_min = 0.002, feature_size_max = 0.1; // graded: F clamped, times diagonal
+  uint64_t seed = 1;
+  double resolution = 4; // fine edges at most epsilon / resolution in the metric
+  size_t max_samples = 4000000;
+  bool preserve_boundary = true;
+  double feature_angle = 60; // degrees; 0 keeps no crease
+  size_t curvature_neighbors = 24;
+  size_t repair_rounds = 60;
+};
+
+// The fine sampling: a refinement of the input (or of a limit surface) with its metric.
+struct FineSurface {
+  SurfaceMesh mesh;
+  std::vector<MetricTensor> metric;
+  std::vector<uint64_t> constrained; // boundary and crease edges kept
+  std::vector<uint32_t> corners;
+  size_t input_vertices = 0;
+  MetricRefinement refinement;
+};
+
+struct EnetResult {
+  SurfaceMesh mesh;             // the net's sites connected by the dual
+  std::vector<float> epsilon;   // per output vertex: its Voronoi cell's circumradius
+  std::vector<uint32_t> sites;  // fine vertex of each output vertex
+  FineSurface fine;
+  MetricGraph graph;
+  std::vector<uint32_t> owner;  // nearest site of each fine vertex
+  std::vector<double> distance; // distance of each fine vertex to its site
+  double estimated_epsilon = 0; // the epsilon the fine sampling was made for
+  double covering_radius = 0;   // max over fine vertices of the distance to the net
+  double greedy_radius = 0;     // distance of the last greedy site when inserted
+  double packing_radius = 0;    // min distance between two sites
+  size_t greedy_sites = 0, seed_sites = 0, repair_sites = 0, repair_rounds = 0;
+  size_t orphans_repaired = 0, non_disk_repaired = 0, non_manifold_repaired = 0;
+  bool repaired = false; // the dual became a 2-manifold within the rounds
+  double metric_area = 0;
+};
+
+using StageFn = std::function<void(const char* stage, double fraction)>; // may throw to cancel
+
+// The fine surface of a triangle mesh: jet-fitted curvature, the metric, red-green refinement.
+FineSurface mesh_fine_surface(const SurfaceMesh& input, const EnetOptions& options, const StageFn& stage,
+                              double* estimated_epsilon);
+
+// Greedy net, dual and repair on a fine surface.
+EnetResult build_enet(FineSurface fine, const EnetOptions& options, double estimated_epsilon,
+                      const StageFn& stage);
+
+// Measures the metric area (integral of sqrt det of the tangent tensor) of a mesh.
+double metric_area(const SurfaceMesh& mesh, const std::vector<MetricTensor>& metric);
+
+} // namespace delone::remesh
