@@ -17,7 +17,9 @@ add_library(delone_plugin_common STATIC
   src/farthest_point_sampling.cpp
   src/voronoi_dual.cpp
   src/feature_edges.cpp
-  src/hausdorff_distance.cpp)
+  src/hausdorff_distance.cpp
+  src/triangle_distance.cpp
+  src/edge_flips.cpp)
 delone_strict(delone_plugin_common)
 target_include_directories(delone_plugin_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(delone_plugin_common PUBLIC delone_headers nlohmann_json::nlohmann_json TBB::tbb Eigen3::Eigen

@@ -40,7 +40,7 @@ FeatureEdges feature_edges(const SurfaceMesh& mesh, double feature_angle_degrees
     }
     i = j;
   }
-  // Creases of fewer than three edges are noise (a scanned or coarse mesh), not features.
+  // Creases of fewer than five edges are noise (a scanned or coarse mesh), not features.
   if (f.crease_edges > 0) {
     std::vector<uint32_t> parent;
     std::vector<uint32_t> verts;
@@ -68,8 +68,8 @@ FeatureEdges feature_edges(const SurfaceMesh& mesh, double feature_angle_degrees
       ++size[find(idx(uint32_t(e >> 32)))];
     std::vector<uint64_t> kept;
     for (uint64_t e : f.edges)
-      if (size[find(idx(uint32_t(e >> 32)))] >= 3) kept.push_back(e);
-    f.crease_edges -= f.edges.size() - kept.size(); // boundary loops have at least 3 edges
+      if (size[find(idx(uint32_t(e >> 32)))] >= 5) kept.push_back(e);
+    f.crease_edges -= f.edges.size() - kept.size(); // boundary loops are kept whole
     f.edges.swap(kept);
   }
   std::vector<uint32_t> ends;

@@ -38,7 +38,7 @@ constexpr const char* kSchema = R"json({
       "title": "Sample limit", "description": "Most vertices of the fine sampling; refinement stops there (reported)."},
     "preserve_boundary": {"type": "boolean", "default": true,
       "title": "Preserve boundary", "description": "Boundary loops are sampled along themselves, so the output keeps the input's boundary."},
-    "feature_angle": {"type": "number", "default": 60, "minimum": 0, "maximum": 180,
+    "feature_angle": {"type": "number", "default": 75, "minimum": 0, "maximum": 180,
       "title": "Feature angle (degrees)", "description": "Creases whose faces' normals differ by more are kept as constraints; 0 keeps none."},
     "subdivision": {"type": "string", "enum": ["none", "catmark", "loop"], "default": "none",
       "title": "Subdivision", "description": "catmark or loop: the input is a control cage; positions and curvature come from its limit surface (OpenSubdiv)."},
@@ -46,6 +46,14 @@ constexpr const char* kSchema = R"json({
       "title": "Curvature neighbours", "description": "Nearest vertices in each jet fit."},
     "repair_rounds": {"type": "integer", "default": 60, "minimum": 0, "maximum": 10000,
       "title": "Repair rounds", "description": "Rounds of site insertion that remove orphans and non-manifold dual parts."},
+    "adapt": {"type": "boolean", "default": true,
+      "title": "Error-driven sites", "description": "With a vertex target: the greedy net takes all but error_share of the count; the rest go, in rounds, to the fine vertices farthest from the output in the worst cells (input details below the metric's resolution). Off: the pure net."},
+    "error_share": {"type": "number", "default": 0.05, "minimum": 0, "maximum": 0.5,
+      "title": "Error share", "description": "With adapt: the share of the vertex count placed by error."},
+    "smoothing": {"type": "integer", "default": 2, "minimum": 0, "maximum": 50,
+      "title": "Lloyd steps", "description": "Steps moving each greedy site to its cell's centroid in the metric (rounder cells, larger angles; the covering and packing radii reported are those after them). 0: the greedy net as is."},
+    "flip_angle": {"type": "number", "default": 10, "minimum": 0, "maximum": 60,
+      "title": "Flip angle (degrees)", "description": "Edges between faces within this angle of coplanar are flipped where that raises the smallest angle (the dual's connectivity, improved like a Delaunay triangulation); 0: the dual as is."},
     "hausdorff_samples": {"type": "integer", "default": 200000, "minimum": 0, "maximum": 100000000,
       "title": "Hausdorff samples", "description": "Area-uniform samples per mesh for the reported Hausdorff distance (0: not measured)."}
   }
@@ -79,6 +87,10 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     o.feature_angle = p["feature_angle"];
     o.curvature_neighbors = p["curvature_neighbors"];
     o.repair_rounds = p["repair_rounds"];
+    o.adapt = p["adapt"].get<bool>() ? 1 : 0;
+    o.error_share = p["error_share"];
+    o.flip_angle = p["flip_angle"];
+    o.smoothing = p["smoothing"];
     const std::string subdivision = p["subdivision"];
     const size_t hausdorff_samples = p["hausdorff_samples"];
 
@@ -103,7 +115,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     const StageFn stage = [&](const char* name, double f) {
       static const std::pair<const char*, std::pair<double, double>> spans[] = {
           {"curvature", {0.0, 0.1}}, {"sampling", {0.1, 0.2}}, {"farthest point", {0.2, 0.6}},
-          {"dual", {0.6, 0.62}},     {"repair", {0.62, 0.8}},  {"packing", {0.8, 0.85}}};
+          {"dual", {0.6, 0.62}},     {"repair", {0.62, 0.66}}, {"smoothing", {0.66, 0.7}},  {"adapt", {0.7, 0.8}},
+          {"packing", {0.8, 0.85}}};
       double base = 0.85, span = 0;
       for (const auto& [n, s] : spans)
         if (std::string(n) == name) base = s.first, span = s.second - s.first;
@@ -161,12 +174,13 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         {"greedy_radius", r.greedy_radius},
         {"estimated_epsilon", r.estimated_epsilon},
         {"metric_area", r.metric_area},
-        {"sites", {{"seeds", r.seed_sites}, {"greedy", r.greedy_sites}, {"repairs", r.repair_sites}}},
+        {"sites", {{"seeds", r.seed_sites}, {"greedy", r.greedy_sites}, {"error", r.error_sites}, {"repairs", r.repair_sites}}},
         {"repair", {{"rounds", r.repair_rounds},
                     {"orphans", r.orphans_repaired},
                     {"non_disk_cells", r.non_disk_repaired},
                     {"non_manifold", r.non_manifold_repaired},
                     {"manifold", r.repaired}}},
+        {"flips", r.flips},
         {"fine_sampling", {{"vertices", r.fine.mesh.vertex_count()},
                            {"triangles", r.fine.mesh.triangle_count()},
                            {"added_vertices", r.fine.refinement.added_vertices},

@@ -1,12 +1,17 @@
 #include "enet_remesher.hpp"
 
+#include <delone_common/edge_flips.hpp>
 #include <delone_common/feature_edges.hpp>
 #include <delone_common/triangle_quality.hpp>
+#include <delone_common/triangle_distance.hpp>
 #include <delone_common/vertex_normals.hpp>
+
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace delone::remesh {
 namespace {
@@ -92,16 +97,85 @@ FineSurface mesh_fine_surface(const SurfaceMesh& input, const EnetOptions& o, co
   return fine;
 }
 
-EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_epsilon, const StageFn& stage) {
-  EnetResult r;
-  r.estimated_epsilon = estimated_epsilon;
-  r.fine = std::move(fine);
+namespace {
+
+// Distance of every fine vertex to the output triangles around its site: the local
+// approximation error (the nearest output triangle is almost always one of them).
+std::vector<double> local_errors(const SurfaceMesh& fine, const SurfaceMesh& out, const std::vector<uint32_t>& owner) {
+  const size_t ns = out.vertex_count();
+  std::vector<uint32_t> offset(ns + 1, 0), fan;
+  for (uint32_t v : out.triangles)
+    ++offset[v + 1];
+  for (size_t s = 0; s < ns; ++s)
+    offset[s + 1] += offset[s];
+  fan.resize(offset[ns]);
+  std::vector<uint32_t> fill(offset.begin(), offset.end() - 1);
+  for (uint32_t t = 0; t < out.triangle_count(); ++t)
+    for (int j = 0; j < 3; ++j)
+      fan[fill[out.triangles[3 * t + j]]++] = t;
+  const SurfaceMesh& m = fine;
+  std::vector<double> error(m.vertex_count(), 0);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, m.vertex_count(), 4096), [&](const tbb::blocked_range<size_t>& range) {
+    for (size_t v = range.begin(); v != range.end(); ++v) {
+      const uint32_t s = owner[v];
+      if (s >= ns) continue;
+      double best = std::numeric_limits<double>::infinity();
+      const Vec3 p = m.vertex(v);
+      for (uint32_t e = offset[s]; e < offset[s + 1]; ++e) {
+        const auto t = out.triangle(fan[e]);
+        best = std::min(best, point_triangle_distance(p, out.vertex(t[0]), out.vertex(t[1]), out.vertex(t[2])));
+      }
+      error[v] = std::isfinite(best) ? best : 0;
+    }
+  });
+  return error;
+}
+
+// One Lloyd step on the fine surface: the new site of each cell (constrained sites stay).
+std::vector<uint32_t> lloyd_step(const SurfaceMesh& m, const std::vector<MetricTensor>& metric, const MetricGraph& g,
+                                 const FarthestPointSampler& sampler) {
+  const size_t n = m.vertex_count(), ns = sampler.sites().size();
+  std::vector<double> weight(n, 0);
+  for (size_t t = 0; t < m.triangle_count(); ++t) {
+    const auto v = m.triangle(t);
+    const Vec3 nrm = cross(sub(m.vertex(v[1]), m.vertex(v[0])), sub(m.vertex(v[2]), m.vertex(v[0])));
+    const double area = 0.5 * norm(nrm) / 3;
+    for (uint32_t i : v)
+      weight[i] += area * metric_area_density(metric[i], nrm);
+  }
+  std::vector<std::array<double, 4>> centroid(ns, {0, 0, 0, 0});
+  for (size_t v = 0; v < n; ++v) {
+    const uint32_t s = sampler.owner()[v];
+    if (s >= ns) continue;
+    const Vec3 p = m.vertex(v);
+    for (int c = 0; c < 3; ++c)
+      centroid[s][size_t(c)] += weight[v] * p[size_t(c)];
+    centroid[s][3] += weight[v];
+  }
+  std::vector<uint32_t> best(sampler.sites());
+  std::vector<double> best_d(ns, std::numeric_limits<double>::infinity());
+  for (uint32_t v = 0; v < n; ++v) {
+    const uint32_t s = sampler.owner()[v];
+    if (s >= ns || g.vertex_constrained[sampler.sites()[s]] || g.vertex_constrained[v] || centroid[s][3] <= 0)
+      continue;
+    const Vec3 c = {centroid[s][0] / centroid[s][3], centroid[s][1] / centroid[s][3], centroid[s][2] / centroid[s][3]};
+    const double d = norm(sub(m.vertex(v), c));
+    if (d < best_d[s]) best_d[s] = d, best[s] = v;
+  }
+  return best;
+}
+
+// One greedy net on the fine surface and its repaired dual, into r.
+void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
   const SurfaceMesh& m = r.fine.mesh;
   r.metric_area = metric_area(m, r.fine.metric);
   r.graph = build_metric_graph(m, r.fine.metric, r.fine.constrained);
   const size_t n = m.vertex_count();
-  FarthestPointSampler sampler(r.graph);
+  auto sampler = std::make_unique<FarthestPointSampler>(r.graph);
   constexpr double inf = std::numeric_limits<double>::infinity();
+  r.seed_sites = r.greedy_sites = r.repair_sites = r.repair_rounds = r.error_sites = 0;
+  r.orphans_repaired = r.non_disk_repaired = r.non_manifold_repaired = 0;
+  r.greedy_radius = 0;
 
   // Corners of the constraint curves are sites from the start, then one seeded vertex; the
   // farthest vertex then reaches every component and constraint curve left (infinite first).
@@ -149,44 +223,136 @@ EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_e
     radius = trial.covering_radius();
     std::fill(is_site.begin(), is_site.end(), 0);
   }
-  r.seed_sites = seed(sampler);
+  r.seed_sites = seed(*sampler);
   std::vector<uint8_t> interior;
   if (constrained) {
     // The curves first, to half the epsilon (as Delaunay refinement protects boundaries: a
     // point beside a curve is then never the farthest), then only the rest of the surface, so
     // no curve vertex becomes a site just beside an interior one.
-    sampler.set_candidates(&r.graph.vertex_constrained);
-    greedy(sampler, target, 0.5 * radius, true);
+    sampler->set_candidates(&r.graph.vertex_constrained);
+    greedy(*sampler, target, 0.5 * radius, true);
     interior.resize(n);
     for (size_t v = 0; v < n; ++v)
       interior[v] = !r.graph.vertex_constrained[v];
-    sampler.set_candidates(&interior);
+    sampler->set_candidates(&interior);
   }
-  greedy(sampler, target, o.epsilon, true);
+  // With adapt, part of the count is kept for the places the net approximates worst.
+  const size_t reserve = o.adapt > 0 && o.epsilon <= 0 ? size_t(o.error_share * double(target)) : 0;
+  greedy(*sampler, target - reserve, o.epsilon, true);
 
   // The dual, repaired until it is a 2-manifold (paper 002 section 5: added sites remove orphans).
   stage("dual", 0);
-  VoronoiDual dual = voronoi_dual(m, sampler.owner(), sampler.distance(), sampler.sites());
-  for (; !dual.manifold() && r.repair_rounds < o.repair_rounds; ++r.repair_rounds) {
-    r.orphans_repaired += dual.orphan_pieces;
-    r.non_disk_repaired += dual.non_disk_cells;
-    r.non_manifold_repaired += dual.non_manifold_edges + dual.non_manifold_vertices + dual.lonely_sites;
-    for (uint32_t v : dual.repairs)
-      if (insert(sampler, v)) ++r.repair_sites;
-    stage("repair", double(r.repair_rounds + 1) / double(o.repair_rounds));
-    dual = voronoi_dual(m, sampler.owner(), sampler.distance(), sampler.sites());
+  VoronoiDual dual = voronoi_dual(m, sampler->owner(), sampler->distance(), sampler->sites());
+  auto positions = [&] {
+    SurfaceMesh out;
+    out.positions.reserve(3 * sampler->sites().size());
+    for (uint32_t v : sampler->sites()) {
+      const Vec3 p = m.vertex(v);
+      out.positions.insert(out.positions.end(), p.begin(), p.end());
+    }
+    return out;
+  };
+  auto repair = [&] {
+    for (size_t round = 0; !dual.manifold() && round < o.repair_rounds; ++round, ++r.repair_rounds) {
+      r.orphans_repaired += dual.orphan_pieces;
+      r.non_disk_repaired += dual.non_disk_cells;
+      r.non_manifold_repaired += dual.non_manifold_edges + dual.non_manifold_vertices + dual.lonely_sites;
+      for (uint32_t v : dual.repairs)
+        if (insert(*sampler, v)) ++r.repair_sites;
+      stage("repair", double(round + 1) / double(o.repair_rounds));
+      dual = voronoi_dual(m, sampler->owner(), sampler->distance(), sampler->sites());
+    }
+  };
+  repair();
+  // Lloyd relaxation of the greedy sites (not the corners and curve sites): each moves to the
+  // fine vertex of its cell nearest the cell's centroid in the metric's area measure; cells
+  // become rounder, so the dual's angles open up, and the covering radius changes little.
+  for (size_t it = 0; it < o.smoothing && dual.manifold(); ++it) {
+    stage("smoothing", double(it) / double(o.smoothing));
+    const std::vector<uint32_t> moved = lloyd_step(m, r.fine.metric, r.graph, *sampler);
+    sampler = std::make_unique<FarthestPointSampler>(r.graph);
+    std::fill(is_site.begin(), is_site.end(), 0);
+    if (constrained) sampler->set_candidates(&interior);
+    for (uint32_t v : moved)
+      insert(*sampler, v);
+    dual = voronoi_dual(m, sampler->owner(), sampler->distance(), sampler->sites());
+    repair();
+  }
+  // Error-driven insertion: the fine vertex farthest from the output in each of the worst
+  // cells becomes a site, in rounds, until the reserve is spent.
+  for (size_t round = 0; r.error_sites < reserve && dual.manifold() && round < 8 * o.adapt; ++round) {
+    stage("adapt", double(r.error_sites) / double(reserve));
+    SurfaceMesh out = positions();
+    out.triangles = dual.triangles;
+    const std::vector<double> error = local_errors(m, out, sampler->owner());
+    const size_t ns = sampler->sites().size();
+    // A candidate keeps half the greedy radius from every site, and no two are taken in
+    // neighbouring cells in one round (one detail seen from both sides would give two sites).
+    const double keep_off = 0.5 * r.greedy_radius;
+    std::vector<uint32_t> worst(ns, 0xffffffffu);
+    for (uint32_t v = 0; v < n; ++v) {
+      const uint32_t s = sampler->owner()[v];
+      if (s >= ns || error[v] <= 0 || sampler->distance()[v] < keep_off) continue;
+      if (worst[s] == 0xffffffffu || error[v] > error[worst[s]]) worst[s] = v;
+    }
+    std::vector<uint32_t> order;
+    for (uint32_t s = 0; s < ns; ++s)
+      if (worst[s] != 0xffffffffu) order.push_back(s);
+    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+      return error[worst[a]] > error[worst[b]] || (error[worst[a]] == error[worst[b]] && a < b);
+    });
+    std::vector<std::vector<uint32_t>> neighbours(ns);
+    for (size_t t = 0; t < dual.triangles.size(); t += 3)
+      for (int j = 0; j < 3; ++j)
+        neighbours[dual.triangles[t + size_t(j)]].push_back(dual.triangles[t + size_t(j + 1) % 3]);
+    std::vector<uint8_t> blocked(ns, 0);
+    const size_t take = std::max<size_t>(1, std::min(reserve - r.error_sites, reserve / 6 + 1));
+    size_t taken = 0;
+    for (size_t i = 0; i < order.size() && taken < take; ++i) {
+      const uint32_t s = order[i];
+      if (blocked[s]) continue;
+      if (insert(*sampler, worst[s])) ++r.error_sites, ++taken;
+      blocked[s] = 1;
+      for (uint32_t t : neighbours[s])
+        blocked[t] = 1;
+    }
+    if (taken == 0) break;
+    dual = voronoi_dual(m, sampler->owner(), sampler->distance(), sampler->sites());
+    repair();
   }
   r.repaired = dual.manifold();
 
-  r.sites = sampler.sites();
-  r.owner = sampler.owner();
-  r.distance = sampler.distance();
+  r.sites = sampler->sites();
+  r.owner = sampler->owner();
+  r.distance = sampler->distance();
+  r.mesh.positions.clear();
   r.mesh.positions.reserve(3 * r.sites.size());
   for (uint32_t v : r.sites) {
     const Vec3 p = m.vertex(v);
     r.mesh.positions.insert(r.mesh.positions.end(), p.begin(), p.end());
   }
   r.mesh.triangles = std::move(dual.triangles);
+}
+
+} // namespace
+
+EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_epsilon, const StageFn& stage) {
+  EnetResult r;
+  r.estimated_epsilon = estimated_epsilon;
+  r.fine = std::move(fine);
+  net_and_dual(r, o, stage);
+  if (o.flip_angle > 0) {
+    std::vector<uint8_t> keep(r.sites.size());
+    for (size_t s = 0; s < r.sites.size(); ++s)
+      keep[s] = r.graph.vertex_constrained[r.sites[s]];
+    FlipOptions fo;
+    fo.max_normal_angle = o.flip_angle;
+    r.flips = improve_by_flips(r.mesh, keep, fo);
+  }
+  const SurfaceMesh& m = r.fine.mesh;
+  const size_t n = m.vertex_count();
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  r.covering_radius = 0;
   r.epsilon.assign(r.sites.size(), 0.f);
   for (size_t v = 0; v < n; ++v) {
     if (r.owner[v] >= r.sites.size() || r.distance[v] == inf) continue;

@@ -26,9 +26,13 @@ struct EnetOptions {
   double resolution = 4; // fine edges at most epsilon / resolution in the metric
   size_t max_samples = 4000000;
   bool preserve_boundary = true;
-  double feature_angle = 60; // degrees; 0 keeps no crease
+  double feature_angle = 75; // degrees; 0 keeps no crease
   size_t curvature_neighbors = 24;
   size_t repair_rounds = 60;
+  size_t adapt = 0;         // error-driven insertion rounds (times 8) after the greedy net
+  double error_share = 0.05; // with adapt: the share of the vertex count they place
+  size_t smoothing = 2;      // Lloyd steps on the greedy sites
+  double flip_angle = 10;    // angle-improving flips between faces this close to coplanar (0: none)
 };
 
 // The fine sampling: a refinement of the input (or of a limit surface) with its metric.
@@ -53,8 +57,9 @@ struct EnetResult {
   double covering_radius = 0;   // max over fine vertices of the distance to the net
   double greedy_radius = 0;     // distance of the last greedy site when inserted
   double packing_radius = 0;    // min distance between two sites
-  size_t greedy_sites = 0, seed_sites = 0, repair_sites = 0, repair_rounds = 0;
+  size_t greedy_sites = 0, seed_sites = 0, repair_sites = 0, repair_rounds = 0, error_sites = 0;
   size_t orphans_repaired = 0, non_disk_repaired = 0, non_manifold_repaired = 0;
+  size_t flips = 0;
   bool repaired = false; // the dual became a 2-manifold within the rounds
   double metric_area = 0;
 };
