@@ -70,6 +70,29 @@ Shape torus(double R, double r, int n, int m) {
   return s;
 }
 
+Shape cylinder(double r, double h, int n, int m) {
+  Shape s;
+  for (int j = 0; j <= m; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double u = 2 * M_PI * (i + 0.5 * (j % 2)) / n;
+      s.positions.insert(s.positions.end(), {r * std::cos(u), r * std::sin(u), h * j / m});
+      s.normals.insert(s.normals.end(), {float(std::cos(u)), float(std::sin(u)), 0.f});
+    }
+  auto id = [&](int i, int j) { return static_cast<uint32_t>(j * n + (i + n) % n); };
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < n; ++i) {
+      // Rows are staggered by half a step: alternate the split so triangles stay near equilateral.
+      if (j % 2 == 0) {
+        s.triangles.insert(s.triangles.end(), {id(i, j), id(i + 1, j), id(i, j + 1)});
+        s.triangles.insert(s.triangles.end(), {id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      } else {
+        s.triangles.insert(s.triangles.end(), {id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+        s.triangles.insert(s.triangles.end(), {id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      }
+    }
+  return s;
+}
+
 Shape ellipsoid(double a, double b, double c, int level) {
   Shape s = icosphere(1.0, level);
   for (size_t i = 0; i < s.positions.size() / 3; ++i) {

@@ -1,0 +1,252 @@
+// plugins/common's pieces of remesh.enet on plain data: jet-fitted curvature against the
+// analytic values, the greedy net's covering and packing radii against independent Dijkstra
+// runs, the refinement's and the flips' invariants, the dual's manifold checks.
+#include "analytic_shapes.hpp"
+#include "enet_remesher.hpp"
+
+#include <delone_common/curvature.hpp>
+#include <delone_common/edge_flips.hpp>
+#include <delone_common/mesh_topology.hpp>
+#include <delone_common/metric_refinement.hpp>
+#include <delone_common/surface_metric.hpp>
+#include <delone_common/vertex_normals.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+
+using namespace delone;
+
+namespace {
+
+SurfaceMesh to_surface(const test::Shape& s) {
+  SurfaceMesh m;
+  m.positions = s.positions;
+  m.triangles = s.triangles;
+  return m;
+}
+
+std::vector<CurvatureFrame> curvature_of(const SurfaceMesh& m) {
+  const std::vector<double> n = vertex_normals(m, NormalWeighting::Angle, 0).normals;
+  return estimate_curvature(m, n, CurvatureOptions{});
+}
+
+// Plain multi-source Dijkstra over the metric graph with the same constraint rule.
+std::vector<double> dijkstra(const MetricGraph& g, const std::vector<uint32_t>& sources) {
+  std::vector<double> d(g.vertex_count(), std::numeric_limits<double>::infinity());
+  using E = std::pair<double, uint32_t>;
+  std::priority_queue<E, std::vector<E>, std::greater<>> q;
+  for (uint32_t s : sources)
+    d[s] = 0, q.push({0, s});
+  while (!q.empty()) {
+    const auto [du, u] = q.top();
+    q.pop();
+    if (du > d[u]) continue;
+    for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e) {
+      const uint32_t v = g.target[e];
+      if (g.vertex_constrained[v] && !g.edge_constrained[e]) continue;
+      if (du + g.weight[e] < d[v]) d[v] = du + g.weight[e], q.push({d[v], v});
+    }
+  }
+  return d;
+}
+
+} // namespace
+
+TEST(Curvature, SphereHasBothPrincipalCurvaturesOneOverR) {
+  const double r = 2.5;
+  const auto k = curvature_of(to_surface(test::icosphere(r, 5)));
+  for (const auto& c : k) {
+    EXPECT_NEAR(c.k1, 1 / r, 0.02 / r);
+    EXPECT_NEAR(c.k2, 1 / r, 0.02 / r);
+  }
+}
+
+TEST(Curvature, CylinderHasOneOverRAndZeroAlongTheAxis) {
+  const double r = 1.5;
+  const test::Shape s = test::cylinder(r, 6, 240, 300);
+  const auto k = curvature_of(to_surface(s));
+  size_t checked = 0;
+  for (size_t i = 0; i < k.size(); ++i) {
+    const double z = s.positions[3 * i + 2];
+    if (z < 1 || z > 5) continue; // away from the boundary loops, where the fit is one-sided
+    EXPECT_NEAR(k[i].k1, 1 / r, 0.02 / r);
+    EXPECT_NEAR(k[i].k2, 0, 0.02 / r);
+    EXPECT_GT(std::abs(k[i].d2[2]), 0.99) << "the zero-curvature direction is the axis";
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000u);
+}
+
+TEST(Curvature, TorusMatchesTheFormulas) {
+  // Principal curvatures of the torus: 1/r around the tube and cos(v) / (R + r cos(v)) along it.
+  const double R = 3, r = 1;
+  const int n = 400, m = 160;
+  const test::Shape s = test::torus(R, r, n, m);
+  const auto k = curvature_of(to_surface(s));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      const double v = 2 * M_PI * j / m;
+      const double ka = 1 / r, kb = std::cos(v) / (R + r * std::cos(v));
+      const auto& c = k[size_t(i * m + j)];
+      EXPECT_NEAR(c.k1, std::max(ka, kb), 0.02 * ka);
+      EXPECT_NEAR(c.k2, std::min(ka, kb), 0.02 * ka);
+    }
+}
+
+TEST(MetricTensor, CurvatureMetricIsAbsoluteCurvaturePlusDeltaWithAnisotropyBound) {
+  CurvatureFrame c;
+  c.k1 = 4, c.k2 = -0.5; // a saddle: |H| + delta
+  MetricOptions o;
+  o.kind = MetricKind::Curvature;
+  o.delta = 0.5;
+  o.max_anisotropy = 100;
+  const MetricTensor m = metric_tensor(c, o);
+  EXPECT_NEAR(metric_length(m, m, c.d1), std::sqrt(4.5), 1e-12);
+  EXPECT_NEAR(metric_length(m, m, c.d2), std::sqrt(1.0), 1e-12);
+  o.max_anisotropy = 1.5; // the smaller eigenvalue is raised to 4.5 / 1.5^2 = 2
+  const MetricTensor b = metric_tensor(c, o);
+  EXPECT_NEAR(metric_length(b, b, c.d2), std::sqrt(2.0), 1e-12);
+  o.kind = MetricKind::Isophotic;
+  o.isophotic_scale = 0.5;
+  o.max_anisotropy = 100;
+  const MetricTensor iso = metric_tensor(c, o);
+  EXPECT_NEAR(metric_length(iso, iso, c.d1), std::sqrt(1 + 0.25 * 16), 1e-12);
+}
+
+TEST(MetricRefinement, EdgesEndShorterThanTheBoundAndTopologyAndConstraintsSurvive) {
+  SurfaceMesh m = to_surface(test::grid(6));
+  std::vector<MetricTensor> metric(m.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});
+  const Topology before = compute_topology(m);
+  std::vector<uint64_t> constrained;
+  for (size_t t = 0; t < m.triangle_count(); ++t)
+    for (int j = 0; j < 3; ++j) {
+      const uint32_t a = m.triangles[3 * t + j], b = m.triangles[3 * t + (j + 1) % 3];
+      if (m.vertex(a)[1] == 0 && m.vertex(b)[1] == 0) constrained.push_back(edge_key(a, b));
+    }
+  std::sort(constrained.begin(), constrained.end());
+  const MetricRefinement r = refine_to_metric(m, metric, constrained, 0.02, 1000000);
+  EXPECT_FALSE(r.limited);
+  EXPECT_LE(r.longest, 0.02);
+  const Topology after = compute_topology(m);
+  EXPECT_TRUE(after.manifold());
+  EXPECT_TRUE(after.consistently_oriented);
+  EXPECT_EQ(after.boundary_loops, before.boundary_loops);
+  // The constrained side y = 0 is now split into pieces of at most 0.02, total length 1.
+  double length = 0;
+  for (uint64_t e : constrained) {
+    const Vec3 a = m.vertex(e >> 32), b = m.vertex(e & 0xffffffffu);
+    EXPECT_EQ(a[1], 0.0);
+    EXPECT_EQ(b[1], 0.0);
+    length += norm(sub(a, b));
+  }
+  EXPECT_NEAR(length, 1.0, 1e-12);
+  for (const auto& t : metric) // averaged tensors of identical ones stay the identity
+    EXPECT_DOUBLE_EQ(t[0], 1.0);
+}
+
+TEST(MetricRefinement, StopsAtTheSampleLimitAndSaysSo) {
+  SurfaceMesh m = to_surface(test::grid(4));
+  std::vector<MetricTensor> metric(m.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});
+  std::vector<uint64_t> none;
+  const MetricRefinement r = refine_to_metric(m, metric, none, 1e-4, 200);
+  EXPECT_TRUE(r.limited);
+  EXPECT_LE(m.vertex_count(), 200u);
+}
+
+TEST(FarthestPointSampling, GreedyNetCoversAndPacksAtItsRadius) {
+  // Gonzalez: after k sites, every vertex is within the k-th insertion radius of a site, and
+  // all sites are at least that far apart (checked by independent Dijkstra runs).
+  const SurfaceMesh m = to_surface(test::torus(2, 0.7, 120, 48));
+  const std::vector<MetricTensor> metric(m.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});
+  const MetricGraph g = build_metric_graph(m, metric, {});
+  FarthestPointSampler s(g);
+  s.insert(0);
+  while (s.sites().size() < 300)
+    s.insert(s.farthest());
+  const double covering = s.covering_radius();
+  const std::vector<double> d = dijkstra(g, s.sites());
+  double worst = 0;
+  for (size_t v = 0; v < d.size(); ++v) {
+    EXPECT_NEAR(d[v], s.distance()[v], 1e-12);
+    worst = std::max(worst, d[v]);
+  }
+  EXPECT_DOUBLE_EQ(worst, covering);
+  const double last = s.insertion_radius().back();
+  EXPECT_GE(last, covering);
+  double packing = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < s.sites().size(); ++i) {
+    const std::vector<double> from = dijkstra(g, {s.sites()[i]});
+    for (size_t j = 0; j < s.sites().size(); ++j)
+      if (j != i) packing = std::min(packing, from[s.sites()[j]]);
+  }
+  EXPECT_GE(packing, last - 1e-12);
+  const std::vector<double> nearest = nearest_site_distances(g, s.sites());
+  EXPECT_NEAR(*std::min_element(nearest.begin(), nearest.end()), packing, 1e-12);
+}
+
+TEST(FarthestPointSampling, ConstrainedVerticesAreReachedOnlyAlongConstraints) {
+  SurfaceMesh m = to_surface(test::grid(20));
+  const std::vector<MetricTensor> metric(m.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});
+  std::vector<uint64_t> constrained;
+  for (size_t t = 0; t < m.triangle_count(); ++t)
+    for (int j = 0; j < 3; ++j) {
+      const uint32_t a = m.triangles[3 * t + j], b = m.triangles[3 * t + (j + 1) % 3];
+      if (m.vertex(a)[0] == 0 && m.vertex(b)[0] == 0) constrained.push_back(edge_key(a, b));
+    }
+  std::sort(constrained.begin(), constrained.end());
+  const MetricGraph g = build_metric_graph(m, metric, constrained);
+  FarthestPointSampler s(g);
+  uint32_t centre = 0;
+  for (uint32_t v = 0; v < m.vertex_count(); ++v)
+    if (std::abs(m.vertex(v)[0] - 0.5) < 1e-9 && std::abs(m.vertex(v)[1] - 0.5) < 1e-9) centre = v;
+  s.insert(centre);
+  // The side x = 0 is unreachable from an interior site: its vertices are the farthest.
+  const uint32_t f = s.farthest();
+  EXPECT_EQ(m.vertex(f)[0], 0.0);
+  EXPECT_TRUE(std::isinf(s.distance()[f]));
+}
+
+TEST(EnetRemesher, TorusNetIsAManifoldDualOfGenusOneWithItsGuarantees) {
+  const SurfaceMesh input = to_surface(test::torus(2, 0.7, 160, 64));
+  remesh::EnetOptions o;
+  o.metric = MetricKind::Euclidean;
+  o.vertices = 600;
+  o.adapt = 0, o.smoothing = 0, o.flip_angle = 0; // the pure net and its dual
+  const auto no_stage = [](const char*, double) {};
+  double eps = 0;
+  remesh::FineSurface fine = remesh::mesh_fine_surface(input, o, no_stage, &eps);
+  const remesh::EnetResult r = remesh::build_enet(std::move(fine), o, eps, no_stage);
+  EXPECT_TRUE(r.repaired);
+  EXPECT_EQ(r.mesh.vertex_count(), 600u + r.repair_sites);
+  const Topology t = compute_topology(r.mesh);
+  EXPECT_TRUE(t.manifold());
+  EXPECT_TRUE(t.closed());
+  EXPECT_TRUE(t.consistently_oriented);
+  EXPECT_EQ(t.genus, 1);
+  // Every fine vertex within the covering radius of a site, by an independent Dijkstra.
+  const std::vector<double> d = dijkstra(r.graph, r.sites);
+  for (double x : d)
+    EXPECT_LE(x, r.covering_radius + 1e-12);
+  if (r.repair_sites == 0) {
+    EXPECT_GE(r.packing_radius, r.covering_radius - 1e-12);
+  }
+  // _EPSILON: each cell's radius is at most the covering radius, and one of them equals it.
+  EXPECT_FLOAT_EQ(*std::max_element(r.epsilon.begin(), r.epsilon.end()), float(r.covering_radius));
+}
+
+TEST(EdgeFlips, RaiseTheMinimumAngleOfAFlatFanAndKeepTheMesh) {
+  // A square split along its long-way diagonal after squashing: flipping fixes the slivers.
+  SurfaceMesh m;
+  m.positions = {0, 0, 0, 1, 0, 0, 1, 0.2, 0, 0, 0.2, 0, 0.5, -0.05, 0};
+  m.triangles = {0, 1, 2, 0, 2, 3, 0, 4, 1};
+  const size_t flips = improve_by_flips(m, {});
+  EXPECT_GE(flips, 1u);
+  const Topology t = compute_topology(m);
+  EXPECT_TRUE(t.manifold());
+  EXPECT_TRUE(t.consistently_oriented);
+  EXPECT_EQ(m.triangle_count(), 3u);
+}
