@@ -48,11 +48,12 @@ add_executable(delone_abi_tests
   unit/run_test.cpp
   unit/measure_test.cpp
   unit/normals_test.cpp
-  unit/surface_mesh_test.cpp)
+  unit/surface_mesh_test.cpp
+  unit/remesh_enet_test.cpp)
 delone_strict(delone_abi_tests)
 target_link_libraries(delone_abi_tests PRIVATE delone::delone delone_test_support GTest::gtest_main
   nlohmann_json::nlohmann_json)
-add_dependencies(delone_abi_tests delone_measure delone_normals delone_surface delone_test_wrong_abi delone_test_misbehaving
+add_dependencies(delone_abi_tests delone_measure delone_normals delone_surface delone_remesh delone_test_wrong_abi delone_test_misbehaving
   delone_test_not_a_plugin)
 gtest_discover_tests(delone_abi_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

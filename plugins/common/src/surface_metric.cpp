@@ -35,9 +35,16 @@ double quadratic(const MetricTensor& m, const Vec3& e) {
 } // namespace
 
 MetricTensor metric_tensor(const CurvatureFrame& c, const MetricOptions& o, double feature_size) {
+  // Isotropic metrics need no frame.
+  if (o.kind == MetricKind::Euclidean) return {1, 0, 0, 1, 0, 1};
+  if (o.kind == MetricKind::Graded) {
+    const double s = 1 / (feature_size * feature_size);
+    return {s, 0, 0, s, 0, s};
+  }
   double l1 = 1, l2 = 1; // eigenvalues along d1 and d2
   switch (o.kind) {
   case MetricKind::Euclidean:
+  case MetricKind::Graded:
     break;
   case MetricKind::Curvature:
     l1 = std::abs(c.k1) + o.delta;
@@ -46,9 +53,6 @@ MetricTensor metric_tensor(const CurvatureFrame& c, const MetricOptions& o, doub
   case MetricKind::Isophotic:
     l1 = 1 + o.isophotic_scale * o.isophotic_scale * c.k1 * c.k1;
     l2 = 1 + o.isophotic_scale * o.isophotic_scale * c.k2 * c.k2;
-    break;
-  case MetricKind::Graded:
-    l1 = l2 = 1 / (feature_size * feature_size);
     break;
   }
   const double big = std::max(l1, l2);

@@ -1,0 +1,252 @@
+// remesh.enet through the public ABI: the guarantees the report claims, checked independently
+// (measure.quality for topology and angles, measure.hausdorff for the distance), on analytic
+// shapes and on real meshes from libcgal-demo; determinism, targets, progress and bad input.
+#include "shape_mesh.hpp"
+#include "test_paths.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+#include <set>
+
+using namespace delone;
+
+namespace {
+
+Engine& engine() {
+  static Engine e(test::plugin_dir().c_str(), DELONE_ENGINE_NO_DEFAULT_PLUGINS);
+  return e;
+}
+
+struct Remeshed {
+  Mesh mesh{nullptr};
+  nlohmann::json report, quality;
+};
+
+Remeshed remesh(const Mesh& input, nlohmann::json params) {
+  Remeshed r;
+  RunResult run = engine().run("remesh.enet", params.dump(), {&input});
+  EXPECT_EQ(run.status, DELONE_OK) << run.message;
+  if (run.status != DELONE_OK) return r;
+  r.report = nlohmann::json::parse(run.report_json)["remesh"];
+  r.mesh = std::move(run.output);
+  r.quality = nlohmann::json::parse(engine().run("measure.quality", "{}", {&r.mesh}).report_json);
+  return r;
+}
+
+nlohmann::json quality_of(const Mesh& m) {
+  return nlohmann::json::parse(engine().run("measure.quality", "{}", {&m}).report_json);
+}
+
+// The output has the input's topology, measured by measure.quality on both.
+void expect_same_topology(const Remeshed& r, const Mesh& input) {
+  const auto in = quality_of(input)["topology"], out = r.quality["topology"];
+  EXPECT_EQ(out["manifold"], true);
+  EXPECT_EQ(out["consistently_oriented"], true);
+  EXPECT_EQ(out["components"], in["components"]);
+  EXPECT_EQ(out["genus"], in["genus"]);
+  EXPECT_EQ(out["boundary_loops"], in["boundary_loops"]);
+  EXPECT_EQ(r.report["topology_preserved"], true);
+  EXPECT_EQ(r.report["repair"]["manifold"], true);
+}
+
+// The reported Hausdorff distance equals measure.hausdorff's on the written result (same
+// samples), and one with other samples agrees within the sampling's resolution.
+void expect_hausdorff_confirmed(const Remeshed& r, const Mesh& input) {
+  const double reported = r.report["hausdorff"]["max"];
+  RunResult same = engine().run("measure.hausdorff", R"({"seed": 1})", {&r.mesh, &input});
+  ASSERT_EQ(same.status, DELONE_OK) << same.message;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(same.report_json)["hausdorff"]["max"].get<double>(), reported);
+  RunResult other = engine().run("measure.hausdorff", R"({"seed": 7, "samples": 400000})", {&r.mesh, &input});
+  const double again = nlohmann::json::parse(other.report_json)["hausdorff"]["max"];
+  EXPECT_NEAR(again, reported, 0.1 * reported);
+}
+
+} // namespace
+
+struct RealCase {
+  const char* file;
+  size_t vertices;
+  double max_relative_hausdorff; // measured here, with a margin
+};
+
+class RealMeshes : public ::testing::TestWithParam<RealCase> {};
+
+TEST_P(RealMeshes, CurvatureNetKeepsTopologyHitsTheCountAndReportsTheTruth) {
+  const auto c = GetParam();
+  const Mesh input = Mesh::read(test::mesh_path(c.file));
+  const Remeshed r = remesh(input, {{"vertices", c.vertices}});
+  ASSERT_TRUE(r.mesh.get());
+  expect_same_topology(r, input);
+  const double n = double(r.mesh.vertex_count());
+  EXPECT_NEAR(n, double(c.vertices), 0.01 * double(c.vertices));
+  EXPECT_EQ(r.report["vertices"], r.mesh.vertex_count());
+  expect_hausdorff_confirmed(r, input);
+  EXPECT_LT(r.report["hausdorff"]["relative"].get<double>(), c.max_relative_hausdorff);
+  EXPECT_GT(r.report["packing_radius"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(r.report["min_angle"].get<double>(), r.quality["quality"]["min_angle"].get<double>());
+  // _EPSILON: every vertex's cell radius, at most the covering radius.
+  const std::vector<float> eps = r.mesh.attribute<float>("_EPSILON", DELONE_DOMAIN_VERTEX);
+  ASSERT_EQ(eps.size(), r.mesh.vertex_count());
+  const double covering = r.report["covering_radius"];
+  EXPECT_NEAR(*std::max_element(eps.begin(), eps.end()), covering, 1e-6 * covering);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cgal, RealMeshes,
+                         ::testing::Values(RealCase{"armadillo.off", 3000, 0.006}, RealCase{"elephant.off", 3000, 0.006},
+                                           RealCase{"fandisk.off", 3000, 0.004}, RealCase{"knot1.off", 2000, 0.006}),
+                         [](const auto& info) {
+                           std::string n = info.param.file;
+                           return n.substr(0, n.find('.'));
+                         });
+
+struct AnalyticCase {
+  const char* name;
+  test::Shape shape;
+  long genus;
+};
+
+class Analytic : public ::testing::TestWithParam<AnalyticCase> {};
+
+TEST_P(Analytic, HausdorffWithinHalfTheSquaredRootCurvatureRadius) {
+  // Paper 001 Lemma 4.1: in the root-curvature metric the surface deviates from a chord
+  // by at most D_II^2 / 2 up to third-order terms, so an epsilon-cover approximates within
+  // about epsilon^2 / 2 (20 percent allowed for those terms at this density).
+  const auto& c = GetParam();
+  const Mesh input = test::to_mesh(c.shape);
+  // The pure greedy net and its dual (no error-driven sites, Lloyd steps or flips).
+  const Remeshed r = remesh(input, {{"vertices", 1500}, {"adapt", false}, {"smoothing", 0}, {"flip_angle", 0}});
+  ASSERT_TRUE(r.mesh.get());
+  expect_same_topology(r, input);
+  EXPECT_EQ(r.quality["topology"]["genus"], c.genus);
+  EXPECT_EQ(r.quality["topology"]["closed"], true);
+  const double eps = r.report["covering_radius"];
+  EXPECT_LE(r.report["hausdorff"]["max"].get<double>(), 0.6 * eps * eps);
+  // Gonzalez: without repairs, the packing radius is at least the covering radius.
+  if (r.report["sites"]["repairs"] == 0) {
+    EXPECT_GE(r.report["packing_radius"].get<double>(), eps - 1e-12);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, Analytic,
+                         ::testing::Values(AnalyticCase{"sphere", test::icosphere(1, 6), 0},
+                                           AnalyticCase{"torus", test::torus(1, 0.4, 300, 120), 1},
+                                           AnalyticCase{"ellipsoid", test::ellipsoid(2, 1, 0.5, 6), 0}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(RemeshEnet, EveryMetricGivesAManifoldOfTheInputsTopology) {
+  const Mesh input = Mesh::read(test::mesh_path("elephant.off"));
+  for (const char* metric : {"euclidean", "curvature", "isophotic", "graded"}) {
+    SCOPED_TRACE(metric);
+    const Remeshed r = remesh(input, {{"metric", metric}, {"vertices", 1500}, {"hausdorff_samples", 20000}});
+    ASSERT_TRUE(r.mesh.get());
+    expect_same_topology(r, input);
+    EXPECT_EQ(r.report["metric"], metric);
+  }
+}
+
+TEST(RemeshEnet, EpsilonTargetIsACoveringRadius) {
+  const Mesh input = test::to_mesh(test::torus(1, 0.4, 200, 80));
+  const Remeshed r = remesh(input, {{"metric", "euclidean"}, {"epsilon", 0.08}, {"adapt", true},
+                                    {"smoothing", 0}, {"hausdorff_samples", 0}});
+  ASSERT_TRUE(r.mesh.get());
+  EXPECT_LE(r.report["covering_radius"].get<double>(), 0.08);
+  EXPECT_EQ(r.report["sites"]["error"], 0); // no reserve without a count
+  EXPECT_TRUE(r.report["hausdorff"].is_null());
+  EXPECT_EQ(r.quality["topology"]["genus"], 1);
+}
+
+TEST(RemeshEnet, BoundariesStayOnTheInputsBoundary) {
+  const double h = 3;
+  const Mesh input = test::to_mesh(test::cylinder(1, h, 120, 180));
+  const Remeshed r = remesh(input, {{"metric", "euclidean"}, {"vertices", 800}});
+  ASSERT_TRUE(r.mesh.get());
+  expect_same_topology(r, input);
+  EXPECT_EQ(r.quality["topology"]["boundary_loops"], 2);
+  // Every boundary edge of the output joins two vertices on a rim (z = 0 or z = h).
+  const std::vector<double> p = r.mesh.positions();
+  const std::vector<uint32_t> t = r.mesh.triangles();
+  std::multiset<std::pair<uint32_t, uint32_t>> edges;
+  for (size_t i = 0; i < t.size(); i += 3)
+    for (int j = 0; j < 3; ++j) {
+      const uint32_t a = t[i + size_t(j)], b = t[i + size_t(j + 1) % 3];
+      edges.insert({std::min(a, b), std::max(a, b)});
+    }
+  size_t boundary = 0;
+  for (const auto& e : edges)
+    if (edges.count(e) == 1) {
+      ++boundary;
+      for (uint32_t v : {e.first, e.second}) {
+        const double z = p[3 * v + 2];
+        EXPECT_TRUE(std::abs(z) < 1e-9 || std::abs(z - h) < 1e-9) << "boundary vertex at z = " << z;
+      }
+    }
+  EXPECT_GT(boundary, 20u);
+}
+
+TEST(RemeshEnet, SameSeedSameBytesOtherSeedOtherNet) {
+  const Mesh input = test::to_mesh(test::icosphere(1, 5));
+  const nlohmann::json p = {{"vertices", 400}, {"seed", 3}, {"hausdorff_samples", 1000}};
+  const Remeshed a = remesh(input, p), b = remesh(input, p);
+  ASSERT_TRUE(a.mesh.get() && b.mesh.get());
+  EXPECT_EQ(a.mesh.positions(), b.mesh.positions());
+  EXPECT_EQ(a.mesh.triangles(), b.mesh.triangles());
+  const std::string fa = test::scratch("a.glb"), fb = test::scratch("b.glb");
+  a.mesh.write(fa);
+  b.mesh.write(fb);
+  std::ifstream sa(fa, std::ios::binary), sb(fb, std::ios::binary);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(sa), {}), std::string(std::istreambuf_iterator<char>(sb), {}));
+  nlohmann::json q = p;
+  q["seed"] = 4;
+  const Remeshed c = remesh(input, q);
+  EXPECT_NE(a.mesh.positions(), c.mesh.positions());
+}
+
+TEST(RemeshEnet, ProgressCoversEveryStageAndCancelStops) {
+  const Mesh input = Mesh::read(test::mesh_path("elephant.off"));
+  std::set<std::string> stages;
+  double last = 0;
+  bool monotone = true;
+  RunResult r = engine().run("remesh.enet", R"({"vertices": 1000, "hausdorff_samples": 1000})", {&input},
+                             [&](double f, const char* stage) {
+                               stages.insert(stage);
+                               monotone = monotone && f >= last - 1e-12;
+                               last = f;
+                               return false;
+                             });
+  ASSERT_EQ(r.status, DELONE_OK) << r.message;
+  EXPECT_TRUE(monotone);
+  for (const char* s : {"curvature", "sampling", "farthest point", "dual", "packing", "hausdorff"})
+    EXPECT_TRUE(stages.count(s)) << s;
+  RunResult cancelled = engine().run("remesh.enet", R"({"vertices": 1000})", {&input},
+                                     [&](double, const char* stage) { return std::string(stage) == "farthest point"; });
+  EXPECT_EQ(cancelled.status, DELONE_ERROR_CANCELLED);
+  EXPECT_FALSE(cancelled.has_output);
+}
+
+TEST(RemeshEnet, BadInputIsRefusedWithAMessage) {
+  Mesh points;
+  points.set_positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
+  RunResult r = engine().run("remesh.enet", "{}", {&points});
+  EXPECT_EQ(r.status, DELONE_ERROR_BAD_INPUT);
+  EXPECT_EQ(r.message, "remesh.enet needs a triangle mesh; the input has no triangles");
+
+  Mesh fin; // three triangles on one edge
+  fin.set_positions({0, 0, 0, 1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1});
+  fin.set_triangles({0, 1, 2, 1, 0, 3, 0, 1, 4});
+  r = engine().run("remesh.enet", "{}", {&fin});
+  EXPECT_EQ(r.status, DELONE_ERROR_BAD_INPUT);
+  EXPECT_EQ(r.message, "remesh.enet needs a 2-manifold input: it has 1 non-manifold edges, 2 non-manifold "
+                       "vertices and 0 faces with a repeated vertex");
+
+  const Mesh sphere = test::to_mesh(test::icosphere(1, 3));
+  r = engine().run("remesh.enet", R"({"vertices": 2})", {&sphere});
+  EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(r.message.find("vertices"), std::string::npos) << r.message;
+  r = engine().run("remesh.enet", R"({"metric": "manhattan"})", {&sphere});
+  EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(r.message.find("metric"), std::string::npos) << r.message;
+}
