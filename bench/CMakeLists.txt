@@ -24,3 +24,11 @@ target_link_libraries(delone_bench_normals_cgal PRIVATE CGAL::CGAL CGAL::TBB_sup
 add_executable(delone_bench_surface_cgal surface_peer_cgal.cpp)
 target_link_libraries(delone_bench_surface_cgal PRIVATE CGAL::CGAL CGAL::TBB_support)
 target_compile_definitions(delone_bench_surface_cgal PRIVATE CGAL_CONCURRENT_MESH_3)
+
+add_executable(delone_bench_remesh_cgal remesh_peers_cgal.cpp)
+target_link_libraries(delone_bench_remesh_cgal PRIVATE CGAL::CGAL CGAL::TBB_support)
+target_compile_definitions(delone_bench_remesh_cgal PRIVATE CGAL_CONCURRENT_MESH_3)
+
+add_executable(delone_bench_split split_mesh.cpp)
+target_link_libraries(delone_bench_split PRIVATE delone::delone)
+delone_strict(delone_bench_split)

@@ -23,14 +23,14 @@ MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<Metric
       half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
                          mesh.triangles[3 * t + (j + 2) % 3]};
   std::sort(half.begin(), half.end());
-  std::vector<std::pair<uint64_t, uint8_t>> edges; // key, 1 if constrained
+  std::vector<std::pair<uint64_t, uint8_t>> edges; // key, bit 0: constrained, bit 1: boundary
   edges.reserve(2 * half.size());
   for (size_t i = 0; i < half.size();) {
     size_t j = i;
     while (j < half.size() && half[j].first == half[i].first)
       ++j;
     const bool c = std::binary_search(constrained.begin(), constrained.end(), half[i].first);
-    edges.push_back({half[i].first, uint8_t(c ? 1 : 0)});
+    edges.push_back({half[i].first, uint8_t((c ? 1 : 0) | (j - i == 1 ? 2 : 0))});
     i = j;
   }
   std::sort(edges.begin(), edges.end());
@@ -45,15 +45,16 @@ MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<Metric
   g.target.resize(g.offset[n]);
   g.weight.resize(g.offset[n]);
   g.edge_constrained.assign(g.offset[n], 0);
+  g.edge_boundary.assign(g.offset[n], 0);
   g.vertex_constrained.assign(n, 0);
   std::vector<uint32_t> fill(g.offset.begin(), g.offset.end() - 1);
   for (const auto& [e, kind] : edges) {
     const uint32_t a = uint32_t(e >> 32), b = uint32_t(e & 0xffffffffu);
-    const uint8_t c = kind == 1;
+    const uint8_t c = kind & 1, boundary = kind >> 1;
     if (c) g.vertex_constrained[a] = g.vertex_constrained[b] = 1;
     const double w = metric_length(metric[a], metric[b], sub(mesh.vertex(a), mesh.vertex(b)));
-    g.target[fill[a]] = b, g.weight[fill[a]] = w, g.edge_constrained[fill[a]++] = c;
-    g.target[fill[b]] = a, g.weight[fill[b]] = w, g.edge_constrained[fill[b]++] = c;
+    g.target[fill[a]] = b, g.weight[fill[a]] = w, g.edge_constrained[fill[a]] = c, g.edge_boundary[fill[a]++] = boundary;
+    g.target[fill[b]] = a, g.weight[fill[b]] = w, g.edge_constrained[fill[b]] = c, g.edge_boundary[fill[b]++] = boundary;
   }
   return g;
 }
@@ -70,6 +71,7 @@ size_t FarthestPointSampler::insert(uint32_t v) {
   size_t changed = 0;
   auto greater = std::greater<>();
   queue_.clear();
+  settled_.clear();
   dist_[v] = 0;
   owner_[v] = site;
   queue_.push_back({0.0, v});
@@ -79,10 +81,7 @@ size_t FarthestPointSampler::insert(uint32_t v) {
     queue_.pop_back();
     if (d > dist_[u] || owner_[u] != site) continue;
     ++changed;
-    if (!mask_ || (*mask_)[u]) {
-      far_.push_back({d, u});
-      std::push_heap(far_.begin(), far_.end());
-    }
+    settled_.push_back(u);
     for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e) {
       const uint32_t w = g_.target[e];
       if (g_.vertex_constrained[w] && !g_.edge_constrained[e]) continue;
@@ -95,8 +94,62 @@ size_t FarthestPointSampler::insert(uint32_t v) {
       }
     }
   }
+  // The farthest vertex is a local maximum of the distance field, and only the new cell and
+  // its rim can have become one: only those enter the lazy max-heap (far fewer than all the
+  // settled vertices).
+  auto local_max = [&](uint32_t u) { // among the candidates
+    for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e) {
+      const uint32_t w = g_.target[e];
+      if (dist_[w] > dist_[u] && (!mask_ || (*mask_)[w])) return false;
+    }
+    return true;
+  };
+  auto offer = [&](uint32_t u) {
+    if ((!mask_ || (*mask_)[u]) && local_max(u)) {
+      far_.push_back({dist_[u], u});
+      std::push_heap(far_.begin(), far_.end());
+    }
+  };
+  for (uint32_t u : settled_) {
+    offer(u);
+    for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e)
+      if (owner_[g_.target[e]] != site) offer(g_.target[e]);
+  }
   if (far_.size() > 4 * dist_.size() + 1024) rebuild_heap();
   return changed;
+}
+
+void FarthestPointSampler::reset(const std::vector<uint32_t>& sites) {
+  std::fill(dist_.begin(), dist_.end(), kInf);
+  std::fill(owner_.begin(), owner_.end(), kNone);
+  sites_ = sites;
+  insertion_radius_.assign(sites.size(), kInf);
+  auto greater = std::greater<>();
+  queue_.clear();
+  for (uint32_t s = 0; s < sites.size(); ++s) {
+    dist_[sites[s]] = 0;
+    owner_[sites[s]] = s;
+    queue_.push_back({0.0, sites[s]});
+  }
+  std::make_heap(queue_.begin(), queue_.end(), greater);
+  while (!queue_.empty()) {
+    std::pop_heap(queue_.begin(), queue_.end(), greater);
+    const auto [d, u] = queue_.back();
+    queue_.pop_back();
+    if (d > dist_[u]) continue;
+    for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e) {
+      const uint32_t w = g_.target[e];
+      if (g_.vertex_constrained[w] && !g_.edge_constrained[e]) continue;
+      const double nd = d + g_.weight[e];
+      if (nd < dist_[w]) {
+        dist_[w] = nd;
+        owner_[w] = owner_[u];
+        queue_.push_back({nd, w});
+        std::push_heap(queue_.begin(), queue_.end(), greater);
+      }
+    }
+  }
+  rebuild_heap();
 }
 
 void FarthestPointSampler::rebuild_heap() {

@@ -1,6 +1,7 @@
 #include <delone_common/mesh_topology.hpp>
 
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <numeric>
 #include <unordered_map>
@@ -30,55 +31,79 @@ Topology compute_topology(const SurfaceMesh& mesh) {
   Topology t;
   const size_t nv = mesh.vertex_count(), nf = mesh.triangle_count();
   t.faces = nf;
-  std::vector<char> used(nv, 0);
-  // Edge -> incident (face, oriented direction) list.
-  struct EdgeUse {
-    uint32_t face;
-    bool forward; // a < b in the face's orientation
-  };
-  std::unordered_map<uint64_t, std::vector<EdgeUse>> edges;
-  edges.reserve(nf * 2);
+  std::vector<char> used(nv, 0), degenerate(nf, 0);
+  // Half-edges sorted by edge: (edge, 3 face + corner of the edge's first vertex in the face).
+  std::vector<std::pair<uint64_t, uint32_t>> half;
+  half.reserve(3 * nf);
   for (size_t f = 0; f < nf; ++f) {
     const auto tri = mesh.triangle(f);
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
       ++t.degenerate_faces;
+      degenerate[f] = 1;
       continue;
     }
     for (int k = 0; k < 3; ++k) {
-      const uint32_t a = tri[k], b = tri[(k + 1) % 3];
-      used[a] = 1;
-      edges[edge_key(a, b)].push_back({uint32_t(f), a < b});
+      used[tri[k]] = 1;
+      half.push_back({edge_key(tri[k], tri[(k + 1) % 3]), uint32_t(3 * f + k)});
     }
   }
+  std::sort(half.begin(), half.end());
   t.vertices = std::count(used.begin(), used.end(), 1);
   t.isolated_vertices = nv - t.vertices;
-  t.edges = edges.size();
 
-  // Components through shared edges, and orientation consistency on manifold edges.
-  UnionFind faces(nf);
-  std::vector<std::vector<std::pair<uint32_t, bool>>> adjacency(nf); // neighbour, same direction
-  for (const auto& [key, uses] : edges) {
-    if (uses.size() == 1) ++t.boundary_edges;
-    if (uses.size() > 2) ++t.non_manifold_edges;
-    for (size_t i = 1; i < uses.size(); ++i)
-      faces.unite(uses[0].face, uses[i].face);
-    if (uses.size() == 2) {
-      const bool same = uses[0].forward == uses[1].forward;
-      if (same) t.consistently_oriented = false;
-      adjacency[uses[0].face].push_back({uses[1].face, same});
-      adjacency[uses[1].face].push_back({uses[0].face, same});
+  // Per edge: components through shared edges, orientation on manifold edges, and the fans
+  // around vertices (corners united across each manifold edge at both its ends).
+  UnionFind faces(nf), corners(3 * nf);
+  std::vector<std::array<std::pair<uint32_t, bool>, 3>> adjacency(nf); // per corner edge: neighbour, same
+  for (auto& a : adjacency)
+    a.fill({UINT32_MAX, false});
+  UnionFind loops(nv);
+  std::vector<char> on_boundary(nv, 0);
+  auto corner_of = [&](uint32_t f, uint32_t v) {
+    for (uint32_t k = 0; k < 3; ++k)
+      if (mesh.triangles[3 * f + k] == v) return 3 * f + k;
+    return 3 * f;
+  };
+  for (size_t i = 0; i < half.size();) {
+    size_t j = i;
+    while (j < half.size() && half[j].first == half[i].first)
+      ++j;
+    ++t.edges;
+    const size_t uses = j - i;
+    const uint32_t a = uint32_t(half[i].first >> 32), b = uint32_t(half[i].first & 0xffffffffu);
+    if (uses == 1) {
+      ++t.boundary_edges;
+      loops.unite(a, b);
+      on_boundary[a] = on_boundary[b] = 1;
     }
+    if (uses > 2) ++t.non_manifold_edges;
+    for (size_t k = i + 1; k < j; ++k)
+      faces.unite(half[i].second / 3, half[k].second / 3);
+    if (uses == 2) {
+      const uint32_t c0 = half[i].second, c1 = half[i + 1].second, f0 = c0 / 3, f1 = c1 / 3;
+      // Forward: the face walks the edge from its smaller vertex to its larger.
+      const bool fw0 = mesh.triangles[c0] == a, fw1 = mesh.triangles[c1] == a;
+      const bool same = fw0 == fw1;
+      if (same) t.consistently_oriented = false;
+      adjacency[f0][c0 % 3] = {f1, same};
+      adjacency[f1][c1 % 3] = {f0, same};
+      corners.unite(corner_of(f0, a), corner_of(f1, a));
+      corners.unite(corner_of(f0, b), corner_of(f1, b));
+    }
+    i = j;
   }
   // Orientability: 2-colour faces by "flipped or not"; a conflict means a Moebius-like band.
   std::vector<int8_t> flip(nf, -1);
+  std::vector<uint32_t> stack;
   for (size_t s = 0; s < nf; ++s) {
-    if (flip[s] >= 0) continue;
+    if (flip[s] >= 0 || degenerate[s]) continue;
     flip[s] = 0;
-    std::vector<uint32_t> stack{uint32_t(s)};
+    stack.assign(1, uint32_t(s));
     while (!stack.empty()) {
       const uint32_t f = stack.back();
       stack.pop_back();
       for (auto [g, same] : adjacency[f]) {
+        if (g == UINT32_MAX) continue;
         const int8_t want = int8_t(flip[f] ^ (same ? 1 : 0));
         if (flip[g] < 0) {
           flip[g] = want;
@@ -89,63 +114,30 @@ Topology compute_topology(const SurfaceMesh& mesh) {
       }
     }
   }
-
-  // Non-manifold vertices: the faces around a vertex, linked through its manifold edges,
-  // must form a single fan.
+  // Non-manifold vertices: the corners at a vertex must form a single fan.
   {
-    std::vector<std::vector<uint32_t>> vertex_faces(nv);
+    std::vector<uint32_t> fan_root(nv, UINT32_MAX);
+    std::vector<char> counted(nv, 0);
     for (size_t f = 0; f < nf; ++f) {
-      const auto tri = mesh.triangle(f);
-      if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
-      for (uint32_t v : tri)
-        vertex_faces[v].push_back(uint32_t(f));
-    }
-    for (size_t v = 0; v < nv; ++v) {
-      const auto& fs = vertex_faces[v];
-      if (fs.size() <= 1) continue;
-      // Union faces of the fan sharing an edge incident to v.
-      std::unordered_map<uint32_t, uint32_t> local;
-      for (uint32_t i = 0; i < fs.size(); ++i)
-        local[fs[i]] = i;
-      UnionFind fan(fs.size());
-      for (uint32_t f : fs) {
-        const auto tri = mesh.triangle(f);
-        for (uint32_t w : tri) {
-          if (w == v) continue;
-          auto it = edges.find(edge_key(uint32_t(v), w));
-          if (it == edges.end() || it->second.size() != 2) continue;
-          fan.unite(local[it->second[0].face], local[it->second[1].face]);
+      if (degenerate[f]) continue;
+      for (uint32_t k = 0; k < 3; ++k) {
+        const uint32_t v = mesh.triangles[3 * f + k], r = corners.find(uint32_t(3 * f + k));
+        if (fan_root[v] == UINT32_MAX) {
+          fan_root[v] = r;
+        } else if (fan_root[v] != r && !counted[v]) {
+          counted[v] = 1;
+          ++t.non_manifold_vertices;
         }
       }
-      size_t groups = 0;
-      for (uint32_t i = 0; i < fs.size(); ++i)
-        groups += fan.find(i) == i;
-      if (groups > 1) ++t.non_manifold_vertices;
     }
   }
-
-  // Boundary loops: walk boundary edges (only meaningful where the boundary is manifold).
-  {
-    std::unordered_map<uint32_t, std::vector<uint32_t>> next;
-    UnionFind loops(nv);
-    std::vector<char> on_boundary(nv, 0);
-    for (const auto& [key, uses] : edges)
-      if (uses.size() == 1) {
-        const uint32_t a = uint32_t(key >> 32), b = uint32_t(key & 0xffffffffu);
-        loops.unite(a, b);
-        on_boundary[a] = on_boundary[b] = 1;
-      }
-    for (size_t v = 0; v < nv; ++v)
-      t.boundary_loops += on_boundary[v] && loops.find(uint32_t(v)) == v;
-  }
+  for (size_t v = 0; v < nv; ++v)
+    t.boundary_loops += on_boundary[v] && loops.find(uint32_t(v)) == v;
 
   // Components (by faces) and the Euler characteristic.
   std::vector<char> root(nf, 0);
-  for (size_t f = 0; f < nf; ++f) {
-    const auto tri = mesh.triangle(f);
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
-    root[faces.find(uint32_t(f))] = 1;
-  }
+  for (size_t f = 0; f < nf; ++f)
+    if (!degenerate[f]) root[faces.find(uint32_t(f))] = 1;
   t.components = std::count(root.begin(), root.end(), 1);
   t.euler = long(t.vertices) - long(t.edges) + long(nf - t.degenerate_faces);
   // For an orientable manifold surface: chi = 2C - 2g - B.

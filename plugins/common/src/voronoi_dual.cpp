@@ -27,36 +27,27 @@ struct UnionFind {
 
 } // namespace
 
-VoronoiDual voronoi_dual(const SurfaceMesh& fine, const std::vector<uint32_t>& owner,
+VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph, const std::vector<uint32_t>& owner,
                          const std::vector<double>& distance, const std::vector<uint32_t>& sites) {
   VoronoiDual d;
   const size_t n = fine.vertex_count(), ns = sites.size(), nt = fine.triangle_count();
-  // Fine edges with their triangle counts (1: boundary).
-  std::vector<uint64_t> half(3 * nt);
-  for (size_t t = 0; t < nt; ++t)
-    for (int j = 0; j < 3; ++j)
-      half[3 * t + j] = key(fine.triangles[3 * t + j], fine.triangles[3 * t + (j + 1) % 3]);
-  std::sort(half.begin(), half.end());
-
   // Cells: pieces through same-owner edges, and their Euler characteristics V - E + F.
   UnionFind pieces(n);
   std::vector<long> euler(ns, 0);
   for (size_t v = 0; v < n; ++v)
     if (owner[v] < ns) ++euler[owner[v]];
   std::vector<uint64_t> boundary_dual; // dual edges along the fine mesh's boundary
-  for (size_t i = 0; i < half.size();) {
-    size_t j = i;
-    while (j < half.size() && half[j] == half[i])
-      ++j;
-    const uint32_t a = uint32_t(half[i] >> 32), b = uint32_t(half[i] & 0xffffffffu);
-    if (owner[a] == owner[b] && owner[a] < ns) {
-      pieces.unite(a, b);
-      --euler[owner[a]];
-    } else if (j - i == 1 && owner[a] < ns && owner[b] < ns) {
-      boundary_dual.push_back(key(owner[a], owner[b]));
+  for (uint32_t a = 0; a < n; ++a)
+    for (uint32_t e = graph.offset[a]; e < graph.offset[a + 1]; ++e) {
+      const uint32_t b = graph.target[e];
+      if (b < a) continue; // each edge once
+      if (owner[a] == owner[b] && owner[a] < ns) {
+        pieces.unite(a, b);
+        --euler[owner[a]];
+      } else if (graph.edge_boundary[e] && owner[a] < ns && owner[b] < ns) {
+        boundary_dual.push_back(key(owner[a], owner[b]));
+      }
     }
-    i = j;
-  }
   std::sort(boundary_dual.begin(), boundary_dual.end());
   boundary_dual.erase(std::unique(boundary_dual.begin(), boundary_dual.end()), boundary_dual.end());
 

@@ -32,7 +32,7 @@ constexpr const char* kSchema = R"json({
       "title": "Maximum anisotropy", "description": "Largest stretch of a metric's unit disk; bounds the output's angles (1: isotropic)."},
     "seed": {"type": "integer", "default": 1, "minimum": 0, "maximum": 4294967295,
       "title": "Seed", "description": "Picks the first site; the same seed gives the same output."},
-    "resolution": {"type": "number", "default": 4, "minimum": 1, "maximum": 64,
+    "resolution": {"type": "number", "default": 3, "minimum": 1, "maximum": 64,
       "title": "Resolution", "description": "Fine sampling density: its edges are at most epsilon / resolution in the metric (the input is refined where needed)."},
     "max_samples": {"type": "integer", "default": 4000000, "minimum": 1000, "maximum": 200000000,
       "title": "Sample limit", "description": "Most vertices of the fine sampling; refinement stops there (reported)."},

@@ -23,6 +23,22 @@ uint64_t splitmix(uint64_t x) {
   return x ^ (x >> 31);
 }
 
+// The covering radius of a greedy net of n sites on a surface of metric area mu: about
+// sqrt(mu / n) (paper 001 Lemma 3.1); the constant is what Gonzalez's nets reach here on
+// spheres and on real meshes (within ten percent).
+double net_epsilon(double mu, size_t n) {
+  return 0.85 * std::sqrt(mu / double(std::max<size_t>(n, 1)));
+}
+
+double surface_area(const SurfaceMesh& m) {
+  double a = 0;
+  for (size_t t = 0; t < m.triangle_count(); ++t) {
+    const auto v = m.triangle(t);
+    a += triangle_area(m.vertex(v[0]), m.vertex(v[1]), m.vertex(v[2]));
+  }
+  return a;
+}
+
 double mean_edge_length(const SurfaceMesh& m) {
   double sum = 0;
   for (size_t t = 0; t < m.triangle_count(); ++t)
@@ -59,10 +75,13 @@ FineSurface mesh_fine_surface(const SurfaceMesh& input, const EnetOptions& o, co
   if (o.metric != MetricKind::Euclidean) {
     CurvatureOptions co;
     co.neighbors = o.curvature_neighbors;
-    // A radius of curvature below two mean edge lengths is not resolved by the input: noise or
-    // a crease (kept by the constraints instead).
+    // A radius of curvature below two mean edge lengths is not resolved by the input (noise
+    // or a crease, kept by the constraints instead), nor one below the output's spacing
+    // sqrt(area / n) by the output: clamped to the larger of the two radii.
     const double edge = mean_edge_length(input);
-    co.max_curvature = edge > 0 ? 0.5 / edge : 0;
+    const double spacing = o.epsilon > 0 ? 0 : std::sqrt(surface_area(input) / double(std::max<size_t>(o.vertices, 1)));
+    const double radius = std::max(2 * edge, spacing);
+    co.max_curvature = radius > 0 ? 1 / radius : 0;
     frames = estimate_curvature(input, normals, co, [&](double f) { stage("curvature", f); });
   } else {
     for (size_t i = 0; i < frames.size(); ++i) {
@@ -86,10 +105,8 @@ FineSurface mesh_fine_surface(const SurfaceMesh& input, const EnetOptions& o, co
   fine.constrained = features.edges;
   fine.corners = features.corners;
 
-  // An epsilon-net of n points in a surface of metric area mu has epsilon about
-  // sqrt(mu / n) (paper 001 Lemma 3.1); the constant is what Gonzalez gives on the sphere.
   const double mu = metric_area(input, fine.metric);
-  const double eps = o.epsilon > 0 ? o.epsilon : 1.1 * std::sqrt(mu / double(std::max<size_t>(o.vertices, 1)));
+  const double eps = o.epsilon > 0 ? o.epsilon : net_epsilon(mu, o.vertices);
   *estimated_epsilon = eps;
   stage("sampling", 0);
   fine.refinement = refine_to_metric(fine.mesh, fine.metric, fine.constrained, eps / o.resolution, o.max_samples,
@@ -215,13 +232,9 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
   double radius = o.epsilon;
   const bool constrained = !r.fine.constrained.empty();
   if (constrained && o.epsilon <= 0) {
-    // A trial net finds the epsilon the target count reaches, so the constraint curves can be
-    // sampled to it first: otherwise a site just off a curve and a later one on it make slivers.
-    FarthestPointSampler trial(r.graph);
-    seed(trial);
-    greedy(trial, target, 0, false);
-    radius = trial.covering_radius();
-    std::fill(is_site.begin(), is_site.end(), 0);
+    // The constraint curves are sampled first, to the epsilon the count will reach (otherwise
+    // a site just off a curve and a later one on it make slivers): estimated from the area.
+    radius = net_epsilon(r.metric_area, target);
   }
   r.seed_sites = seed(*sampler);
   std::vector<uint8_t> interior;
@@ -242,7 +255,7 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
 
   // The dual, repaired until it is a 2-manifold (paper 002 section 5: added sites remove orphans).
   stage("dual", 0);
-  VoronoiDual dual = voronoi_dual(m, sampler->owner(), sampler->distance(), sampler->sites());
+  VoronoiDual dual = voronoi_dual(m, r.graph, sampler->owner(), sampler->distance(), sampler->sites());
   auto positions = [&] {
     SurfaceMesh out;
     out.positions.reserve(3 * sampler->sites().size());
@@ -260,7 +273,7 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
       for (uint32_t v : dual.repairs)
         if (insert(*sampler, v)) ++r.repair_sites;
       stage("repair", double(round + 1) / double(o.repair_rounds));
-      dual = voronoi_dual(m, sampler->owner(), sampler->distance(), sampler->sites());
+      dual = voronoi_dual(m, r.graph, sampler->owner(), sampler->distance(), sampler->sites());
     }
   };
   repair();
@@ -269,13 +282,14 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
   // become rounder, so the dual's angles open up, and the covering radius changes little.
   for (size_t it = 0; it < o.smoothing && dual.manifold(); ++it) {
     stage("smoothing", double(it) / double(o.smoothing));
-    const std::vector<uint32_t> moved = lloyd_step(m, r.fine.metric, r.graph, *sampler);
-    sampler = std::make_unique<FarthestPointSampler>(r.graph);
+    std::vector<uint32_t> moved = lloyd_step(m, r.fine.metric, r.graph, *sampler);
+    // Two sites may move onto one vertex: keep the first.
     std::fill(is_site.begin(), is_site.end(), 0);
-    if (constrained) sampler->set_candidates(&interior);
+    std::vector<uint32_t> unique;
     for (uint32_t v : moved)
-      insert(*sampler, v);
-    dual = voronoi_dual(m, sampler->owner(), sampler->distance(), sampler->sites());
+      if (!is_site[v]) is_site[v] = 1, unique.push_back(v);
+    sampler->reset(unique);
+    dual = voronoi_dual(m, r.graph, sampler->owner(), sampler->distance(), sampler->sites());
     repair();
   }
   // Error-driven insertion: the fine vertex farthest from the output in each of the worst
@@ -306,7 +320,7 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
       for (int j = 0; j < 3; ++j)
         neighbours[dual.triangles[t + size_t(j)]].push_back(dual.triangles[t + size_t(j + 1) % 3]);
     std::vector<uint8_t> blocked(ns, 0);
-    const size_t take = std::max<size_t>(1, std::min(reserve - r.error_sites, reserve / 6 + 1));
+    const size_t take = std::max<size_t>(1, std::min(reserve - r.error_sites, reserve / 3 + 1));
     size_t taken = 0;
     for (size_t i = 0; i < order.size() && taken < take; ++i) {
       const uint32_t s = order[i];
@@ -317,7 +331,7 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
         blocked[t] = 1;
     }
     if (taken == 0) break;
-    dual = voronoi_dual(m, sampler->owner(), sampler->distance(), sampler->sites());
+    dual = voronoi_dual(m, r.graph, sampler->owner(), sampler->distance(), sampler->sites());
     repair();
   }
   r.repaired = dual.manifold();

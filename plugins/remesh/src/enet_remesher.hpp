@@ -23,7 +23,7 @@ struct EnetOptions {
   double max_anisotropy = 2;
   double feature_size_min = 0.002, feature_size_max = 0.1; // graded: F clamped, times diagonal
   uint64_t seed = 1;
-  double resolution = 4; // fine edges at most epsilon / resolution in the metric
+  double resolution = 3; // fine edges at most epsilon / resolution in the metric
   size_t max_samples = 4000000;
   bool preserve_boundary = true;
   double feature_angle = 75; // degrees; 0 keeps no crease

@@ -18,6 +18,7 @@ struct MetricGraph {
   std::vector<uint32_t> target;
   std::vector<double> weight;
   std::vector<uint8_t> edge_constrained;   // per entry of target
+  std::vector<uint8_t> edge_boundary;      // per entry: the edge has one triangle
   std::vector<uint8_t> vertex_constrained; // per vertex
   size_t vertex_count() const { return offset.empty() ? 0 : offset.size() - 1; }
 };
@@ -33,6 +34,8 @@ public:
 
   // Makes vertex v a site; returns the number of vertices whose nearest site changed.
   size_t insert(uint32_t v);
+  // Replaces all sites at once (one multi-source Dijkstra; a Lloyd step's new sites).
+  void reset(const std::vector<uint32_t>& sites);
   // The candidate vertex farthest from every site (infinite where no site reaches).
   uint32_t farthest();
   // Restricts farthest() to vertices with mask[v] != 0 (nullptr: every vertex); the mask must
@@ -56,6 +59,7 @@ private:
   std::vector<double> insertion_radius_;
   std::vector<std::pair<double, uint32_t>> queue_; // Dijkstra's min-heap, reused
   std::vector<std::pair<double, uint32_t>> far_;   // lazy max-heap of (distance, vertex)
+  std::vector<uint32_t> settled_;                  // the last insertion's new cell
 };
 
 // Distance from each site to the nearest other site (Dijkstra from the site, stopped at the

@@ -4,7 +4,7 @@
 // boundary) and vertices whose triangles are not a single fan.
 #pragma once
 
-#include <delone_common/surface_mesh.hpp>
+#include <delone_common/farthest_point_sampling.hpp>
 
 #include <cstdint>
 #include <vector>
@@ -25,8 +25,8 @@ struct VoronoiDual {
 };
 
 // `owner[v]` is the site index of fine vertex v, `distance[v]` its distance to that site and
-// `sites[s]` the fine vertex of site s.
-VoronoiDual voronoi_dual(const SurfaceMesh& fine, const std::vector<uint32_t>& owner,
+// `sites[s]` the fine vertex of site s; `graph` is the fine mesh's (for its edges).
+VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph, const std::vector<uint32_t>& owner,
                          const std::vector<double>& distance, const std::vector<uint32_t>& sites);
 
 } // namespace delone
