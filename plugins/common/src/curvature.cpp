@@ -52,10 +52,13 @@ CurvatureFrame fit_vertex(const SurfaceMesh& mesh, const std::vector<double>& no
   Eigen::MatrixXd a(Eigen::Index(local.size()), m);
   Eigen::VectorXd b(Eigen::Index(local.size()));
   for (size_t r = 0; r < local.size(); ++r) {
+    double px[5] = {1, 0, 0, 0, 0}, py[5] = {1, 0, 0, 0, 0};
+    for (int d = 1; d <= degree; ++d)
+      px[d] = px[d - 1] * local[r][0], py[d] = py[d - 1] * local[r][1];
     int col = 0;
     for (int d = 0; d <= degree; ++d)
       for (int j = 0; j <= d; ++j) // x^(d-j) y^j
-        a(Eigen::Index(r), col++) = std::pow(local[r][0], d - j) * std::pow(local[r][1], j);
+        a(Eigen::Index(r), col++) = px[d - j] * py[j];
     b[Eigen::Index(r)] = local[r][2];
   }
   const Eigen::VectorXd x = a.colPivHouseholderQr().solve(b);

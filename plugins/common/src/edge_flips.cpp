@@ -15,7 +15,10 @@ uint64_t key(uint32_t a, uint32_t b) {
 Vec3 unit_normal(const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 n = cross(sub(b, a), sub(c, a));
   const double l = norm(n);
-  return l > 0 ? scale(1 / l, n) : Vec3{0, 0, 0};
+  // Below a hundredth of the squared edge scale (an angle under about a degree) the triangle
+  // is flat for the flips: its normal means nothing.
+  const double scale2 = dot(sub(b, a), sub(b, a)) + dot(sub(c, a), sub(c, a));
+  return l > 1e-2 * scale2 ? scale(1 / l, n) : Vec3{0, 0, 0};
 }
 
 double min_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
@@ -69,8 +72,12 @@ size_t improve_by_flips(SurfaceMesh& mesh, const std::vector<uint8_t>& keep, con
       const uint32_t p = f0 ? a : b, q = f0 ? b : a; // t0 = (p, q, c), t1 = (q, p, d)
       if (edge_faces.count(key(c, d))) continue;       // the flipped edge exists already
       const Vec3 P = mesh.vertex(p), Q = mesh.vertex(q), C = mesh.vertex(c), D = mesh.vertex(d);
-      const Vec3 n0 = unit_normal(P, Q, C), n1 = unit_normal(Q, P, D);
+      Vec3 n0 = unit_normal(P, Q, C), n1 = unit_normal(Q, P, D);
       const Vec3 m0 = unit_normal(P, D, C), m1 = unit_normal(Q, C, D); // after: (p, d, c), (q, c, d)
+      // A flat (zero-area) triangle has no normal: its neighbour's stands in, so it can be
+      // flipped away.
+      if (norm(n0) == 0) n0 = n1;
+      if (norm(n1) == 0) n1 = n0;
       if (dot(n0, n1) < cos_limit || dot(m0, m1) < cos_limit) continue;
       if (dot(m0, n0) < cos_limit || dot(m1, n1) < cos_limit || dot(m0, n1) < cos_limit || dot(m1, n0) < cos_limit)
         continue;

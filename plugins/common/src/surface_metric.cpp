@@ -73,16 +73,16 @@ double metric_length(const MetricTensor& a, const MetricTensor& b, const Vec3& e
 }
 
 double metric_area_density(const MetricTensor& m, const Vec3& normal) {
-  const double ln = norm(normal);
-  if (ln == 0) return 0;
-  const Vec3 n = scale(1 / ln, normal);
-  const Vec3 a = std::abs(n[0]) < 0.6 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  Vec3 t1 = cross(n, a);
-  t1 = scale(1 / norm(t1), t1);
-  const Vec3 t2 = cross(n, t1);
-  const double g11 = quadratic(m, t1), g22 = quadratic(m, t2);
-  const double g12 = 0.5 * (quadratic(m, add(t1, t2)) - g11 - g22);
-  return std::sqrt(std::max(0.0, g11 * g22 - g12 * g12));
+  // det(M restricted to the plane orthogonal to unit n) = n^T cof(M) n.
+  const double nn = dot(normal, normal);
+  if (nn == 0) return 0;
+  const double xx = m[0], xy = m[1], xz = m[2], yy = m[3], yz = m[4], zz = m[5];
+  const double cxx = yy * zz - yz * yz, cyy = xx * zz - xz * xz, czz = xx * yy - xy * xy;
+  const double cxy = xz * yz - xy * zz, cxz = xy * yz - xz * yy, cyz = xy * xz - xx * yz;
+  const Vec3& n = normal;
+  const double q = cxx * n[0] * n[0] + cyy * n[1] * n[1] + czz * n[2] * n[2] +
+                   2 * (cxy * n[0] * n[1] + cxz * n[0] * n[2] + cyz * n[1] * n[2]);
+  return std::sqrt(std::max(0.0, q / nn));
 }
 
 std::vector<double> lipschitz_feature_size(const SurfaceMesh& mesh, const std::vector<CurvatureFrame>& frames,

@@ -7,7 +7,10 @@
 #include <delone_common/plugin_host.hpp>
 #include <delone_common/triangle_quality.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <string>
+#include <vector>
 #include <cmath>
 
 namespace delone::remesh {
@@ -50,7 +53,7 @@ constexpr const char* kSchema = R"json({
       "title": "Error-driven sites", "description": "With a vertex target: the greedy net takes all but error_share of the count; the rest go, in rounds, to the fine vertices farthest from the output in the worst cells (input details below the metric's resolution). Off: the pure net."},
     "error_share": {"type": "number", "default": 0.05, "minimum": 0, "maximum": 0.5,
       "title": "Error share", "description": "With adapt: the share of the vertex count placed by error."},
-    "smoothing": {"type": "integer", "default": 2, "minimum": 0, "maximum": 50,
+    "smoothing": {"type": "integer", "default": 1, "minimum": 0, "maximum": 50,
       "title": "Lloyd steps", "description": "Steps moving each greedy site to its cell's centroid in the metric (rounder cells, larger angles; the covering and packing radii reported are those after them). 0: the greedy net as is."},
     "flip_angle": {"type": "number", "default": 10, "minimum": 0, "maximum": 60,
       "title": "Flip angle (degrees)", "description": "Edges between faces within this angle of coplanar are flipped where that raises the smallest angle (the dual's connectivity, improved like a Delaunay triangulation); 0: the dual as is."},
@@ -111,39 +114,46 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
                                                     " zero-area triangles; remove them first");
     const double scale = input.diagonal();
 
-    const char* current = "curvature";
+    // Each stage's time runs from its first progress call to the next stage's.
+    auto clock = [] { return std::chrono::steady_clock::now(); };
+    auto seconds = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+    std::string current = "check input";
+    auto since = clock();
+    std::vector<std::pair<std::string, double>> stage_times;
+    auto close_stage = [&](const std::string& next) {
+      const auto now = clock();
+      auto it = std::find_if(stage_times.begin(), stage_times.end(), [&](const auto& e) { return e.first == current; });
+      if (it == stage_times.end()) it = stage_times.insert(stage_times.end(), {current, 0.0});
+      it->second += seconds(since, now);
+      current = next, since = now;
+    };
     const StageFn stage = [&](const char* name, double f) {
+      if (current != name) close_stage(name);
       static const std::pair<const char*, std::pair<double, double>> spans[] = {
           {"curvature", {0.0, 0.1}}, {"sampling", {0.1, 0.2}}, {"farthest point", {0.2, 0.6}},
           {"dual", {0.6, 0.62}},     {"repair", {0.62, 0.66}}, {"smoothing", {0.66, 0.7}},  {"adapt", {0.7, 0.8}},
-          {"packing", {0.8, 0.85}}};
+          {"packing", {0.8, 0.85}}, {"graph", {0.2, 0.2}}, {"features", {0.1, 0.1}}, {"flips", {0.85, 0.85}}};
       double base = 0.85, span = 0;
       for (const auto& [n, s] : spans)
         if (std::string(n) == name) base = s.first, span = s.second - s.first;
-      current = name;
       host.progress(base + span * std::min(1.0, f), name);
     };
-    auto clock = [] { return std::chrono::steady_clock::now(); };
-    auto seconds = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
 
     FineSurface fine;
     double eps = 0;
-    auto t0 = clock();
     if (subdivision != "none") {
       throw PluginError(DELONE_ERROR_UNSUPPORTED, "remesh.enet: subdivision = " + subdivision +
                                                        " is not available in this build");
     }
     fine = mesh_fine_surface(input, o, stage, &eps);
-    auto t1 = clock();
-    host.stage_time("fine sampling", seconds(t0, t1));
     if (fine.refinement.limited)
       host.log(DELONE_LOG_WARNING, "remesh.enet: the fine sampling reached max_samples (" +
                                        std::to_string(o.max_samples) +
                                        "); distances are coarser than resolution asks");
     EnetResult r = build_enet(std::move(fine), o, eps, stage);
-    auto t2 = clock();
-    host.stage_time("net and dual", seconds(t1, t2));
-    (void)current;
+    close_stage("hausdorff");
+    for (const auto& [name, t] : stage_times)
+      host.stage_time(name.c_str(), t);
 
     const Topology after = compute_topology(r.mesh);
     const QualitySummary q = summarize_quality(r.mesh);

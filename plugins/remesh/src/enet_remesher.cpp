@@ -70,6 +70,7 @@ FineSurface mesh_fine_surface(const SurfaceMesh& input, const EnetOptions& o, co
   fine.mesh = input;
   fine.input_vertices = input.vertex_count();
   const double diag = input.diagonal();
+  stage("curvature", 0);
   const std::vector<double> normals = vertex_normals(input, NormalWeighting::Angle, 0).normals;
   std::vector<CurvatureFrame> frames(input.vertex_count());
   if (o.metric != MetricKind::Euclidean) {
@@ -101,6 +102,7 @@ FineSurface mesh_fine_surface(const SurfaceMesh& input, const EnetOptions& o, co
   for (size_t i = 0; i < frames.size(); ++i)
     fine.metric[i] = metric_tensor(frames[i], mo, feature.empty() ? 1.0 : feature[i]);
 
+  stage("features", 0);
   const FeatureEdges features = feature_edges(input, o.feature_angle, o.preserve_boundary);
   fine.constrained = features.edges;
   fine.corners = features.corners;
@@ -185,6 +187,7 @@ std::vector<uint32_t> lloyd_step(const SurfaceMesh& m, const std::vector<MetricT
 // One greedy net on the fine surface and its repaired dual, into r.
 void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
   const SurfaceMesh& m = r.fine.mesh;
+  stage("graph", 0);
   r.metric_area = metric_area(m, r.fine.metric);
   r.graph = build_metric_graph(m, r.fine.metric, r.fine.constrained);
   const size_t n = m.vertex_count();
@@ -306,7 +309,9 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
     std::vector<uint32_t> worst(ns, 0xffffffffu);
     for (uint32_t v = 0; v < n; ++v) {
       const uint32_t s = sampler->owner()[v];
-      if (s >= ns || error[v] <= 0 || sampler->distance()[v] < keep_off) continue;
+      // Curve vertices are left to the curve sampling (a site beside curve sites on a straight
+      // crease would make a flat triangle).
+      if (s >= ns || error[v] <= 0 || sampler->distance()[v] < keep_off || r.graph.vertex_constrained[v]) continue;
       if (worst[s] == 0xffffffffu || error[v] > error[worst[s]]) worst[s] = v;
     }
     std::vector<uint32_t> order;
@@ -356,6 +361,7 @@ EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_e
   r.fine = std::move(fine);
   net_and_dual(r, o, stage);
   if (o.flip_angle > 0) {
+    stage("flips", 0);
     std::vector<uint8_t> keep(r.sites.size());
     for (size_t s = 0; s < r.sites.size(); ++s)
       keep[s] = r.graph.vertex_constrained[r.sites[s]];

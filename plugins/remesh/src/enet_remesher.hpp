@@ -31,7 +31,7 @@ struct EnetOptions {
   size_t repair_rounds = 60;
   size_t adapt = 0;         // error-driven insertion rounds (times 8) after the greedy net
   double error_share = 0.05; // with adapt: the share of the vertex count they place
-  size_t smoothing = 2;      // Lloyd steps on the greedy sites
+  size_t smoothing = 1;      // Lloyd steps on the greedy sites
   double flip_angle = 10;    // angle-improving flips between faces this close to coplanar (0: none)
 };
 
