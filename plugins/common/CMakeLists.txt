@@ -19,8 +19,16 @@ add_library(delone_plugin_common STATIC
   src/feature_edges.cpp
   src/hausdorff_distance.cpp
   src/triangle_distance.cpp
-  src/edge_flips.cpp)
+  src/edge_flips.cpp
+  src/limit_surface.cpp)
 delone_strict(delone_plugin_common)
 target_include_directories(delone_plugin_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(delone_plugin_common PUBLIC delone_headers nlohmann_json::nlohmann_json TBB::tbb Eigen3::Eigen
   PRIVATE CGAL::CGAL)
+
+# OpenSubdiv: Debian's CMake config references a libosdCPU.a it does not ship, so the shared
+# library is found directly.
+find_library(OSD_CPU_LIBRARY osdCPU REQUIRED)
+find_path(OSD_INCLUDE_DIR opensubdiv/far/patchTable.h REQUIRED)
+target_include_directories(delone_plugin_common SYSTEM PRIVATE ${OSD_INCLUDE_DIR})
+target_link_libraries(delone_plugin_common PRIVATE ${OSD_CPU_LIBRARY})

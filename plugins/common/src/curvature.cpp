@@ -73,31 +73,36 @@ CurvatureFrame fit_vertex(const SurfaceMesh& mesh, const std::vector<double>& no
 
 } // namespace
 
-CurvatureFrame shape_operator(const Vec3& t1, const Vec3& t2, const Vec3& n, double fx, double fy, double fxx,
-                              double fxy, double fyy) {
-  // Graph surface X(u, v) = u t1 + v t2 + f n: first form I = Xu.Xu..., second form II = f_uv / W.
-  const double w = std::sqrt(1 + fx * fx + fy * fy);
+CurvatureFrame parametric_curvature(const Vec3& xs, const Vec3& xt, const Vec3& xss, const Vec3& xst,
+                                    const Vec3& xtt) {
+  CurvatureFrame c;
+  const Vec3 nn = cross(xs, xt);
+  if (norm(nn) == 0) return c; // a singular parametrisation: a flat frame
+  c.normal = normalized(nn);
   Eigen::Matrix2d first, second;
-  first << 1 + fx * fx, fx * fy, fx * fy, 1 + fy * fy;
-  second << fxx, fxy, fxy, fyy;
-  second /= w;
+  first << dot(xs, xs), dot(xs, xt), dot(xs, xt), dot(xt, xt);
+  second << dot(xss, c.normal), dot(xst, c.normal), dot(xst, c.normal), dot(xtt, c.normal);
   // Curvature positive where the surface bends away from the normal: II measured against -N.
   const Eigen::Matrix2d shape = -first.inverse() * second;
   Eigen::EigenSolver<Eigen::Matrix2d> es(shape);
   const Eigen::Vector2d values = es.eigenvalues().real();
   const Eigen::Matrix2d vectors = es.eigenvectors().real();
   const int i1 = values[0] >= values[1] ? 0 : 1;
-  const Vec3 xu = add(t1, scale(fx, n)), xv = add(t2, scale(fy, n));
-  CurvatureFrame c;
-  c.normal = normalized(add(n, scale(-1, add(scale(fx, t1), scale(fy, t2)))));
   c.k1 = values[i1];
   c.k2 = values[1 - i1];
-  Vec3 d1 = add(scale(vectors(0, i1), xu), scale(vectors(1, i1), xv));
+  Vec3 d1 = add(scale(vectors(0, i1), xs), scale(vectors(1, i1), xt));
   d1 = sub(d1, scale(dot(d1, c.normal), c.normal));
   if (norm(d1) < 1e-300) d1 = orthogonal(c.normal);
   c.d1 = normalized(d1);
   c.d2 = cross(c.normal, c.d1);
   return c;
+}
+
+CurvatureFrame shape_operator(const Vec3& t1, const Vec3& t2, const Vec3& n, double fx, double fy, double fxx,
+                              double fxy, double fyy) {
+  // The graph X(u, v) = u t1 + v t2 + f(u, v) n.
+  return parametric_curvature(add(t1, scale(fx, n)), add(t2, scale(fy, n)), scale(fxx, n), scale(fxy, n),
+                              scale(fyy, n));
 }
 
 std::vector<CurvatureFrame> estimate_curvature(const SurfaceMesh& mesh, const std::vector<double>& normals,

@@ -132,7 +132,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       static const std::pair<const char*, std::pair<double, double>> spans[] = {
           {"curvature", {0.0, 0.1}}, {"sampling", {0.1, 0.2}}, {"farthest point", {0.2, 0.6}},
           {"dual", {0.6, 0.62}},     {"repair", {0.62, 0.66}}, {"smoothing", {0.66, 0.7}},  {"adapt", {0.7, 0.8}},
-          {"packing", {0.8, 0.85}}, {"graph", {0.2, 0.2}}, {"features", {0.1, 0.1}}, {"flips", {0.85, 0.85}}};
+          {"packing", {0.8, 0.85}}, {"graph", {0.2, 0.2}}, {"limit surface", {0.0, 0.1}}, {"features", {0.1, 0.1}}, {"flips", {0.85, 0.85}}};
       double base = 0.85, span = 0;
       for (const auto& [n, s] : spans)
         if (std::string(n) == name) base = s.first, span = s.second - s.first;
@@ -142,10 +142,15 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     FineSurface fine;
     double eps = 0;
     if (subdivision != "none") {
-      throw PluginError(DELONE_ERROR_UNSUPPORTED, "remesh.enet: subdivision = " + subdivision +
-                                                       " is not available in this build");
+      try {
+        fine = limit_fine_surface(input, subdivision == "loop" ? SubdivisionScheme::Loop : SubdivisionScheme::CatmullClark,
+                                  o, stage, &eps);
+      } catch (const std::invalid_argument& e) {
+        throw PluginError(DELONE_ERROR_BAD_INPUT, std::string("remesh.enet: ") + e.what());
+      }
+    } else {
+      fine = mesh_fine_surface(input, o, stage, &eps);
     }
-    fine = mesh_fine_surface(input, o, stage, &eps);
     if (fine.refinement.limited)
       host.log(DELONE_LOG_WARNING, "remesh.enet: the fine sampling reached max_samples (" +
                                        std::to_string(o.max_samples) +
@@ -207,12 +212,23 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     };
     if (hausdorff_samples > 0 && r.mesh.triangle_count() > 0) {
       auto t3 = clock();
-      const OneSidedDistance to_input = one_sided_distance(host, r.mesh, inputs[0], hausdorff_samples, o.seed,
+      // The surface approximated: the input, or for a cage its limit surface (the fine sampling).
+      delone_mesh reference = inputs[0];
+      struct Owned {
+        delone_mesh m = nullptr;
+        ~Owned() {
+          if (m) services->mesh_destroy(m);
+        }
+      } limit;
+      if (subdivision != "none") reference = limit.m = host.create(r.fine.mesh);
+      const SurfaceMesh& surface = subdivision != "none" ? r.fine.mesh : input;
+      const OneSidedDistance to_input = one_sided_distance(host, r.mesh, reference, hausdorff_samples, o.seed,
                                                            0.85, 0.075, "hausdorff");
       const OneSidedDistance to_output =
-          one_sided_distance(host, input, out, hausdorff_samples, o.seed + 1, 0.925, 0.075, "hausdorff");
+          one_sided_distance(host, surface, out, hausdorff_samples, o.seed + 1, 0.925, 0.075, "hausdorff");
       const double h = std::max(to_input.max, to_output.max);
       report["hausdorff"] = {{"max", h},
+                             {"reference", subdivision != "none" ? "limit surface" : "input"},
                              {"relative", scale > 0 ? h / scale : 0.0},
                              {"diagonal", scale},
                              {"output_to_input", to_input.to_json()},

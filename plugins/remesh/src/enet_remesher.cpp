@@ -64,12 +64,45 @@ double metric_area(const SurfaceMesh& mesh, const std::vector<MetricTensor>& met
   return mu;
 }
 
+namespace {
+
+// From shape operators at the vertices of fine.mesh: the metric, the kept curves and the
+// refinement to the target's resolution.
+void finish_fine_surface(FineSurface& fine, const SurfaceMesh& input, const std::vector<CurvatureFrame>& frames,
+                         const EnetOptions& o, const StageFn& stage, double* estimated_epsilon) {
+  const double diag = input.diagonal();
+  MetricOptions mo;
+  mo.kind = o.metric;
+  mo.delta = o.delta / diag;
+  mo.isophotic_scale = o.isophotic_scale * diag;
+  mo.max_anisotropy = o.max_anisotropy;
+  std::vector<double> feature;
+  if (o.metric == MetricKind::Graded)
+    feature = lipschitz_feature_size(input, frames, o.feature_size_min * diag, o.feature_size_max * diag);
+  fine.metric.resize(frames.size());
+  for (size_t i = 0; i < frames.size(); ++i)
+    fine.metric[i] = metric_tensor(frames[i], mo, feature.empty() ? 1.0 : feature[i]);
+
+  stage("features", 0);
+  const FeatureEdges features = feature_edges(input, o.feature_angle, o.preserve_boundary);
+  fine.constrained = features.edges;
+  fine.corners = features.corners;
+
+  const double mu = metric_area(input, fine.metric);
+  const double eps = o.epsilon > 0 ? o.epsilon : net_epsilon(mu, o.vertices);
+  *estimated_epsilon = eps;
+  stage("sampling", 0);
+  fine.refinement = refine_to_metric(fine.mesh, fine.metric, fine.constrained, eps / o.resolution, o.max_samples,
+                                     [&](double f) { stage("sampling", f); });
+}
+
+} // namespace
+
 FineSurface mesh_fine_surface(const SurfaceMesh& input, const EnetOptions& o, const StageFn& stage,
                               double* estimated_epsilon) {
   FineSurface fine;
   fine.mesh = input;
   fine.input_vertices = input.vertex_count();
-  const double diag = input.diagonal();
   stage("curvature", 0);
   const std::vector<double> normals = vertex_normals(input, NormalWeighting::Angle, 0).normals;
   std::vector<CurvatureFrame> frames(input.vertex_count());
@@ -90,29 +123,26 @@ FineSurface mesh_fine_surface(const SurfaceMesh& input, const EnetOptions& o, co
       if (norm(n) > 0) frames[i].normal = scale(1 / norm(n), n);
     }
   }
-  MetricOptions mo;
-  mo.kind = o.metric;
-  mo.delta = o.delta / diag;
-  mo.isophotic_scale = o.isophotic_scale * diag;
-  mo.max_anisotropy = o.max_anisotropy;
-  std::vector<double> feature;
-  if (o.metric == MetricKind::Graded)
-    feature = lipschitz_feature_size(input, frames, o.feature_size_min * diag, o.feature_size_max * diag);
-  fine.metric.resize(input.vertex_count());
-  for (size_t i = 0; i < frames.size(); ++i)
-    fine.metric[i] = metric_tensor(frames[i], mo, feature.empty() ? 1.0 : feature[i]);
+  finish_fine_surface(fine, input, frames, o, stage, estimated_epsilon);
+  return fine;
+}
 
-  stage("features", 0);
-  const FeatureEdges features = feature_edges(input, o.feature_angle, o.preserve_boundary);
-  fine.constrained = features.edges;
-  fine.corners = features.corners;
-
-  const double mu = metric_area(input, fine.metric);
-  const double eps = o.epsilon > 0 ? o.epsilon : net_epsilon(mu, o.vertices);
-  *estimated_epsilon = eps;
-  stage("sampling", 0);
-  fine.refinement = refine_to_metric(fine.mesh, fine.metric, fine.constrained, eps / o.resolution, o.max_samples,
-                                     [&](double f) { stage("sampling", f); });
+FineSurface limit_fine_surface(const SurfaceMesh& cage, SubdivisionScheme scheme, const EnetOptions& o,
+                               const StageFn& stage, double* estimated_epsilon) {
+  stage("limit surface", 0);
+  // A grid per ptex face giving the sampling about 3 resolution^2 samples per target vertex.
+  const bool loop = scheme == SubdivisionScheme::Loop;
+  const size_t ptex = loop ? cage.triangle_count() : 3 * cage.triangle_count();
+  const double wanted = 3 * o.resolution * o.resolution * double(std::max<size_t>(o.vertices, 100));
+  const double per_face = wanted / double(std::max<size_t>(ptex, 1)) * (loop ? 2 : 1);
+  const int grid = std::clamp(int(std::ceil(std::sqrt(per_face))), 2, 128);
+  LimitSampling limit = sample_limit_surface(cage, scheme, grid);
+  FineSurface fine;
+  fine.mesh = std::move(limit.mesh);
+  fine.input_vertices = fine.mesh.vertex_count();
+  std::vector<CurvatureFrame> frames = std::move(limit.frames);
+  const SurfaceMesh surface = fine.mesh;
+  finish_fine_surface(fine, surface, frames, o, stage, estimated_epsilon);
   return fine;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <delone_common/farthest_point_sampling.hpp>
+#include <delone_common/limit_surface.hpp>
 #include <delone_common/mesh_topology.hpp>
 #include <delone_common/surface_metric.hpp>
 #include <delone_common/voronoi_dual.hpp>
@@ -69,6 +70,10 @@ using StageFn = std::function<void(const char* stage, double fraction)>; // may 
 // The fine surface of a triangle mesh: jet-fitted curvature, the metric, red-green refinement.
 FineSurface mesh_fine_surface(const SurfaceMesh& input, const EnetOptions& options, const StageFn& stage,
                               double* estimated_epsilon);
+
+// The fine surface of a subdivision cage: its limit surface sampled with exact curvature.
+FineSurface limit_fine_surface(const SurfaceMesh& cage, SubdivisionScheme scheme, const EnetOptions& options,
+                               const StageFn& stage, double* estimated_epsilon);
 
 // Greedy net, dual and repair on a fine surface.
 EnetResult build_enet(FineSurface fine, const EnetOptions& options, double estimated_epsilon,

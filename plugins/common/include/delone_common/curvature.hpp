@@ -32,8 +32,13 @@ std::vector<CurvatureFrame> estimate_curvature(const SurfaceMesh& mesh, const st
                                                const CurvatureOptions& options,
                                                const ProgressFn& progress = {});
 
+// The shape operator of a parametric surface X(s, t) from its derivatives: I^-1 II with the
+// normal Xs x Xt (the exact curvature of a limit surface, and of a fitted jet).
+CurvatureFrame parametric_curvature(const Vec3& xs, const Vec3& xt, const Vec3& xss, const Vec3& xst,
+                                    const Vec3& xtt);
+
 // The shape operator of a height function z = f(x, y) over a tangent frame (t1, t2, n), from
-// its first and second derivatives at the origin (shared with exact limit-surface evaluation).
+// its first and second derivatives at the origin.
 CurvatureFrame shape_operator(const Vec3& t1, const Vec3& t2, const Vec3& n, double fx, double fy, double fxx,
                               double fxy, double fyy);
 
