@@ -6,6 +6,7 @@
 
 #include <delone_common/curvature.hpp>
 #include <delone_common/edge_flips.hpp>
+#include <delone_common/limit_surface.hpp>
 #include <delone_common/mesh_topology.hpp>
 #include <delone_common/metric_refinement.hpp>
 #include <delone_common/surface_metric.hpp>
@@ -250,3 +251,62 @@ TEST(EdgeFlips, RaiseTheMinimumAngleOfAFlatFanAndKeepTheMesh) {
   EXPECT_TRUE(t.consistently_oriented);
   EXPECT_EQ(m.triangle_count(), 3u);
 }
+
+namespace {
+
+SurfaceMesh cube_cage() {
+  SurfaceMesh cube;
+  cube.positions = {-1, -1, -1, -1, -1, 1, -1, 1, -1, -1, 1, 1, 1, -1, -1, 1, -1, 1, 1, 1, -1, 1, 1, 1};
+  const uint32_t quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+  for (const auto& q : quads)
+    cube.triangles.insert(cube.triangles.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
+  return cube;
+}
+
+} // namespace
+
+class LimitSurface : public ::testing::TestWithParam<SubdivisionScheme> {};
+
+TEST_P(LimitSurface, CubeCageLimitIsAClosedSphereInsideTheCage) {
+  const LimitSampling l = sample_limit_surface(cube_cage(), GetParam(), 12);
+  const Topology t = compute_topology(l.mesh);
+  EXPECT_TRUE(t.manifold());
+  EXPECT_TRUE(t.closed());
+  EXPECT_TRUE(t.consistently_oriented);
+  EXPECT_EQ(t.genus, 0);
+  // The limit lies in the cage's convex hull and, for this cage, well outside a ball of
+  // radius 0.5; normals point out.
+  for (size_t i = 0; i < l.mesh.vertex_count(); ++i) {
+    const Vec3 p = l.mesh.vertex(i);
+    for (double c : p)
+      EXPECT_LT(std::abs(c), 1.0);
+    EXPECT_GT(norm(p), 0.5);
+    EXPECT_GT(dot(l.frames[i].normal, p), 0.0);
+    EXPECT_GT(l.frames[i].k1 + l.frames[i].k2, 0.0) << "mean curvature of the bulging limit";
+  }
+}
+
+TEST_P(LimitSurface, ExactCurvatureAgreesWithJetsOnADenseSampling) {
+  // The patches' second derivatives against the jet fitted to a dense sampling of the same
+  // limit surface: agreement away from the extraordinary points, where the limit curvature
+  // itself is singular.
+  const LimitSampling l = sample_limit_surface(cube_cage(), GetParam(), 40);
+  std::vector<double> normals;
+  for (const auto& f : l.frames)
+    normals.insert(normals.end(), f.normal.begin(), f.normal.end());
+  const auto jets = estimate_curvature(l.mesh, normals, CurvatureOptions{});
+  std::vector<double> errors;
+  for (size_t i = 0; i < jets.size(); ++i) {
+    const double mean_exact = 0.5 * (l.frames[i].k1 + l.frames[i].k2);
+    errors.push_back(std::abs(0.5 * (jets[i].k1 + jets[i].k2) - mean_exact) / mean_exact);
+  }
+  std::sort(errors.begin(), errors.end());
+  EXPECT_LT(errors[errors.size() / 2], 0.02) << "median relative error of the mean curvature";
+  EXPECT_LT(errors[errors.size() * 9 / 10], 0.05) << "90th percentile";
+}
+
+INSTANTIATE_TEST_SUITE_P(Schemes, LimitSurface,
+                         ::testing::Values(SubdivisionScheme::CatmullClark, SubdivisionScheme::Loop),
+                         [](const auto& info) {
+                           return std::string(info.param == SubdivisionScheme::Loop ? "loop" : "catmark");
+                         });

@@ -250,3 +250,24 @@ TEST(RemeshEnet, BadInputIsRefusedWithAMessage) {
   EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(r.message.find("metric"), std::string::npos) << r.message;
 }
+
+TEST(RemeshEnet, SubdivisionCageIsRemeshedOnItsLimitSurface) {
+  Mesh cage;
+  cage.set_positions({-1, -1, -1, -1, -1, 1, -1, 1, -1, -1, 1, 1, 1, -1, -1, 1, -1, 1, 1, 1, -1, 1, 1, 1});
+  std::vector<uint32_t> t;
+  const uint32_t quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+  for (const auto& q : quads)
+    t.insert(t.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
+  cage.set_triangles(t);
+  for (const char* scheme : {"catmark", "loop"}) {
+    SCOPED_TRACE(scheme);
+    const Remeshed r = remesh(cage, {{"subdivision", scheme}, {"vertices", 1500}});
+    ASSERT_TRUE(r.mesh.get());
+    expect_same_topology(r, cage);
+    EXPECT_EQ(r.report["hausdorff"]["reference"], "limit surface");
+    EXPECT_LT(r.report["hausdorff"]["relative"].get<double>(), 0.002);
+    EXPECT_NEAR(double(r.mesh.vertex_count()), 1500.0, 15.0);
+    for (double c : r.mesh.positions()) // the limit surface lies inside the cage
+      EXPECT_LT(std::abs(c), 1.0);
+  }
+}

@@ -99,6 +99,12 @@ LimitSampling sample_limit_surface(const SurfaceMesh& cage, SubdivisionScheme sc
           for (int q = 0; q < 6; ++q)
             for (int c = 0; c < 3; ++c)
               d[q][size_t(c)] += w[q][k] * cv[size_t(idx[k])].p[c];
+        // On a rotated sub-triangle (Loop) OpenSubdiv negates the derivative weights to undo
+        // the rotation; right for the first derivatives, but the second ones must keep their
+        // sign (they are quadratic in the parameters).
+        if (triangles && patches->GetPatchParam(*h).IsTriangleRotated())
+          for (int q = 3; q < 6; ++q)
+            d[q] = scale(-1, d[q]);
         id[size_t(j) * size_t(grid + 1) + size_t(i)] = int(raw.size() / 3);
         raw.insert(raw.end(), d[0].begin(), d[0].end());
         frames.push_back(parametric_curvature(d[1], d[2], d[3], d[4], d[5]));
