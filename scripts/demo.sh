@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The main job on the bundled input: install, build, then convert a real mesh (CGAL's
-# elephant) to glTF and measure it: quality, topology and the Hausdorff distance between the
-# original and its glTF copy. Outputs land in out/.
+# The main job on the bundled input: install, build, then remesh a real mesh (CGAL's
+# elephant) into an epsilon-net of 2000 vertices under the root-curvature metric and print the
+# report: covering and packing radii, Hausdorff distance to the input, topology before and
+# after, angles, time per stage. Outputs land in out/.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 "$here/scripts/install-deps.sh"
@@ -11,11 +12,12 @@ input="${1:-$here/examples/elephant.off}"
 mkdir -p "$here/out"
 echo "== delone info $input"
 "$delone" info "$input"
-echo "== delone convert -> out/elephant.glb"
-"$delone" convert "$input" "$here/out/elephant.glb"
-echo "== delone run measure.quality (report: out/quality.json)"
-"$delone" run measure.quality -i "$here/out/elephant.glb" --report "$here/out/quality.json"
+echo "== delone run remesh.enet --set metric=curvature --set vertices=2000 -> out/elephant_enet.glb"
+"$delone" run remesh.enet -i "$input" -o "$here/out/elephant_enet.glb" --set metric=curvature --set vertices=2000 \
+  --report "$here/out/remesh.json"
+cat "$here/out/remesh.json"
+echo
+echo "== delone run measure.quality on the result (report: out/quality.json)"
+"$delone" run measure.quality -i "$here/out/elephant_enet.glb" --report "$here/out/quality.json"
 cat "$here/out/quality.json"
-echo "== delone run measure.hausdorff (original vs glTF copy; report: out/hausdorff.json)"
-"$delone" run measure.hausdorff -i "$input" -i "$here/out/elephant.glb" --report "$here/out/hausdorff.json"
-cat "$here/out/hausdorff.json"
+echo

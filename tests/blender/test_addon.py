@@ -128,6 +128,16 @@ def main():
           rep["output"]["vertices"] == 26002, json.dumps(rep["normals"])[:300])
     check("armadillo normals as custom normals", arm.data.has_custom_normals)
 
+    # remesh.enet on the armadillo: an epsilon-net of 1500 vertices, closed, genus 0, with
+    # its per-vertex _EPSILON back as an attribute.
+    select_only(arm)
+    check("remesh.enet on armadillo", bpy.ops.mesh.delone_remesh_enet(vertices=1500, hausdorff_samples=20000) == {"FINISHED"})
+    rep = report_of(arm)["remesh"]
+    check("remesh report", abs(rep["vertices"] - 1500) <= 15 and rep["topology_preserved"] and
+          rep["topology_after"]["genus"] == 0, json.dumps(rep)[:300])
+    check("remeshed vertices in Blender", abs(len(arm.data.vertices) - 1500) <= 15, str(len(arm.data.vertices)))
+    check("_EPSILON attribute", "_EPSILON" in arm.data.attributes, str(list(arm.data.attributes.keys())))
+
     # A new object instead of a new data-block (the preference).
     prefs.new_object = True
     count = len(bpy.data.objects)

@@ -3,6 +3,9 @@
 // runs, the refinement's and the flips' invariants, the dual's manifold checks.
 #include "analytic_shapes.hpp"
 #include "enet_remesher.hpp"
+#include "test_paths.hpp"
+
+#include <delone_formats/mesh_io.hpp>
 
 #include <delone_common/curvature.hpp>
 #include <delone_common/edge_flips.hpp>
@@ -310,3 +313,36 @@ INSTANTIATE_TEST_SUITE_P(Schemes, LimitSurface,
                          [](const auto& info) {
                            return std::string(info.param == SubdivisionScheme::Loop ? "loop" : "catmark");
                          });
+
+TEST(EnetRemesher, FandiskKeepsItsCreases) {
+  // fandisk's sharp edges are constraint curves: their corners are sites, and every vertex on
+  // a crease belongs to the cell of a site on the creases (so the dual's edges follow them).
+  const MeshData data = read_mesh(test::mesh_path("fandisk.off"), {});
+  SurfaceMesh input;
+  input.positions = data.positions;
+  input.triangles = data.triangles;
+  remesh::EnetOptions o;
+  o.vertices = 3000;
+  const auto no_stage = [](const char*, double) {};
+  double eps = 0;
+  remesh::FineSurface fine = remesh::mesh_fine_surface(input, o, no_stage, &eps);
+  EXPECT_GT(fine.constrained.size(), 500u);
+  EXPECT_GT(fine.corners.size(), 10u);
+  const remesh::EnetResult r = remesh::build_enet(std::move(fine), o, eps, no_stage);
+  EXPECT_TRUE(r.repaired);
+  std::vector<uint8_t> is_site(r.graph.vertex_count(), 0);
+  for (uint32_t s : r.sites)
+    is_site[s] = 1;
+  for (uint32_t c : r.fine.corners)
+    EXPECT_TRUE(is_site[c]) << "corner " << c;
+  size_t on_curves = 0;
+  for (size_t v = 0; v < r.graph.vertex_count(); ++v)
+    if (r.graph.vertex_constrained[v]) {
+      ++on_curves;
+      EXPECT_TRUE(r.graph.vertex_constrained[r.sites[r.owner[v]]]) << "crease vertex " << v << " in an interior cell";
+    }
+  EXPECT_GT(on_curves, 1000u);
+  const Topology t = compute_topology(r.mesh);
+  EXPECT_TRUE(t.manifold() && t.closed());
+  EXPECT_EQ(t.genus, 0);
+}

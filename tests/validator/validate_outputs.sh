@@ -28,5 +28,9 @@ done
 "$cli" run normals.estimate -i "$meshes/../points_3/kitten.xyz" -o "$out/kitten_normals.glb" --set method=pca --progress none >/dev/null
 "$cli" run normals.estimate -i "$meshes/fandisk.off" -o "$out/fandisk_normals.gltf" --set feature_angle=40 --progress none >/dev/null
 files+=("$out/kitten_normals.glb" "$out/fandisk_normals.gltf")
+# A remeshed surface with its per-vertex _EPSILON attribute.
+"$cli" run remesh.enet -i "$meshes/elephant.off" -o "$out/elephant_enet.glb" --set vertices=800 --set hausdorff_samples=0 --progress none >/dev/null
+"$cli" run remesh.enet -i "$meshes/fandisk.off" -o "$out/fandisk_enet.gltf" --set vertices=800 --set hausdorff_samples=0 --progress none >/dev/null
+files+=("$out/elephant_enet.glb" "$out/fandisk_enet.gltf")
 node "$validator/validate.mjs" "${files[@]}"
 echo "gltf.khronos_validator: ${#files[@]} files, 0 errors, 0 warnings"

@@ -64,6 +64,20 @@ FarthestPointSampler::FarthestPointSampler(const MetricGraph& graph)
   rebuild_heap(); // every vertex, unreached, so components without a site are found first
 }
 
+void FarthestPointSampler::relax(uint32_t u, double d) {
+  for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e) {
+    const uint32_t w = g_.target[e];
+    if (g_.vertex_constrained[w] && !g_.edge_constrained[e]) continue;
+    const double nd = d + g_.weight[e];
+    if (nd < dist_[w]) {
+      dist_[w] = nd;
+      owner_[w] = owner_[u];
+      queue_.push_back({nd, w});
+      std::push_heap(queue_.begin(), queue_.end(), std::greater<>());
+    }
+  }
+}
+
 size_t FarthestPointSampler::insert(uint32_t v) {
   const uint32_t site = uint32_t(sites_.size());
   insertion_radius_.push_back(dist_[v]);
@@ -82,17 +96,7 @@ size_t FarthestPointSampler::insert(uint32_t v) {
     if (d > dist_[u] || owner_[u] != site) continue;
     ++changed;
     settled_.push_back(u);
-    for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e) {
-      const uint32_t w = g_.target[e];
-      if (g_.vertex_constrained[w] && !g_.edge_constrained[e]) continue;
-      const double nd = d + g_.weight[e];
-      if (nd < dist_[w]) {
-        dist_[w] = nd;
-        owner_[w] = site;
-        queue_.push_back({nd, w});
-        std::push_heap(queue_.begin(), queue_.end(), greater);
-      }
-    }
+    relax(u, d);
   }
   // The farthest vertex is a local maximum of the distance field, and only the new cell and
   // its rim can have become one: only those enter the lazy max-heap (far fewer than all the
@@ -137,17 +141,7 @@ void FarthestPointSampler::reset(const std::vector<uint32_t>& sites) {
     const auto [d, u] = queue_.back();
     queue_.pop_back();
     if (d > dist_[u]) continue;
-    for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e) {
-      const uint32_t w = g_.target[e];
-      if (g_.vertex_constrained[w] && !g_.edge_constrained[e]) continue;
-      const double nd = d + g_.weight[e];
-      if (nd < dist_[w]) {
-        dist_[w] = nd;
-        owner_[w] = owner_[u];
-        queue_.push_back({nd, w});
-        std::push_heap(queue_.begin(), queue_.end(), greater);
-      }
-    }
+    relax(u, d);
   }
   rebuild_heap();
 }

@@ -1,5 +1,6 @@
 #include <delone_common/feature_edges.hpp>
 #include <delone_common/metric_refinement.hpp>
+#include <delone_common/union_find.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -42,7 +43,6 @@ FeatureEdges feature_edges(const SurfaceMesh& mesh, double feature_angle_degrees
   }
   // Creases of fewer than five edges are noise (a scanned or coarse mesh), not features.
   if (f.crease_edges > 0) {
-    std::vector<uint32_t> parent;
     std::vector<uint32_t> verts;
     for (uint64_t e : f.edges) {
       verts.push_back(uint32_t(e >> 32));
@@ -50,19 +50,11 @@ FeatureEdges feature_edges(const SurfaceMesh& mesh, double feature_angle_degrees
     }
     std::sort(verts.begin(), verts.end());
     verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-    parent.resize(verts.size());
-    for (uint32_t i = 0; i < parent.size(); ++i)
-      parent[i] = i;
+    UnionFind chains(verts.size());
     auto idx = [&](uint32_t v) { return uint32_t(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin()); };
-    auto find = [&](uint32_t x) {
-      while (parent[x] != x)
-        x = parent[x] = parent[parent[x]];
-      return x;
-    };
-    for (uint64_t e : f.edges) {
-      const uint32_t a = find(idx(uint32_t(e >> 32))), b = find(idx(uint32_t(e & 0xffffffffu)));
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
+    auto find = [&](uint32_t v) { return chains.find(v); };
+    for (uint64_t e : f.edges)
+      chains.unite(idx(uint32_t(e >> 32)), idx(uint32_t(e & 0xffffffffu)));
     std::vector<uint32_t> size(verts.size(), 0);
     for (uint64_t e : f.edges)
       ++size[find(idx(uint32_t(e >> 32)))];

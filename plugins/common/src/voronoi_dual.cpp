@@ -1,3 +1,4 @@
+#include <delone_common/union_find.hpp>
 #include <delone_common/voronoi_dual.hpp>
 
 #include <algorithm>
@@ -11,19 +12,6 @@ uint64_t key(uint32_t a, uint32_t b) {
   return a < b ? (uint64_t(a) << 32 | b) : (uint64_t(b) << 32 | a);
 }
 
-struct UnionFind {
-  std::vector<uint32_t> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  uint32_t find(uint32_t x) {
-    while (parent[x] != x)
-      x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(uint32_t a, uint32_t b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 } // namespace
 
@@ -133,7 +121,8 @@ VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph, cons
       for (uint32_t v : tris[i])
         incident[fill[v]++] = i;
     std::vector<std::pair<uint32_t, uint32_t>> link;
-    std::vector<uint32_t> verts, parent;
+    std::vector<uint32_t> verts;
+    UnionFind linked;
     for (uint32_t s = 0; s < ns; ++s) {
       if (offset[s] == offset[s + 1]) {
         ++d.lonely_sites;
@@ -152,19 +141,11 @@ VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph, cons
       }
       std::sort(verts.begin(), verts.end());
       verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-      parent.resize(verts.size());
-      std::iota(parent.begin(), parent.end(), 0u);
+      linked.reset(verts.size());
       auto idx = [&](uint32_t v) { return uint32_t(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin()); };
-      auto find = [&](uint32_t x) {
-        while (parent[x] != x)
-          x = parent[x] = parent[parent[x]];
-        return x;
-      };
       size_t components = verts.size();
-      for (const auto& [b, c] : link) {
-        const uint32_t rb = find(idx(b)), rc = find(idx(c));
-        if (rb != rc) parent[std::max(rb, rc)] = std::min(rb, rc), --components;
-      }
+      for (const auto& [b, c] : link)
+        components -= linked.unite(idx(b), idx(c));
       // One fan: connected, and a cycle (as many link edges as vertices) or a path.
       const bool fan = components == 1 && (link.size() == verts.size() || link.size() + 1 == verts.size());
       if (!fan) {

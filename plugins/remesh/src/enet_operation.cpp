@@ -127,6 +127,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       it->second += seconds(since, now);
       current = next, since = now;
     };
+    double reported = 0;
     const StageFn stage = [&](const char* name, double f) {
       if (current != name) close_stage(name);
       static const std::pair<const char*, std::pair<double, double>> spans[] = {
@@ -136,7 +137,9 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       double base = 0.85, span = 0;
       for (const auto& [n, s] : spans)
         if (std::string(n) == name) base = s.first, span = s.second - s.first;
-      host.progress(base + span * std::min(1.0, f), name);
+      // Stages can recur (repairs after the error-driven rounds): progress never goes back.
+      reported = std::max(reported, base + span * std::min(1.0, f));
+      host.progress(reported, name);
     };
 
     FineSurface fine;

@@ -51,6 +51,7 @@ public:
 
 private:
   void rebuild_heap();
+  void relax(uint32_t u, double d); // Dijkstra's step from settled vertex u, at distance d
   const MetricGraph& g_;
   const std::vector<uint8_t>* mask_ = nullptr;
   std::vector<double> dist_;

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# A large input remeshed to 20k vertices: libcgal-demo meshes split 1-to-4 twice (armadillo:
+# 832k triangles; refined_elephant: 1.42M), through remesh.enet (curvature metric; time without
+# the report's own Hausdorff measurement, as the peers have none) and CGAL's isotropic
+# remeshing and Mesh_3 (sequential and parallel), each tuned to the count.
+# Usage: bash bench/remesh_large.sh [BUILD_DIR] [TARGET]
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+build="${1:-$here/build}"
+n="${2:-20000}"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+cli="$build/bin/delone"
+py=/usr/bin/python3
+measure() {
+  "$cli" run measure.quality -i "$1" --report "$tmp/q.json" --progress none >/dev/null
+  "$cli" run measure.hausdorff -i "$1" -i "$2" --set samples=400000 --report "$tmp/h.json" --progress none >/dev/null
+  $py -c "import json; q=json.load(open('$tmp/q.json')); h=json.load(open('$tmp/h.json'))['hausdorff']
+hist=q['quality']['min_angle_histogram']['counts']; t=sum(hist)
+print('%d | %.1f | %.2f%% | %s | %.3f%%' % (q['quality']['vertices'], q['quality']['min_angle'], 100.0*sum(hist[:2])/max(t,1), q['topology']['genus'], 100*h['relative']))"
+}
+echo "| input | triangles | tool | seconds | vertices | min angle | under 20 deg | genus | Hausdorff / diag |"
+echo "|---|---|---|---|---|---|---|---|---|"
+for model in armadillo refined_elephant; do
+  "$build/bin/delone_bench_split" "$build/testdata/data/meshes/$model.off" "$tmp/$model.off" 2 >/dev/null
+  mesh="$tmp/$model.off"
+  tris=$("$cli" info --json "$mesh" | $py -c "import json,sys; print(json.load(sys.stdin)['triangles'])")
+  "$cli" run remesh.enet -i "$mesh" -o "$tmp/d.off" --set vertices=$n --set hausdorff_samples=0 \
+    --report "$tmp/d.json" --progress none >/dev/null
+  t=$($py -c "import json; print(round(json.load(open('$tmp/d.json'))['timings']['total'], 2))")
+  echo "| $model x16 | $tris | Delone curvature | $t | $(measure "$tmp/d.off" "$mesh") |"
+  for mode in isotropic mesh3 mesh3-parallel; do
+    out=$("$build/bin/delone_bench_remesh_cgal" "$mesh" $mode "$n" "$tmp/p.off")
+    t=$($py -c "import json,sys; print(json.loads(sys.argv[1])['seconds'])" "$out")
+    echo "| $model x16 | $tris | CGAL $mode | $t | $(measure "$tmp/p.off" "$mesh") |"
+  done
+done
