@@ -19,3 +19,9 @@ for levels in 2 3; do
     /usr/bin/python3 "$here/bench/gltf_peer_open3d.py" "$tmp"
   fi
 done
+echo
+echo "## remesh.enet vs CGAL isotropic_remeshing and Mesh_3"
+bash "$here/bench/remesh_bench.sh" "$build"
+echo
+echo "## remesh.enet on large inputs"
+bash "$here/bench/remesh_large.sh" "$build"

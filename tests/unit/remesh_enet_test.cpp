@@ -156,7 +156,7 @@ TEST(RemeshEnet, EpsilonTargetIsACoveringRadius) {
   ASSERT_TRUE(r.mesh.get());
   EXPECT_LE(r.report["covering_radius"].get<double>(), 0.08);
   EXPECT_EQ(r.report["sites"]["error"], 0); // no reserve without a count
-  EXPECT_TRUE(r.report["hausdorff"].is_null());
+  EXPECT_FALSE(r.report.contains("hausdorff")) << r.report.dump().substr(0, 3000);
   EXPECT_EQ(r.quality["topology"]["genus"], 1);
 }
 
