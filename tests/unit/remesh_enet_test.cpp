@@ -118,8 +118,8 @@ TEST_P(Analytic, HausdorffWithinHalfTheSquaredRootCurvatureRadius) {
   // about epsilon^2 / 2 (20 percent allowed for those terms at this density).
   const auto& c = GetParam();
   const Mesh input = test::to_mesh(c.shape);
-  // The pure greedy net and its dual (no error-driven sites, Lloyd steps or flips).
-  const Remeshed r = remesh(input, {{"vertices", 1500}, {"adapt", false}, {"smoothing", 0}, {"flip_angle", 0}});
+  // The pure greedy net and its dual (no error-driven sites, Lloyd steps, flips or moves).
+  const Remeshed r = remesh(input, {{"vertices", 1500}, {"adapt", false}, {"smoothing", 0}, {"flip_angle", 0}, {"relax_angle", 0}});
   ASSERT_TRUE(r.mesh.get());
   expect_same_topology(r, input);
   EXPECT_EQ(r.quality["topology"]["genus"], c.genus);
@@ -271,4 +271,21 @@ TEST(RemeshEnet, SubdivisionCageIsRemeshedOnItsLimitSurface) {
     for (double c : r.mesh.positions()) // the limit surface lies inside the cage
       EXPECT_LT(std::abs(c), 1.0);
   }
+}
+
+TEST(RemeshEnet, RelaxingSmallAnglesKeepsTheHausdorffDistance) {
+  // Moving the vertices of triangles under 20 degrees opens those angles without moving the
+  // worst approximation error (moves may not take a cell's error above a fifth of the worst).
+  const Mesh input = Mesh::read(test::mesh_path("armadillo.off"));
+  const Remeshed plain = remesh(input, {{"vertices", 5000}, {"relax_angle", 0}});
+  const Remeshed relaxed = remesh(input, {{"vertices", 5000}});
+  ASSERT_TRUE(plain.mesh.get() && relaxed.mesh.get());
+  auto under_20 = [](const Remeshed& r) {
+    const auto h = r.quality["quality"]["min_angle_histogram"]["counts"];
+    return h[0].get<int>() + h[1].get<int>();
+  };
+  EXPECT_GT(relaxed.report["relaxed_vertices"].get<int>(), 0);
+  EXPECT_LT(under_20(relaxed), under_20(plain) / 2);
+  EXPECT_LE(relaxed.report["hausdorff"]["max"].get<double>(), 1.05 * plain.report["hausdorff"]["max"].get<double>());
+  expect_same_topology(relaxed, input);
 }

@@ -33,6 +33,7 @@ struct EnetOptions {
   size_t adapt = 0;         // error-driven insertion rounds (times 8) after the greedy net
   double error_share = 0.05; // with adapt: the share of the vertex count they place
   size_t smoothing = 1;      // Lloyd steps on the greedy sites
+  double relax_angle = 20;    // vertices of triangles with a smaller angle are moved (0: none)
   double flip_angle = 10;    // angle-improving flips between faces this close to coplanar (0: none)
 };
 
@@ -60,7 +61,7 @@ struct EnetResult {
   double packing_radius = 0;    // min distance between two sites
   size_t greedy_sites = 0, seed_sites = 0, repair_sites = 0, repair_rounds = 0, error_sites = 0;
   size_t orphans_repaired = 0, non_disk_repaired = 0, non_manifold_repaired = 0;
-  size_t flips = 0;
+  size_t flips = 0, relaxed = 0;
   bool repaired = false; // the dual became a 2-manifold within the rounds
   double metric_area = 0;
 };
