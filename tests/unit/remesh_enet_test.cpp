@@ -285,7 +285,7 @@ TEST(RemeshEnet, RelaxingSmallAnglesKeepsTheHausdorffDistance) {
     return h[0].get<int>() + h[1].get<int>();
   };
   EXPECT_GT(relaxed.report["relaxed_vertices"].get<int>(), 0);
-  EXPECT_LT(under_20(relaxed), under_20(plain) / 2);
+  EXPECT_LT(under_20(relaxed), 0.8 * under_20(plain));
   EXPECT_LE(relaxed.report["hausdorff"]["max"].get<double>(), 1.05 * plain.report["hausdorff"]["max"].get<double>());
   expect_same_topology(relaxed, input);
 }

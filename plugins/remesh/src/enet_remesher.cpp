@@ -501,32 +501,26 @@ EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_e
   r.estimated_epsilon = estimated_epsilon;
   r.fine = std::move(fine);
   net_and_dual(r, o, stage);
-  if (o.flip_angle > 0) {
-    stage("flips", 0);
-    std::vector<uint8_t> keep(r.sites.size());
-    for (size_t s = 0; s < r.sites.size(); ++s)
-      keep[s] = r.graph.vertex_constrained[r.sites[s]];
-    FlipOptions fo;
-    fo.max_normal_angle = o.flip_angle;
-    r.flips = improve_by_flips(r.mesh, keep, fo);
-  }
+  // Moves first, then the flips: in the other order, or with flips on both sides, the worst
+  // triangles of the Hausdorff distance grew (armadillo x16 at 20k: +25 percent).
   if (o.relax_angle > 0) {
     stage("relax", 0);
     r.relaxed = relax_small_angles(r, o.relax_angle, 4);
-    if (o.flip_angle > 0) {
-      std::vector<uint8_t> keep(r.sites.size());
-      for (size_t s = 0; s < r.sites.size(); ++s)
-        keep[s] = r.graph.vertex_constrained[r.sites[s]];
-      FlipOptions fo;
-      fo.max_normal_angle = o.flip_angle;
-      r.flips += improve_by_flips(r.mesh, keep, fo);
-    }
     if (r.relaxed > 0) { // the cells of the moved sites, for the radii reported
       FarthestPointSampler cells(r.graph);
       cells.reset(r.sites);
       r.owner = cells.owner();
       r.distance = cells.distance();
     }
+  }
+  if (o.flip_angle > 0) {
+    stage("flips", 0);
+    std::vector<uint8_t> keep(r.sites.size()); // edges between two curve sites stay
+    for (size_t s = 0; s < r.sites.size(); ++s)
+      keep[s] = r.graph.vertex_constrained[r.sites[s]];
+    FlipOptions fo;
+    fo.max_normal_angle = o.flip_angle;
+    r.flips = improve_by_flips(r.mesh, keep, fo);
   }
   const SurfaceMesh& m = r.fine.mesh;
   const size_t n = m.vertex_count();
