@@ -12,7 +12,6 @@
 
 namespace {
 
-
 template <class F> double timed(F&& f) {
   const auto t0 = std::chrono::steady_clock::now();
   f();

@@ -43,8 +43,9 @@ Run isotropic(const SurfaceMesh& input, double length, const char* out) {
   const auto t0 = std::chrono::steady_clock::now();
   auto eif = m.add_property_map<SurfaceMesh::Edge_index, bool>("e:sharp", false).first;
   PMP::detect_sharp_edges(m, 60, eif);
-  PMP::isotropic_remeshing(faces(m), length, m,
-                           params::number_of_iterations(3).edge_is_constrained_map(eif).protect_constraints(false));
+  PMP::isotropic_remeshing(
+      faces(m), length, m,
+      params::number_of_iterations(3).edge_is_constrained_map(eif).protect_constraints(false));
   Run r;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.vertices = m.number_of_vertices();
@@ -59,7 +60,8 @@ template <class Tag> Run mesh3(const Polyhedron& poly, double size, const char* 
   const auto t0 = std::chrono::steady_clock::now();
   Domain domain(poly);
   Criteria criteria(params::facet_angle = 30, params::facet_size = size, params::facet_distance = size / 10);
-  C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude(), params::manifold());
+  C3t3 c3t3 =
+      CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude(), params::manifold());
   Run r;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Polyhedron surface;

@@ -260,7 +260,8 @@ namespace {
 SurfaceMesh cube_cage() {
   SurfaceMesh cube;
   cube.positions = {-1, -1, -1, -1, -1, 1, -1, 1, -1, -1, 1, 1, 1, -1, -1, 1, -1, 1, 1, 1, -1, 1, 1, 1};
-  const uint32_t quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+  const uint32_t quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1},
+                                {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
   for (const auto& q : quads)
     cube.triangles.insert(cube.triangles.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
   return cube;
@@ -339,7 +340,8 @@ TEST(EnetRemesher, FandiskKeepsItsCreases) {
   for (size_t v = 0; v < r.graph.vertex_count(); ++v)
     if (r.graph.vertex_constrained[v]) {
       ++on_curves;
-      EXPECT_TRUE(r.graph.vertex_constrained[r.sites[r.owner[v]]]) << "crease vertex " << v << " in an interior cell";
+      EXPECT_TRUE(r.graph.vertex_constrained[r.sites[r.owner[v]]])
+          << "crease vertex " << v << " in an interior cell";
     }
   EXPECT_GT(on_curves, 1000u);
   const Topology t = compute_topology(r.mesh);

@@ -97,8 +97,10 @@ TEST_P(RealMeshes, CurvatureNetKeepsTopologyHitsTheCountAndReportsTheTruth) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cgal, RealMeshes,
-                         ::testing::Values(RealCase{"armadillo.off", 3000, 0.006}, RealCase{"elephant.off", 3000, 0.006},
-                                           RealCase{"fandisk.off", 3000, 0.004}, RealCase{"knot1.off", 2000, 0.006}),
+                         ::testing::Values(RealCase{"armadillo.off", 3000, 0.006},
+                                           RealCase{"elephant.off", 3000, 0.006},
+                                           RealCase{"fandisk.off", 3000, 0.004},
+                                           RealCase{"knot1.off", 2000, 0.006}),
                          [](const auto& info) {
                            std::string n = info.param.file;
                            return n.substr(0, n.find('.'));
@@ -119,7 +121,8 @@ TEST_P(Analytic, HausdorffWithinHalfTheSquaredRootCurvatureRadius) {
   const auto& c = GetParam();
   const Mesh input = test::to_mesh(c.shape);
   // The pure greedy net and its dual (no error-driven sites, Lloyd steps, flips or moves).
-  const Remeshed r = remesh(input, {{"vertices", 1500}, {"adapt", false}, {"smoothing", 0}, {"flip_angle", 0}, {"relax_angle", 0}});
+  const Remeshed r = remesh(
+      input, {{"vertices", 1500}, {"adapt", false}, {"smoothing", 0}, {"flip_angle", 0}, {"relax_angle", 0}});
   ASSERT_TRUE(r.mesh.get());
   expect_same_topology(r, input);
   EXPECT_EQ(r.quality["topology"]["genus"], c.genus);
@@ -151,8 +154,11 @@ TEST(RemeshEnet, EveryMetricGivesAManifoldOfTheInputsTopology) {
 
 TEST(RemeshEnet, EpsilonTargetIsACoveringRadius) {
   const Mesh input = test::to_mesh(test::torus(1, 0.4, 200, 80));
-  const Remeshed r = remesh(input, {{"metric", "euclidean"}, {"epsilon", 0.08}, {"adapt", true},
-                                    {"smoothing", 0}, {"hausdorff_samples", 0}});
+  const Remeshed r = remesh(input, {{"metric", "euclidean"},
+                                    {"epsilon", 0.08},
+                                    {"adapt", true},
+                                    {"smoothing", 0},
+                                    {"hausdorff_samples", 0}});
   ASSERT_TRUE(r.mesh.get());
   EXPECT_LE(r.report["covering_radius"].get<double>(), 0.08);
   EXPECT_EQ(r.report["sites"]["error"], 0); // no reserve without a count
@@ -199,7 +205,8 @@ TEST(RemeshEnet, SameSeedSameBytesOtherSeedOtherNet) {
   a.mesh.write(fa);
   b.mesh.write(fb);
   std::ifstream sa(fa, std::ios::binary), sb(fb, std::ios::binary);
-  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(sa), {}), std::string(std::istreambuf_iterator<char>(sb), {}));
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(sa), {}),
+            std::string(std::istreambuf_iterator<char>(sb), {}));
   nlohmann::json q = p;
   q["seed"] = 4;
   const Remeshed c = remesh(input, q);
@@ -222,8 +229,9 @@ TEST(RemeshEnet, ProgressCoversEveryStageAndCancelStops) {
   EXPECT_TRUE(monotone);
   for (const char* s : {"curvature", "sampling", "farthest point", "dual", "packing", "hausdorff"})
     EXPECT_TRUE(stages.count(s)) << s;
-  RunResult cancelled = engine().run("remesh.enet", R"({"vertices": 1000})", {&input},
-                                     [&](double, const char* stage) { return std::string(stage) == "farthest point"; });
+  RunResult cancelled =
+      engine().run("remesh.enet", R"({"vertices": 1000})", {&input},
+                   [&](double, const char* stage) { return std::string(stage) == "farthest point"; });
   EXPECT_EQ(cancelled.status, DELONE_ERROR_CANCELLED);
   EXPECT_FALSE(cancelled.has_output);
 }
@@ -256,7 +264,8 @@ TEST(RemeshEnet, SubdivisionCageIsRemeshedOnItsLimitSurface) {
   Mesh cage;
   cage.set_positions({-1, -1, -1, -1, -1, 1, -1, 1, -1, -1, 1, 1, 1, -1, -1, 1, -1, 1, 1, 1, -1, 1, 1, 1});
   std::vector<uint32_t> t;
-  const uint32_t quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+  const uint32_t quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1},
+                                {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
   for (const auto& q : quads)
     t.insert(t.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
   cage.set_triangles(t);
@@ -286,6 +295,7 @@ TEST(RemeshEnet, RelaxingSmallAnglesKeepsTheHausdorffDistance) {
   };
   EXPECT_GT(relaxed.report["relaxed_vertices"].get<int>(), 0);
   EXPECT_LT(under_20(relaxed), 0.8 * under_20(plain));
-  EXPECT_LE(relaxed.report["hausdorff"]["max"].get<double>(), 1.05 * plain.report["hausdorff"]["max"].get<double>());
+  EXPECT_LE(relaxed.report["hausdorff"]["max"].get<double>(),
+            1.05 * plain.report["hausdorff"]["max"].get<double>());
   expect_same_topology(relaxed, input);
 }

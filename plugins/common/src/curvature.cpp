@@ -16,7 +16,8 @@ Vec3 normalized(const Vec3& v) {
 
 // Any unit vector orthogonal to unit n.
 Vec3 orthogonal(const Vec3& n) {
-  const Vec3 a = std::abs(n[0]) < 0.6 ? Vec3{1, 0, 0} : (std::abs(n[1]) < 0.6 ? Vec3{0, 1, 0} : Vec3{0, 0, 1});
+  const Vec3 a =
+      std::abs(n[0]) < 0.6 ? Vec3{1, 0, 0} : (std::abs(n[1]) < 0.6 ? Vec3{0, 1, 0} : Vec3{0, 0, 1});
   return normalized(cross(n, a));
 }
 
@@ -24,9 +25,10 @@ int unknowns(int degree) {
   return (degree + 1) * (degree + 2) / 2;
 }
 
-CurvatureFrame fit_vertex(const SurfaceMesh& mesh, const std::vector<double>& normals, const PointIndex& index,
-                          const CurvatureOptions& options, size_t i, size_t k, std::vector<uint32_t>& idx,
-                          std::vector<double>& d2, std::vector<std::array<double, 3>>& local) {
+CurvatureFrame fit_vertex(const SurfaceMesh& mesh, const std::vector<double>& normals,
+                          const PointIndex& index, const CurvatureOptions& options, size_t i, size_t k,
+                          std::vector<uint32_t>& idx, std::vector<double>& d2,
+                          std::vector<std::array<double, 3>>& local) {
   const Vec3 p = mesh.vertex(i);
   const Vec3 nv = normalized({normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]});
   CurvatureFrame c;
@@ -115,13 +117,14 @@ std::vector<CurvatureFrame> estimate_curvature(const SurfaceMesh& mesh, const st
   const size_t block = 1 << 15;
   for (size_t begin = 0; begin < n; begin += block) {
     const size_t end = std::min(n, begin + block);
-    tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 256), [&](const tbb::blocked_range<size_t>& range) {
-      std::vector<uint32_t> idx(k);
-      std::vector<double> d2(k);
-      std::vector<std::array<double, 3>> local;
-      for (size_t i = range.begin(); i != range.end(); ++i)
-        frames[i] = fit_vertex(mesh, normals, index, options, i, k, idx, d2, local);
-    });
+    tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 256),
+                      [&](const tbb::blocked_range<size_t>& range) {
+                        std::vector<uint32_t> idx(k);
+                        std::vector<double> d2(k);
+                        std::vector<std::array<double, 3>> local;
+                        for (size_t i = range.begin(); i != range.end(); ++i)
+                          frames[i] = fit_vertex(mesh, normals, index, options, i, k, idx, d2, local);
+                      });
     if (progress) progress(double(end) / double(n)); // between blocks: on this thread
   }
   return frames;

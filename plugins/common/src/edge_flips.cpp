@@ -37,8 +37,9 @@ size_t improve_by_flips(SurfaceMesh& mesh, const std::vector<uint8_t>& keep, con
     edge_faces.reserve(mesh.triangles.size());
     for (uint32_t t = 0; t < mesh.triangle_count(); ++t)
       for (int j = 0; j < 3; ++j) {
-        auto [it, fresh] = edge_faces.try_emplace(key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
-                                                  std::array<uint32_t, 2>{t, 0xffffffffu});
+        auto [it, fresh] =
+            edge_faces.try_emplace(key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
+                                   std::array<uint32_t, 2>{t, 0xffffffffu});
         if (!fresh) it->second[1] = t;
       }
   };
@@ -70,7 +71,7 @@ size_t improve_by_flips(SurfaceMesh& mesh, const std::vector<uint8_t>& keep, con
       const uint32_t c = apex(t0, a, b, f0), d = apex(t1, a, b, f1);
       if (c == 0xffffffffu || d == 0xffffffffu || c == d || f0 == f1) continue;
       const uint32_t p = f0 ? a : b, q = f0 ? b : a; // t0 = (p, q, c), t1 = (q, p, d)
-      if (edge_faces.count(key(c, d))) continue;       // the flipped edge exists already
+      if (edge_faces.count(key(c, d))) continue;     // the flipped edge exists already
       const Vec3 P = mesh.vertex(p), Q = mesh.vertex(q), C = mesh.vertex(c), D = mesh.vertex(d);
       Vec3 n0 = unit_normal(P, Q, C), n1 = unit_normal(Q, P, D);
       const Vec3 m0 = unit_normal(P, D, C), m1 = unit_normal(Q, C, D); // after: (p, d, c), (q, c, d)
@@ -79,7 +80,8 @@ size_t improve_by_flips(SurfaceMesh& mesh, const std::vector<uint8_t>& keep, con
       if (norm(n0) == 0) n0 = n1;
       if (norm(n1) == 0) n1 = n0;
       if (dot(n0, n1) < cos_limit || dot(m0, m1) < cos_limit) continue;
-      if (dot(m0, n0) < cos_limit || dot(m1, n1) < cos_limit || dot(m0, n1) < cos_limit || dot(m1, n0) < cos_limit)
+      if (dot(m0, n0) < cos_limit || dot(m1, n1) < cos_limit || dot(m0, n1) < cos_limit ||
+          dot(m1, n0) < cos_limit)
         continue;
       const double before = std::min(min_angle(P, Q, C), min_angle(Q, P, D));
       const double after = std::min(min_angle(P, D, C), min_angle(Q, C, D));

@@ -53,8 +53,10 @@ MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<Metric
     const uint8_t c = kind & 1, boundary = kind >> 1;
     if (c) g.vertex_constrained[a] = g.vertex_constrained[b] = 1;
     const double w = metric_length(metric[a], metric[b], sub(mesh.vertex(a), mesh.vertex(b)));
-    g.target[fill[a]] = b, g.weight[fill[a]] = w, g.edge_constrained[fill[a]] = c, g.edge_boundary[fill[a]++] = boundary;
-    g.target[fill[b]] = a, g.weight[fill[b]] = w, g.edge_constrained[fill[b]] = c, g.edge_boundary[fill[b]++] = boundary;
+    g.target[fill[a]] = b, g.weight[fill[a]] = w, g.edge_constrained[fill[a]] = c,
+    g.edge_boundary[fill[a]++] = boundary;
+    g.target[fill[b]] = a, g.weight[fill[b]] = w, g.edge_constrained[fill[b]] = c,
+    g.edge_boundary[fill[b]++] = boundary;
   }
   return g;
 }
@@ -176,41 +178,42 @@ std::vector<double> nearest_site_distances(const MetricGraph& g, const std::vect
   for (size_t s = 0; s < sites.size(); ++s)
     site_of[sites[s]] = int32_t(s);
   std::vector<double> result(sites.size(), kInf);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, sites.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
-    std::vector<double> dist(n, kInf); // reset sparsely after each site
-    std::vector<std::pair<double, uint32_t>> queue;
-    auto greater = std::greater<>();
-    for (size_t s = r.begin(); s != r.end(); ++s) {
-      queue.clear();
-      std::vector<uint32_t> seen;
-      dist[sites[s]] = 0;
-      seen.push_back(sites[s]);
-      queue.push_back({0.0, sites[s]});
-      while (!queue.empty()) {
-        std::pop_heap(queue.begin(), queue.end(), greater);
-        const auto [d, u] = queue.back();
-        queue.pop_back();
-        if (d > dist[u]) continue;
-        if (site_of[u] >= 0 && size_t(site_of[u]) != s) {
-          result[s] = d;
-          break;
-        }
-        for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e) {
-          const uint32_t w = g.target[e];
-          if (g.vertex_constrained[w] && !g.edge_constrained[e]) continue;
-          const double nd = d + g.weight[e];
-          if (nd < dist[w]) {
-            if (dist[w] == kInf) seen.push_back(w);
-            dist[w] = nd;
-            queue.push_back({nd, w});
-            std::push_heap(queue.begin(), queue.end(), greater);
-          }
-        }
-      }
-      for (uint32_t u : seen)
-        dist[u] = kInf;
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, sites.size(), 64),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      std::vector<double> dist(n, kInf); // reset sparsely after each site
+                      std::vector<std::pair<double, uint32_t>> queue;
+                      auto greater = std::greater<>();
+                      for (size_t s = r.begin(); s != r.end(); ++s) {
+                        queue.clear();
+                        std::vector<uint32_t> seen;
+                        dist[sites[s]] = 0;
+                        seen.push_back(sites[s]);
+                        queue.push_back({0.0, sites[s]});
+                        while (!queue.empty()) {
+                          std::pop_heap(queue.begin(), queue.end(), greater);
+                          const auto [d, u] = queue.back();
+                          queue.pop_back();
+                          if (d > dist[u]) continue;
+                          if (site_of[u] >= 0 && size_t(site_of[u]) != s) {
+                            result[s] = d;
+                            break;
+                          }
+                          for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e) {
+                            const uint32_t w = g.target[e];
+                            if (g.vertex_constrained[w] && !g.edge_constrained[e]) continue;
+                            const double nd = d + g.weight[e];
+                            if (nd < dist[w]) {
+                              if (dist[w] == kInf) seen.push_back(w);
+                              dist[w] = nd;
+                              queue.push_back({nd, w});
+                              std::push_heap(queue.begin(), queue.end(), greater);
+                            }
+                          }
+                        }
+                        for (uint32_t u : seen)
+                          dist[u] = kInf;
+                      }
+                    });
   return result;
 }
 

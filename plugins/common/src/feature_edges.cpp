@@ -13,14 +13,16 @@ FeatureEdges feature_edges(const SurfaceMesh& mesh, double feature_angle_degrees
   std::vector<Vec3> normal(nt);
   for (size_t t = 0; t < nt; ++t) {
     const auto v = mesh.triangle(t);
-    const Vec3 c = cross(sub(mesh.vertex(v[1]), mesh.vertex(v[0])), sub(mesh.vertex(v[2]), mesh.vertex(v[0])));
+    const Vec3 c =
+        cross(sub(mesh.vertex(v[1]), mesh.vertex(v[0])), sub(mesh.vertex(v[2]), mesh.vertex(v[0])));
     const double l = norm(c);
     normal[t] = l > 0 ? scale(1 / l, c) : Vec3{0, 0, 0};
   }
   std::vector<std::pair<uint64_t, uint32_t>> half(3 * nt);
   for (size_t t = 0; t < nt; ++t)
     for (int j = 0; j < 3; ++j)
-      half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]), uint32_t(t)};
+      half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
+                         uint32_t(t)};
   std::sort(half.begin(), half.end());
   const bool creases = feature_angle_degrees > 0 && feature_angle_degrees < 180;
   const double cos_limit = std::cos(feature_angle_degrees * M_PI / 180);
@@ -51,7 +53,9 @@ FeatureEdges feature_edges(const SurfaceMesh& mesh, double feature_angle_degrees
     std::sort(verts.begin(), verts.end());
     verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
     UnionFind chains(verts.size());
-    auto idx = [&](uint32_t v) { return uint32_t(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin()); };
+    auto idx = [&](uint32_t v) {
+      return uint32_t(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin());
+    };
     auto find = [&](uint32_t v) { return chains.find(v); };
     for (uint64_t e : f.edges)
       chains.unite(idx(uint32_t(e >> 32)), idx(uint32_t(e & 0xffffffffu)));
@@ -86,7 +90,8 @@ FeatureEdges feature_edges(const SurfaceMesh& mesh, double feature_angle_degrees
     }
     for (uint32_t v = 0; v < mesh.vertex_count(); ++v) {
       if (next[v].size() != 2) continue;
-      const Vec3 a = sub(mesh.vertex(v), mesh.vertex(next[v][0])), b = sub(mesh.vertex(next[v][1]), mesh.vertex(v));
+      const Vec3 a = sub(mesh.vertex(v), mesh.vertex(next[v][0])),
+                 b = sub(mesh.vertex(next[v][1]), mesh.vertex(v));
       const double la = norm(a), lb = norm(b);
       if (la > 0 && lb > 0 && dot(a, b) < cos_limit * la * lb) f.corners.push_back(v);
     }

@@ -11,7 +11,8 @@ nlohmann::json OneSidedDistance::to_json() const {
 }
 
 OneSidedDistance one_sided_distance(const Host& host, const SurfaceMesh& from, delone_mesh to, size_t samples,
-                                    uint64_t seed, double progress_base, double progress_span, const char* stage) {
+                                    uint64_t seed, double progress_base, double progress_span,
+                                    const char* stage) {
   const delone_services& s = host.services();
   delone_oracle* oracle = nullptr;
   host.check(s.oracle_acquire(host.context(), to, &oracle), "building the surface oracle");
@@ -41,7 +42,8 @@ OneSidedDistance one_sided_distance(const Host& host, const SurfaceMesh& from, d
         std::copy(points.begin() + 3 * (begin + i), points.begin() + 3 * (begin + i) + 3, r.worst.begin());
       }
     }
-    if (progress_span > 0) host.progress(progress_base + progress_span * double(begin + count) / double(n), stage);
+    if (progress_span > 0)
+      host.progress(progress_base + progress_span * double(begin + count) / double(n), stage);
   }
   r.mean = n ? sum / n : 0;
   r.rms = n ? std::sqrt(sum2 / n) : 0;

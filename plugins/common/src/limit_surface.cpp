@@ -22,9 +22,7 @@ namespace Sdc = OpenSubdiv::Sdc;
 struct Point {
   double p[3];
   void Clear() { p[0] = p[1] = p[2] = 0; }
-  void AddWithWeight(const Point& s, double w) {
-    p[0] += w * s.p[0], p[1] += w * s.p[1], p[2] += w * s.p[2];
-  }
+  void AddWithWeight(const Point& s, double w) { p[0] += w * s.p[0], p[1] += w * s.p[1], p[2] += w * s.p[2]; }
 };
 
 } // namespace
@@ -85,7 +83,8 @@ LimitSampling sample_limit_surface(const SurfaceMesh& cage, SubdivisionScheme sc
         // Just inside the domain: on its closing edges the patch lookup can pick a patch that
         // does not cover the point (then the basis extrapolates wildly).
         const double inset = 1e-9;
-        double u = std::clamp(double(i) / grid, inset, 1 - inset), v = std::clamp(double(j) / grid, inset, 1 - inset);
+        double u = std::clamp(double(i) / grid, inset, 1 - inset),
+               v = std::clamp(double(j) / grid, inset, 1 - inset);
         if (triangles && u + v > 1 - inset) {
           const double excess = (u + v - (1 - inset)) / 2;
           u -= excess, v -= excess;
@@ -159,7 +158,8 @@ LimitSampling sample_limit_surface(const SurfaceMesh& cage, SubdivisionScheme sc
   for (size_t i = 0; i < n; ++i) {
     if (rep[i] != i) continue;
     remap[i] = uint32_t(out.mesh.vertex_count());
-    out.mesh.positions.insert(out.mesh.positions.end(), raw.begin() + ptrdiff_t(3 * i), raw.begin() + ptrdiff_t(3 * i + 3));
+    out.mesh.positions.insert(out.mesh.positions.end(), raw.begin() + ptrdiff_t(3 * i),
+                              raw.begin() + ptrdiff_t(3 * i + 3));
     out.frames.push_back(frames[i]);
   }
   for (size_t t = 0; t < tris.size(); t += 3) {

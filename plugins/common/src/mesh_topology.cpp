@@ -10,7 +10,6 @@
 namespace delone {
 namespace {
 
-
 uint64_t edge_key(uint32_t a, uint32_t b) {
   if (a > b) std::swap(a, b);
   return (uint64_t(a) << 32) | b;
@@ -164,12 +163,14 @@ size_t boundary_edge_count(const SurfaceMesh& mesh) {
   std::vector<uint64_t> keys;
   keys.reserve(mesh.triangles.size());
   for (size_t f = 0; f < mesh.triangle_count(); ++f)
-    for (int k = 0; k < 3; ++k) keys.push_back(edge_key(mesh.triangles[3 * f + k], mesh.triangles[3 * f + (k + 1) % 3]));
+    for (int k = 0; k < 3; ++k)
+      keys.push_back(edge_key(mesh.triangles[3 * f + k], mesh.triangles[3 * f + (k + 1) % 3]));
   std::sort(keys.begin(), keys.end());
   size_t boundary = 0;
   for (size_t i = 0; i < keys.size();) {
     size_t j = i;
-    while (j < keys.size() && keys[j] == keys[i]) ++j;
+    while (j < keys.size() && keys[j] == keys[i])
+      ++j;
     boundary += (j - i) == 1;
     i = j;
   }

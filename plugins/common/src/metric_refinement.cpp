@@ -34,7 +34,8 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
     std::vector<uint8_t> split(ne, 0);
     size_t marked = 0;
     for (size_t e = 0; e < ne; ++e)
-      if (length(uint32_t(keys[e] >> 32), uint32_t(keys[e] & 0xffffffffu)) > max_length) split[e] = 1, ++marked;
+      if (length(uint32_t(keys[e] >> 32), uint32_t(keys[e] & 0xffffffffu)) > max_length)
+        split[e] = 1, ++marked;
     if (marked == 0) break;
     // Closure: a triangle with a split edge splits its longest edge too (terminates: the marks
     // only move to longer edges).

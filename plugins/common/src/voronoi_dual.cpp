@@ -12,11 +12,11 @@ uint64_t key(uint32_t a, uint32_t b) {
   return a < b ? (uint64_t(a) << 32 | b) : (uint64_t(b) << 32 | a);
 }
 
-
 } // namespace
 
-VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph, const std::vector<uint32_t>& owner,
-                         const std::vector<double>& distance, const std::vector<uint32_t>& sites) {
+VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph,
+                         const std::vector<uint32_t>& owner, const std::vector<double>& distance,
+                         const std::vector<uint32_t>& sites) {
   VoronoiDual d;
   const size_t n = fine.vertex_count(), ns = sites.size(), nt = fine.triangle_count();
   // Cells: pieces through same-owner edges, and their Euler characteristics V - E + F.
@@ -142,7 +142,9 @@ VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph, cons
       std::sort(verts.begin(), verts.end());
       verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
       linked.reset(verts.size());
-      auto idx = [&](uint32_t v) { return uint32_t(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin()); };
+      auto idx = [&](uint32_t v) {
+        return uint32_t(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin());
+      };
       size_t components = verts.size();
       for (const auto& [b, c] : link)
         components -= linked.unite(idx(b), idx(c));

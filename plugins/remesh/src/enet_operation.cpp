@@ -9,9 +9,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <string>
 #include <vector>
-#include <cmath>
 
 namespace delone::remesh {
 namespace {
@@ -100,23 +100,6 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     const std::string subdivision = p["subdivision"];
     const size_t hausdorff_samples = p["hausdorff_samples"];
 
-    const SurfaceMesh input = host.read(inputs[0]);
-    if (input.triangle_count() == 0)
-      throw PluginError(DELONE_ERROR_BAD_INPUT, "remesh.enet needs a triangle mesh; the input has no triangles");
-    const Topology before = compute_topology(input);
-    if (!before.manifold())
-      throw PluginError(DELONE_ERROR_BAD_INPUT,
-                        "remesh.enet needs a 2-manifold input: it has " + std::to_string(before.non_manifold_edges) +
-                            " non-manifold edges, " + std::to_string(before.non_manifold_vertices) +
-                            " non-manifold vertices and " + std::to_string(before.degenerate_faces) +
-                            " faces with a repeated vertex");
-    const QualitySummary input_quality = summarize_quality(input);
-    if (input_quality.degenerate > 0)
-      throw PluginError(DELONE_ERROR_BAD_INPUT, "remesh.enet: the input has " +
-                                                    std::to_string(input_quality.degenerate) +
-                                                    " zero-area triangles; remove them first");
-    const double scale = input.diagonal();
-
     // Each stage's time runs from its first progress call to the next stage's.
     auto clock = [] { return std::chrono::steady_clock::now(); };
     auto seconds = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
@@ -125,18 +108,39 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     std::vector<std::pair<std::string, double>> stage_times;
     auto close_stage = [&](const std::string& next) {
       const auto now = clock();
-      auto it = std::find_if(stage_times.begin(), stage_times.end(), [&](const auto& e) { return e.first == current; });
+      auto it = std::find_if(stage_times.begin(), stage_times.end(),
+                             [&](const auto& e) { return e.first == current; });
       if (it == stage_times.end()) it = stage_times.insert(stage_times.end(), {current, 0.0});
       it->second += seconds(since, now);
       current = next, since = now;
     };
+    const SurfaceMesh input = host.read(inputs[0]);
+    if (input.triangle_count() == 0)
+      throw PluginError(DELONE_ERROR_BAD_INPUT,
+                        "remesh.enet needs a triangle mesh; the input has no triangles");
+    const Topology before = compute_topology(input);
+    if (!before.manifold())
+      throw PluginError(DELONE_ERROR_BAD_INPUT,
+                        "remesh.enet needs a 2-manifold input: it has " +
+                            std::to_string(before.non_manifold_edges) + " non-manifold edges, " +
+                            std::to_string(before.non_manifold_vertices) + " non-manifold vertices and " +
+                            std::to_string(before.degenerate_faces) + " faces with a repeated vertex");
+    const QualitySummary input_quality = summarize_quality(input);
+    if (input_quality.degenerate > 0)
+      throw PluginError(DELONE_ERROR_BAD_INPUT, "remesh.enet: the input has " +
+                                                    std::to_string(input_quality.degenerate) +
+                                                    " zero-area triangles; remove them first");
+    const double scale = input.diagonal();
+
     double reported = 0;
     const StageFn stage = [&](const char* name, double f) {
       if (current != name) close_stage(name);
       static const std::pair<const char*, std::pair<double, double>> spans[] = {
-          {"curvature", {0.0, 0.1}}, {"sampling", {0.1, 0.2}}, {"farthest point", {0.2, 0.6}},
-          {"dual", {0.6, 0.62}},     {"repair", {0.62, 0.66}}, {"smoothing", {0.66, 0.7}},  {"adapt", {0.7, 0.8}},
-          {"packing", {0.8, 0.85}}, {"graph", {0.2, 0.2}}, {"limit surface", {0.0, 0.1}}, {"features", {0.1, 0.1}}, {"flips", {0.85, 0.85}}, {"relax", {0.85, 0.85}}};
+          {"curvature", {0.0, 0.1}},     {"sampling", {0.1, 0.2}}, {"farthest point", {0.2, 0.6}},
+          {"dual", {0.6, 0.62}},         {"repair", {0.62, 0.66}}, {"smoothing", {0.66, 0.7}},
+          {"adapt", {0.7, 0.8}},         {"packing", {0.8, 0.85}}, {"graph", {0.2, 0.2}},
+          {"limit surface", {0.0, 0.1}}, {"features", {0.1, 0.1}}, {"flips", {0.85, 0.85}},
+          {"relax", {0.85, 0.85}}};
       double base = 0.85, span = 0;
       for (const auto& [n, s] : spans)
         if (std::string(n) == name) base = s.first, span = s.second - s.first;
@@ -149,8 +153,9 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     double eps = 0;
     if (subdivision != "none") {
       try {
-        fine = limit_fine_surface(input, subdivision == "loop" ? SubdivisionScheme::Loop : SubdivisionScheme::CatmullClark,
-                                  o, stage, &eps);
+        fine = limit_fine_surface(
+            input, subdivision == "loop" ? SubdivisionScheme::Loop : SubdivisionScheme::CatmullClark, o,
+            stage, &eps);
       } catch (const std::invalid_argument& e) {
         throw PluginError(DELONE_ERROR_BAD_INPUT, std::string("remesh.enet: ") + e.what());
       }
@@ -171,9 +176,10 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     const bool topology_kept = after.manifold() && after.components == before.components &&
                                after.genus == before.genus && after.boundary_loops == before.boundary_loops;
     if (!r.repaired || !topology_kept)
-      host.log(DELONE_LOG_WARNING, "remesh.enet: the dual is not a 2-manifold with the input's topology after " +
-                                       std::to_string(r.repair_rounds) +
-                                       " repair rounds; raise vertices, resolution or repair_rounds");
+      host.log(DELONE_LOG_WARNING,
+               "remesh.enet: the dual is not a 2-manifold with the input's topology after " +
+                   std::to_string(r.repair_rounds) +
+                   " repair rounds; raise vertices, resolution or repair_rounds");
 
     delone_mesh out = host.create(r.mesh);
     struct Guard {
@@ -195,21 +201,27 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         {"greedy_radius", r.greedy_radius},
         {"estimated_epsilon", r.estimated_epsilon},
         {"metric_area", r.metric_area},
-        {"sites", {{"seeds", r.seed_sites}, {"greedy", r.greedy_sites}, {"error", r.error_sites}, {"repairs", r.repair_sites}}},
-        {"repair", {{"rounds", r.repair_rounds},
-                    {"orphans", r.orphans_repaired},
-                    {"non_disk_cells", r.non_disk_repaired},
-                    {"non_manifold", r.non_manifold_repaired},
-                    {"manifold", r.repaired}}},
+        {"sites",
+         {{"seeds", r.seed_sites},
+          {"greedy", r.greedy_sites},
+          {"error", r.error_sites},
+          {"repairs", r.repair_sites}}},
+        {"repair",
+         {{"rounds", r.repair_rounds},
+          {"orphans", r.orphans_repaired},
+          {"non_disk_cells", r.non_disk_repaired},
+          {"non_manifold", r.non_manifold_repaired},
+          {"manifold", r.repaired}}},
         {"flips", r.flips},
         {"relaxed_vertices", r.relaxed},
-        {"fine_sampling", {{"vertices", r.fine.mesh.vertex_count()},
-                           {"triangles", r.fine.mesh.triangle_count()},
-                           {"added_vertices", r.fine.refinement.added_vertices},
-                           {"longest_edge", r.fine.refinement.longest},
-                           {"limited", r.fine.refinement.limited},
-                           {"constrained_edges", r.fine.constrained.size()},
-                           {"corners", r.fine.corners.size()}}},
+        {"fine_sampling",
+         {{"vertices", r.fine.mesh.vertex_count()},
+          {"triangles", r.fine.mesh.triangle_count()},
+          {"added_vertices", r.fine.refinement.added_vertices},
+          {"longest_edge", r.fine.refinement.longest},
+          {"limited", r.fine.refinement.limited},
+          {"constrained_edges", r.fine.constrained.size()},
+          {"corners", r.fine.corners.size()}}},
         {"topology_before", topology_json(before)},
         {"topology_after", topology_json(after)},
         {"topology_preserved", topology_kept},
@@ -229,8 +241,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       } limit;
       if (subdivision != "none") reference = limit.m = host.create(r.fine.mesh);
       const SurfaceMesh& surface = subdivision != "none" ? r.fine.mesh : input;
-      const OneSidedDistance to_input = one_sided_distance(host, r.mesh, reference, hausdorff_samples, o.seed,
-                                                           0.85, 0.075, "hausdorff");
+      const OneSidedDistance to_input =
+          one_sided_distance(host, r.mesh, reference, hausdorff_samples, o.seed, 0.85, 0.075, "hausdorff");
       const OneSidedDistance to_output =
           one_sided_distance(host, surface, out, hausdorff_samples, o.seed + 1, 0.925, 0.075, "hausdorff");
       const double h = std::max(to_input.max, to_output.max);

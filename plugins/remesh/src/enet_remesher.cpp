@@ -2,8 +2,8 @@
 
 #include <delone_common/edge_flips.hpp>
 #include <delone_common/feature_edges.hpp>
-#include <delone_common/triangle_quality.hpp>
 #include <delone_common/triangle_distance.hpp>
+#include <delone_common/triangle_quality.hpp>
 #include <delone_common/vertex_normals.hpp>
 
 #include <tbb/parallel_for.h>
@@ -53,7 +53,8 @@ double metric_area(const SurfaceMesh& mesh, const std::vector<MetricTensor>& met
   double mu = 0;
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
     const auto v = mesh.triangle(t);
-    const Vec3 n = cross(sub(mesh.vertex(v[1]), mesh.vertex(v[0])), sub(mesh.vertex(v[2]), mesh.vertex(v[0])));
+    const Vec3 n =
+        cross(sub(mesh.vertex(v[1]), mesh.vertex(v[0])), sub(mesh.vertex(v[2]), mesh.vertex(v[0])));
     const double area = 0.5 * norm(n);
     if (area == 0) continue;
     double density = 0;
@@ -68,8 +69,9 @@ namespace {
 
 // From shape operators at the vertices of fine.mesh: the metric, the kept curves and the
 // refinement to the target's resolution.
-void finish_fine_surface(FineSurface& fine, const SurfaceMesh& input, const std::vector<CurvatureFrame>& frames,
-                         const EnetOptions& o, const StageFn& stage, double* estimated_epsilon) {
+void finish_fine_surface(FineSurface& fine, const SurfaceMesh& input,
+                         const std::vector<CurvatureFrame>& frames, const EnetOptions& o,
+                         const StageFn& stage, double* estimated_epsilon) {
   const double diag = input.diagonal();
   MetricOptions mo;
   mo.kind = o.metric;
@@ -92,8 +94,8 @@ void finish_fine_surface(FineSurface& fine, const SurfaceMesh& input, const std:
   const double eps = o.epsilon > 0 ? o.epsilon : net_epsilon(mu, o.vertices);
   *estimated_epsilon = eps;
   stage("sampling", 0);
-  fine.refinement = refine_to_metric(fine.mesh, fine.metric, fine.constrained, eps / o.resolution, o.max_samples,
-                                     [&](double f) { stage("sampling", f); });
+  fine.refinement = refine_to_metric(fine.mesh, fine.metric, fine.constrained, eps / o.resolution,
+                                     o.max_samples, [&](double f) { stage("sampling", f); });
 }
 
 } // namespace
@@ -113,7 +115,8 @@ FineSurface mesh_fine_surface(const SurfaceMesh& input, const EnetOptions& o, co
     // or a crease, kept by the constraints instead), nor one below the output's spacing
     // sqrt(area / n) by the output: clamped to the larger of the two radii.
     const double edge = mean_edge_length(input);
-    const double spacing = o.epsilon > 0 ? 0 : std::sqrt(surface_area(input) / double(std::max<size_t>(o.vertices, 1)));
+    const double spacing =
+        o.epsilon > 0 ? 0 : std::sqrt(surface_area(input) / double(std::max<size_t>(o.vertices, 1)));
     const double radius = std::max(2 * edge, spacing);
     co.max_curvature = radius > 0 ? 1 / radius : 0;
     frames = estimate_curvature(input, normals, co, [&](double f) { stage("curvature", f); });
@@ -150,7 +153,8 @@ namespace {
 
 // Distance of every fine vertex to the output triangles around its site: the local
 // approximation error (the nearest output triangle is almost always one of them).
-std::vector<double> local_errors(const SurfaceMesh& fine, const SurfaceMesh& out, const std::vector<uint32_t>& owner) {
+std::vector<double> local_errors(const SurfaceMesh& fine, const SurfaceMesh& out,
+                                 const std::vector<uint32_t>& owner) {
   const size_t ns = out.vertex_count();
   std::vector<uint32_t> offset(ns + 1, 0), fan;
   for (uint32_t v : out.triangles)
@@ -164,25 +168,27 @@ std::vector<double> local_errors(const SurfaceMesh& fine, const SurfaceMesh& out
       fan[fill[out.triangles[3 * t + j]]++] = t;
   const SurfaceMesh& m = fine;
   std::vector<double> error(m.vertex_count(), 0);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, m.vertex_count(), 4096), [&](const tbb::blocked_range<size_t>& range) {
-    for (size_t v = range.begin(); v != range.end(); ++v) {
-      const uint32_t s = owner[v];
-      if (s >= ns) continue;
-      double best = std::numeric_limits<double>::infinity();
-      const Vec3 p = m.vertex(v);
-      for (uint32_t e = offset[s]; e < offset[s + 1]; ++e) {
-        const auto t = out.triangle(fan[e]);
-        best = std::min(best, point_triangle_distance(p, out.vertex(t[0]), out.vertex(t[1]), out.vertex(t[2])));
-      }
-      error[v] = std::isfinite(best) ? best : 0;
-    }
-  });
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, m.vertex_count(), 4096), [&](const tbb::blocked_range<size_t>& range) {
+        for (size_t v = range.begin(); v != range.end(); ++v) {
+          const uint32_t s = owner[v];
+          if (s >= ns) continue;
+          double best = std::numeric_limits<double>::infinity();
+          const Vec3 p = m.vertex(v);
+          for (uint32_t e = offset[s]; e < offset[s + 1]; ++e) {
+            const auto t = out.triangle(fan[e]);
+            best = std::min(best,
+                            point_triangle_distance(p, out.vertex(t[0]), out.vertex(t[1]), out.vertex(t[2])));
+          }
+          error[v] = std::isfinite(best) ? best : 0;
+        }
+      });
   return error;
 }
 
 // One Lloyd step on the fine surface: the new site of each cell (constrained sites stay).
-std::vector<uint32_t> lloyd_step(const SurfaceMesh& m, const std::vector<MetricTensor>& metric, const MetricGraph& g,
-                                 const FarthestPointSampler& sampler) {
+std::vector<uint32_t> lloyd_step(const SurfaceMesh& m, const std::vector<MetricTensor>& metric,
+                                 const MetricGraph& g, const FarthestPointSampler& sampler) {
   const size_t n = m.vertex_count(), ns = sampler.sites().size();
   std::vector<double> weight(n, 0);
   for (size_t t = 0; t < m.triangle_count(); ++t) {
@@ -207,7 +213,8 @@ std::vector<uint32_t> lloyd_step(const SurfaceMesh& m, const std::vector<MetricT
     const uint32_t s = sampler.owner()[v];
     if (s >= ns || g.vertex_constrained[sampler.sites()[s]] || g.vertex_constrained[v] || centroid[s][3] <= 0)
       continue;
-    const Vec3 c = {centroid[s][0] / centroid[s][3], centroid[s][1] / centroid[s][3], centroid[s][2] / centroid[s][3]};
+    const Vec3 c = {centroid[s][0] / centroid[s][3], centroid[s][1] / centroid[s][3],
+                    centroid[s][2] / centroid[s][3]};
     const double d = norm(sub(m.vertex(v), c));
     if (d < best_d[s]) best_d[s] = d, best[s] = v;
   }
@@ -341,7 +348,8 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
       const uint32_t s = sampler->owner()[v];
       // Curve vertices are left to the curve sampling (a site beside curve sites on a straight
       // crease would make a flat triangle).
-      if (s >= ns || error[v] <= 0 || sampler->distance()[v] < keep_off || r.graph.vertex_constrained[v]) continue;
+      if (s >= ns || error[v] <= 0 || sampler->distance()[v] < keep_off || r.graph.vertex_constrained[v])
+        continue;
       if (worst[s] == 0xffffffffu || error[v] > error[worst[s]]) worst[s] = v;
     }
     std::vector<uint32_t> order;
@@ -448,7 +456,8 @@ size_t relax_small_angles(EnetResult& r, double min_angle, int rounds) {
         for (uint32_t cell : {s, q})
           for (uint32_t i = cell_offset[cell]; i < cell_offset[cell + 1]; ++i) {
             const double d = norm(sub(m.vertex(cell_vertices[i]), c));
-            if (d < best_d && !r.graph.vertex_constrained[cell_vertices[i]]) best_d = d, best = cell_vertices[i];
+            if (d < best_d && !r.graph.vertex_constrained[cell_vertices[i]])
+              best_d = d, best = cell_vertices[i];
           }
       if (best == r.sites[s]) continue;
       // The approximation error of the cell's fine vertices against the fan, before and after.
@@ -496,7 +505,8 @@ size_t relax_small_angles(EnetResult& r, double min_angle, int rounds) {
 
 } // namespace
 
-EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_epsilon, const StageFn& stage) {
+EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_epsilon,
+                      const StageFn& stage) {
   EnetResult r;
   r.estimated_epsilon = estimated_epsilon;
   r.fine = std::move(fine);

@@ -17,9 +17,9 @@ namespace delone::remesh {
 
 struct EnetOptions {
   MetricKind metric = MetricKind::Curvature;
-  size_t vertices = 5000; // target, when epsilon is 0
-  double epsilon = 0;     // target covering radius in metric units (0: use vertices)
-  double delta = 1;       // curvature: delta = this / bounding-box diagonal
+  size_t vertices = 5000;        // target, when epsilon is 0
+  double epsilon = 0;            // target covering radius in metric units (0: use vertices)
+  double delta = 1;              // curvature: delta = this / bounding-box diagonal
   double isophotic_scale = 0.02; // isophotic: s = this * diagonal
   double max_anisotropy = 2;
   double feature_size_min = 0.002, feature_size_max = 0.1; // graded: F clamped, times diagonal
@@ -30,10 +30,10 @@ struct EnetOptions {
   double feature_angle = 75; // degrees; 0 keeps no crease
   size_t curvature_neighbors = 24;
   size_t repair_rounds = 60;
-  size_t adapt = 0;         // error-driven insertion rounds (times 8) after the greedy net
+  size_t adapt = 0;          // error-driven insertion rounds (times 8) after the greedy net
   double error_share = 0.05; // with adapt: the share of the vertex count they place
   size_t smoothing = 1;      // Lloyd steps on the greedy sites
-  double relax_angle = 20;    // vertices of triangles with a smaller angle are moved (0: none)
+  double relax_angle = 20;   // vertices of triangles with a smaller angle are moved (0: none)
   double flip_angle = 10;    // angle-improving flips between faces this close to coplanar (0: none)
 };
 
@@ -48,9 +48,9 @@ struct FineSurface {
 };
 
 struct EnetResult {
-  SurfaceMesh mesh;             // the net's sites connected by the dual
-  std::vector<float> epsilon;   // per output vertex: its Voronoi cell's circumradius
-  std::vector<uint32_t> sites;  // fine vertex of each output vertex
+  SurfaceMesh mesh;            // the net's sites connected by the dual
+  std::vector<float> epsilon;  // per output vertex: its Voronoi cell's circumradius
+  std::vector<uint32_t> sites; // fine vertex of each output vertex
   FineSurface fine;
   MetricGraph graph;
   std::vector<uint32_t> owner;  // nearest site of each fine vertex

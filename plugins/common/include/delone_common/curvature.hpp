@@ -18,8 +18,8 @@ struct CurvatureFrame {
 };
 
 struct CurvatureOptions {
-  size_t neighbors = 24; // nearest vertices fitted, the vertex included
-  int degree = 2;        // jet degree, 2..4 (lowered where a neighbourhood is too small)
+  size_t neighbors = 24;    // nearest vertices fitted, the vertex included
+  int degree = 2;           // jet degree, 2..4 (lowered where a neighbourhood is too small)
   double max_curvature = 0; // |k| is clamped to this when > 0 (noise, creases)
 };
 

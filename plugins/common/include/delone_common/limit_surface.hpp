@@ -13,8 +13,8 @@ namespace delone {
 enum class SubdivisionScheme { CatmullClark, Loop };
 
 struct LimitSampling {
-  SurfaceMesh mesh;                    // welded samples, triangulated, wound like the cage
-  std::vector<CurvatureFrame> frames;  // exact shape operator at every sample
+  SurfaceMesh mesh;                   // welded samples, triangulated, wound like the cage
+  std::vector<CurvatureFrame> frames; // exact shape operator at every sample
   size_t ptex_faces = 0;
   int grid = 0; // samples per ptex face edge
 };

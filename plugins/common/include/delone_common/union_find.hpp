@@ -25,8 +25,10 @@ struct UnionFind {
   bool unite(uint32_t a, uint32_t b) {
     a = find(a), b = find(b);
     if (a == b) return false;
-    if (a < b) parent[b] = a;
-    else parent[a] = b;
+    if (a < b)
+      parent[b] = a;
+    else
+      parent[a] = b;
     return true;
   }
 };

@@ -26,7 +26,8 @@ struct VoronoiDual {
 
 // `owner[v]` is the site index of fine vertex v, `distance[v]` its distance to that site and
 // `sites[s]` the fine vertex of site s; `graph` is the fine mesh's (for its edges).
-VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph, const std::vector<uint32_t>& owner,
-                         const std::vector<double>& distance, const std::vector<uint32_t>& sites);
+VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph,
+                         const std::vector<uint32_t>& owner, const std::vector<double>& distance,
+                         const std::vector<uint32_t>& sites);
 
 } // namespace delone
