@@ -75,7 +75,6 @@ LimitSampling sample_limit_surface(const SurfaceMesh& cage, SubdivisionScheme sc
   std::vector<uint32_t> tris;
   double w[6][20];
   for (int face = 0; face < int(out.ptex_faces); ++face) {
-    const uint32_t base = uint32_t(raw.size() / 3);
     std::vector<int> id((size_t(grid) + 1) * (size_t(grid) + 1), -1);
     for (int j = 0; j <= grid; ++j)
       for (int i = 0; i <= grid; ++i) {
@@ -129,7 +128,6 @@ LimitSampling sample_limit_surface(const SurfaceMesh& cage, SubdivisionScheme sc
           emit(at(i, j), at(i + 1, j + 1), at(i, j + 1));
         }
       }
-    (void)base;
   }
 
   // Weld the samples shared by neighbouring ptex faces (their edges evaluate to the same limit

@@ -216,6 +216,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         {"relaxed_vertices", r.relaxed},
         {"fine_sampling",
          {{"vertices", r.fine.mesh.vertex_count()},
+          {"initial_vertices", r.fine.input_vertices},
           {"triangles", r.fine.mesh.triangle_count()},
           {"added_vertices", r.fine.refinement.added_vertices},
           {"longest_edge", r.fine.refinement.longest},

@@ -43,7 +43,7 @@ struct FineSurface {
   std::vector<MetricTensor> metric;
   std::vector<uint64_t> constrained; // boundary and crease edges kept
   std::vector<uint32_t> corners;
-  size_t input_vertices = 0;
+  size_t input_vertices = 0; // before refinement: the input's, or the limit sampling's
   MetricRefinement refinement;
 };
 
