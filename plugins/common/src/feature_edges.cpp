@@ -1,6 +1,7 @@
 #include <delone_common/feature_edges.hpp>
 #include <delone_common/metric_refinement.hpp>
 #include <delone_common/union_find.hpp>
+#include <delone_common/vertex_normals.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -10,14 +11,7 @@ namespace delone {
 FeatureEdges feature_edges(const SurfaceMesh& mesh, double feature_angle_degrees, bool keep_boundary) {
   FeatureEdges f;
   const size_t nt = mesh.triangle_count();
-  std::vector<Vec3> normal(nt);
-  for (size_t t = 0; t < nt; ++t) {
-    const auto v = mesh.triangle(t);
-    const Vec3 c =
-        cross(sub(mesh.vertex(v[1]), mesh.vertex(v[0])), sub(mesh.vertex(v[2]), mesh.vertex(v[0])));
-    const double l = norm(c);
-    normal[t] = l > 0 ? scale(1 / l, c) : Vec3{0, 0, 0};
-  }
+  const std::vector<Vec3> normal = face_normals(mesh);
   std::vector<std::pair<uint64_t, uint32_t>> half(3 * nt);
   for (size_t t = 0; t < nt; ++t)
     for (int j = 0; j < 3; ++j)

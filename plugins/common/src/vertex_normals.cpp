@@ -8,17 +8,22 @@
 
 namespace delone {
 
-VertexNormals vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting,
-                             double feature_angle_degrees) {
-  const size_t nv = mesh.vertex_count(), nf = mesh.triangle_count();
-  std::vector<Vec3> face_normal(nf);
-  for (size_t f = 0; f < nf; ++f) {
+std::vector<Vec3> face_normals(const SurfaceMesh& mesh) {
+  std::vector<Vec3> normal(mesh.triangle_count());
+  for (size_t f = 0; f < normal.size(); ++f) {
     const auto t = mesh.triangle(f);
     const Vec3 n =
         cross(sub(mesh.vertex(t[1]), mesh.vertex(t[0])), sub(mesh.vertex(t[2]), mesh.vertex(t[0])));
     const double l = norm(n);
-    face_normal[f] = l > 0 ? scale(1.0 / l, n) : Vec3{0, 0, 0};
+    normal[f] = l > 0 ? scale(1.0 / l, n) : Vec3{0, 0, 0};
   }
+  return normal;
+}
+
+VertexNormals vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting,
+                             double feature_angle_degrees) {
+  const size_t nv = mesh.vertex_count();
+  const std::vector<Vec3> face_normal = face_normals(mesh);
   auto corner_weight = [&](size_t f, int c) {
     const auto t = mesh.triangle(f);
     if (weighting == NormalWeighting::Uniform) return 1.0;

@@ -9,6 +9,9 @@ namespace delone {
 
 enum class NormalWeighting { Angle, Area, Uniform };
 
+// Unit normal of every triangle by its winding; (0, 0, 0) for a degenerate one.
+std::vector<Vec3> face_normals(const SurfaceMesh& mesh);
+
 struct VertexNormals {
   SurfaceMesh mesh;             // the input, with crease vertices duplicated when splitting
   std::vector<double> normals;  // 3 per vertex of `mesh`
