@@ -1,5 +1,6 @@
 #include <delone_common/farthest_point_sampling.hpp>
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -178,9 +179,12 @@ std::vector<double> nearest_site_distances(const MetricGraph& g, const std::vect
   for (size_t s = 0; s < sites.size(); ++s)
     site_of[sites[s]] = int32_t(s);
   std::vector<double> result(sites.size(), kInf);
+  tbb::enumerable_thread_specific<std::vector<double>> scratch;
   tbb::parallel_for(tbb::blocked_range<size_t>(0, sites.size(), 64),
                     [&](const tbb::blocked_range<size_t>& r) {
-                      std::vector<double> dist(n, kInf); // reset sparsely after each site
+                      // One distance array per thread, reset sparsely after each site.
+                      std::vector<double>& dist = scratch.local();
+                      if (dist.size() != n) dist.assign(n, kInf);
                       std::vector<std::pair<double, uint32_t>> queue;
                       auto greater = std::greater<>();
                       for (size_t s = r.begin(); s != r.end(); ++s) {
