@@ -43,10 +43,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         throw PluginError(DELONE_ERROR_BAD_INPUT, "cannot read reference mesh '" + ref + "'");
       b = owned;
     }
-    struct Destroy {
-      delone_mesh m;
-      ~Destroy() { services->mesh_destroy(m); }
-    } destroy{owned};
+    const OwnedMesh destroy(host, owned);
 
     const SurfaceMesh ma = host.read(a), mb = host.read(b);
     const size_t samples = p["samples"].get<size_t>();

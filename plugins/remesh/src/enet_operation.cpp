@@ -182,12 +182,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
                    " repair rounds; raise vertices, resolution or repair_rounds");
 
     delone_mesh out = host.create(r.mesh);
-    struct Guard {
-      delone_mesh m;
-      ~Guard() {
-        if (m) services->mesh_destroy(m);
-      }
-    } guard{out};
+    OwnedMesh guard(host, out);
     host.set_attribute(out, "_EPSILON", DELONE_DOMAIN_VERTEX, 1, r.epsilon);
 
     nlohmann::json report = {
@@ -234,13 +229,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       auto t3 = clock();
       // The surface approximated: the input, or for a cage its limit surface (the fine sampling).
       delone_mesh reference = inputs[0];
-      struct Owned {
-        delone_mesh m = nullptr;
-        ~Owned() {
-          if (m) services->mesh_destroy(m);
-        }
-      } limit;
-      if (subdivision != "none") reference = limit.m = host.create(r.fine.mesh);
+      OwnedMesh limit(host);
+      if (subdivision != "none") limit.reset(reference = host.create(r.fine.mesh));
       const SurfaceMesh& surface = subdivision != "none" ? r.fine.mesh : input;
       const OneSidedDistance to_input =
           one_sided_distance(host, r.mesh, reference, hausdorff_samples, o.seed, 0.85, 0.075, "hausdorff");
@@ -256,8 +246,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       host.stage_time("hausdorff", seconds(t3, clock()));
     }
     host.report({{"remesh", report}});
-    *output = out;
-    guard.m = nullptr;
+    *output = guard.release();
     host.progress(1, "done");
   });
 }

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace delone {
 
@@ -52,6 +53,28 @@ public:
 private:
   const delone_services* s_;
   delone_context* ctx_;
+};
+
+// A mesh handle the plugin owns: destroyed with the scope unless released (an output handed
+// to the engine).
+class OwnedMesh {
+public:
+  OwnedMesh(const Host& host, delone_mesh mesh = nullptr) : s_(&host.services()), m_(mesh) {}
+  ~OwnedMesh() {
+    if (m_) s_->mesh_destroy(m_);
+  }
+  OwnedMesh(const OwnedMesh&) = delete;
+  OwnedMesh& operator=(const OwnedMesh&) = delete;
+  void reset(delone_mesh mesh) {
+    if (m_) s_->mesh_destroy(m_);
+    m_ = mesh;
+  }
+  delone_mesh get() const { return m_; }
+  delone_mesh release() { return std::exchange(m_, nullptr); }
+
+private:
+  const delone_services* s_;
+  delone_mesh m_;
 };
 
 // Times a stage into the report's timings.
