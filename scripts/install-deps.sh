@@ -14,6 +14,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libnanoflann-dev abigail-tools
   libcgal-demo assimp-testmodels
+  libmuparser-dev libteem-dev libopenvdb-dev libimath-dev
   python3-numpy blender
 )
 # Node.js and npm run the Khronos glTF validator; a machine that has them already keeps its own.

@@ -69,7 +69,8 @@ TEST_P(Implicit, ClosedManifoldOfTheRightGenusWithTheAngleBound) {
 
 INSTANTIATE_TEST_SUITE_P(Surfaces, Implicit,
                          ::testing::Values(ImplicitCase{"sphere", 0}, ImplicitCase{"torus", 1},
-                                           ImplicitCase{"ellipsoid", 0}, ImplicitCase{"genus3", 3}),
+                                           ImplicitCase{"ellipsoid", 0}, ImplicitCase{"genus3", 3},
+                                           ImplicitCase{"trefoil", 1}),
                          [](const auto& info) { return std::string(info.param.surface); });
 
 TEST(Implicit, FinerBoundsGiveMoreVerticesAndSmallerBalls) {

@@ -34,6 +34,7 @@ struct FacetEval {
   double radius = 0;       // its radius
   double min_angle = 0;    // degrees
   double distance = 0;     // centre to the facet's circumcentre
+  double size = 0;         // the size bound at the centre
   Vec3 dual_a{}, dual_b{}; // the dual edge's ends (orientation is decided only for the output)
 };
 
@@ -92,6 +93,7 @@ public:
     e.min_angle = *std::min_element(ang.begin(), ang.end());
     const Point cc = CGAL::circumcenter(pt(p0), pt(p1), pt(p2));
     e.distance = norm(sub(hit, v3(cc)));
+    e.size = std::min(criteria_.size, domain_.sizing(hit));
     e.dual_a = a;
     e.dual_b = b;
     return e;
@@ -105,7 +107,7 @@ public:
     // facets whose ball is larger than angle_min_radius.
     if (e.min_angle < criteria_.angle_degrees && e.radius > criteria_.angle_min_radius)
       b = std::max(b, criteria_.angle_degrees / std::max(e.min_angle, 1e-3));
-    if (e.radius > criteria_.size) b = std::max(b, e.radius / criteria_.size);
+    if (e.radius > e.size) b = std::max(b, e.radius / e.size);
     if (e.distance > criteria_.distance) b = std::max(b, e.distance / criteria_.distance);
     return b;
   }
@@ -238,6 +240,7 @@ public:
       r.min_angle = std::min(r.min_angle, e.min_angle);
       r.max_radius = std::max(r.max_radius, e.radius);
       r.max_distance = std::max(r.max_distance, e.distance);
+      r.max_size_ratio = std::max(r.max_size_ratio, e.radius / e.size);
     }
     // The per-facet inside test decides each facet alone and can err where the surface
     // oracle's inside test grazes an edge; propagation makes the winding agree everywhere and

@@ -4,6 +4,8 @@
 #include <delone_common/mesh_topology.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 
@@ -12,8 +14,9 @@ namespace {
 
 class MeshDomain : public SurfaceDomain {
 public:
-  MeshDomain(const Host& host, delone_mesh mesh, SurfaceMesh surface, size_t per_component)
-      : mesh_(std::move(surface)) {
+  MeshDomain(const Host& host, delone_mesh mesh, SurfaceMesh surface, size_t per_component, std::vector<float> sizes,
+             std::function<double(const Vec3&)> sizing)
+      : mesh_(std::move(surface)), sizes_(std::move(sizes)), sizing_(std::move(sizing)) {
     host.check(services->oracle_acquire(host.context(), mesh, &oracle_), "building the surface oracle");
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
     for (size_t i = 0; i < mesh_.positions.size(); ++i)
@@ -52,26 +55,64 @@ public:
   std::vector<Vec3> initial_points() const override { return initial_; }
   Vec3 centre() const override { return centre_; }
   double radius() const override { return radius_; }
+  // The sizing field and the sizing attribute, the attribute linear on the triangle of the
+  // closest surface point.
+  double sizing(const Vec3& p) const override {
+    const double field = sizing_ ? sizing_(p) : std::numeric_limits<double>::infinity();
+    return std::min(field, attribute_size(p));
+  }
 
 private:
+  double attribute_size(const Vec3& p) const {
+    if (sizes_.empty()) return std::numeric_limits<double>::infinity();
+    delone_closest c;
+    if (services->oracle_closest(oracle_, p.data(), 1, &c) != DELONE_OK || c.triangle == UINT32_MAX)
+      return std::numeric_limits<double>::infinity();
+    const uint32_t* t = &mesh_.triangles[3 * size_t(c.triangle)];
+    const Vec3 a = mesh_.vertex(t[0]), b = mesh_.vertex(t[1]), d = mesh_.vertex(t[2]);
+    const Vec3 q = {c.point[0], c.point[1], c.point[2]};
+    const Vec3 n = cross(sub(b, a), sub(d, a));
+    const double area = dot(n, n);
+    if (!(area > 0)) return std::min({sizes_[t[0]], sizes_[t[1]], sizes_[t[2]]});
+    const double wa = dot(cross(sub(b, q), sub(d, q)), n) / area, wb = dot(cross(sub(d, q), sub(a, q)), n) / area;
+    return wa * sizes_[t[0]] + wb * sizes_[t[1]] + (1 - wa - wb) * sizes_[t[2]];
+  }
+
   SurfaceMesh mesh_;
   delone_oracle* oracle_ = nullptr;
   Vec3 centre_{};
   double radius_ = 1;
   std::vector<Vec3> initial_;
+  std::vector<float> sizes_; // per vertex, model units; empty without a sizing attribute
+  std::function<double(const Vec3&)> sizing_;
 };
 
 } // namespace
 
-std::unique_ptr<SurfaceDomain> make_mesh_domain(const Host& host, delone_mesh mesh, size_t per_component) {
+std::unique_ptr<SurfaceDomain> make_mesh_domain(const Host& host, delone_mesh mesh, size_t per_component,
+                                                const std::string& size_attribute,
+                                                std::function<double(const Vec3&)> sizing) {
   SurfaceMesh m = host.read(mesh);
+  std::vector<float> sizes;
+  if (!size_attribute.empty()) {
+    sizes = host.read_float_attribute(mesh, size_attribute.c_str(), DELONE_DOMAIN_VERTEX, 1);
+    if (sizes.size() != m.vertex_count())
+      throw PluginError(DELONE_ERROR_INVALID_ARGUMENT, "parameter 'size_attribute' of 'surface.mesh': the input has no "
+                                                       "per-vertex float attribute '" + size_attribute + "' with one component");
+    for (size_t i = 0; i < sizes.size(); ++i)
+      if (!(sizes[i] > 0) || !std::isfinite(sizes[i]))
+        throw PluginError(DELONE_ERROR_BAD_INPUT, "sizing attribute '" + size_attribute + "' is " +
+                                                      std::to_string(sizes[i]) + " at vertex " + std::to_string(i) +
+                                                      "; sizes must be positive and finite");
+  }
   const Topology t = compute_topology(m);
   if (!t.closed())
     throw PluginError(DELONE_ERROR_BAD_INPUT,
                       "surface.mesh with domain 'mesh' needs a closed mesh: the input has " +
                           std::to_string(t.boundary_edges) + " boundary edges in " +
                           std::to_string(t.boundary_loops) + " loops");
-  return std::make_unique<MeshDomain>(host, mesh, std::move(m), per_component);
+  return std::make_unique<MeshDomain>(host, mesh, std::move(m), per_component, std::move(sizes),
+                                      std::move(sizing));
 }
 
 } // namespace delone::surface

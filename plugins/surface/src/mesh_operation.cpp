@@ -1,12 +1,18 @@
-// surface.mesh: restricted Delaunay refinement of a closed mesh (Embree oracle) or a named
-// implicit surface (bipolar oracle), with the guarantees measured in the report.
+// surface.mesh: restricted Delaunay refinement of a closed mesh (Embree oracle), an implicit
+// surface (named or a user expression), a 3D image or a point set (bipolar oracle), with the
+// guarantees measured in the report.
 #include "domains.hpp"
 
 #include <delone_common/mesh_topology.hpp>
+#include <delone_common/normal_estimation.hpp>
+#include <delone_common/normal_orientation.hpp>
 #include <delone_common/surface_sampling.hpp>
 #include <delone_common/triangle_quality.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 namespace delone::surface {
 namespace {
@@ -15,14 +21,40 @@ constexpr const char* kSchema = R"json({
   "type": "object",
   "title": "Surface mesh (restricted Delaunay)",
   "properties": {
-    "domain": {"type": "string", "enum": ["mesh", "implicit"], "default": "mesh",
-      "title": "Domain", "description": "mesh: the input, a closed triangle mesh; implicit: a named implicit surface (no input needed)."},
-    "surface": {"type": "string", "enum": ["sphere", "torus", "ellipsoid", "genus3"], "default": "sphere",
-      "title": "Implicit surface", "description": "With domain = implicit: the unit sphere, a torus (R 1, r 0.4), an ellipsoid (2, 1, 0.5), a genus-3 surface."},
+    "domain": {"type": "string", "enum": ["mesh", "implicit", "image", "points"], "default": "mesh",
+      "title": "Domain", "description": "mesh: the input, a closed triangle mesh; implicit: a named surface or an expression (no input needed); image: a 3D image file and an iso value; points: the input's vertices as a point set."},
+    "surface": {"type": "string", "enum": ["sphere", "torus", "ellipsoid", "genus3", "trefoil"], "default": "sphere",
+      "title": "Implicit surface", "description": "With domain = implicit and no expression: the unit sphere, a torus (R 1, r 0.4), an ellipsoid (2, 1, 0.5), a genus-3 surface, a tube of radius 0.35 around a trefoil knot."},
+    "expression": {"type": "string", "default": "",
+      "title": "Expression f(x, y, z)", "description": "With domain = implicit: the surface f = 0, f < 0 inside, in muparser syntax (e.g. x^2 + y^2 + z^2 - 1); overrides surface. It must lie in the bounding ball."},
+    "bounding_centre": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3, "default": [0, 0, 0],
+      "title": "Bounding ball centre", "description": "With an expression: the centre of a ball containing the surface."},
+    "bounding_radius": {"type": "number", "default": 2, "exclusiveMinimum": 0, "maximum": 1e12,
+      "title": "Bounding ball radius", "description": "With an expression: the radius of a ball containing the surface."},
+    "image": {"type": "string", "default": "",
+      "title": "3D image", "description": "With domain = image: a .nrrd / .nhdr (NRRD) or .vdb (OpenVDB, float grid) file, trilinearly interpolated."},
+    "grid": {"type": "string", "default": "",
+      "title": "OpenVDB grid", "description": "With a .vdb image: the grid's name (default: the first float grid)."},
+    "iso": {"type": "number", "default": 0,
+      "title": "Iso value", "description": "With domain = image: the level of the surface."},
+    "inside": {"type": "string", "enum": ["auto", "above", "below"], "default": "auto",
+      "title": "Inside", "description": "With domain = image: which values are inside; auto: below for OpenVDB level sets, above otherwise (densities)."},
+    "method": {"type": "string", "enum": ["implicit", "distance_to_measure"], "default": "implicit",
+      "title": "Point set surface", "description": "With domain = points: implicit: the zero set of a partition-of-unity interpolation of the tangent planes (oriented normals: the NORMAL attribute, else estimated as normals.estimate does); distance_to_measure: a level set of the distance to the points' empirical measure, robust to outliers (the boundary of an offset: two sheets around a thin surface)."},
+    "k": {"type": "integer", "default": 12, "minimum": 2, "maximum": 256,
+      "title": "Neighbours", "description": "With method = implicit: points in each partition-of-unity neighbourhood."},
+    "mass": {"type": "number", "default": 0.001, "exclusiveMinimum": 0, "maximum": 1,
+      "title": "Mass m0", "description": "With method = distance_to_measure: the fraction of the points each evaluation averages over (k = m0 n nearest)."},
+    "level": {"type": "number", "default": 0, "minimum": 0, "maximum": 1,
+      "title": "Level", "description": "With method = distance_to_measure: the offset distance, relative to the points' bounding-box diagonal; 0: twice the median distance to the measure at the points. The size bound is capped at the level."},
     "angle": {"type": "number", "default": 30, "minimum": 1, "maximum": 30,
       "title": "Minimum angle (degrees)", "description": "Facets with a smaller angle are refined; at most 30 so refinement terminates."},
     "size": {"type": "number", "default": 0.05, "exclusiveMinimum": 0, "maximum": 10,
-      "title": "Size", "description": "Largest surface Delaunay ball radius, relative to the bounding-box diagonal (domain ball diameter for implicits)."},
+      "title": "Size", "description": "Largest surface Delaunay ball radius, relative to the bounding-box diagonal (mesh, points) or the bounding ball's diameter (implicit, image)."},
+    "size_attribute": {"type": "string", "default": "",
+      "title": "Sizing attribute", "description": "With domain = mesh: a per-vertex float attribute of the input giving the largest ball radius in model units, interpolated at the closest surface point; the smaller of it and size applies."},
+    "size_expression": {"type": "string", "default": "",
+      "title": "Sizing expression", "description": "A sizing field s(x, y, z) in model units (muparser syntax), for every domain; the smaller of it and size applies."},
     "distance": {"type": "number", "default": 0.005, "exclusiveMinimum": 0, "maximum": 10,
       "title": "Distance", "description": "Largest distance between a facet's circumcentre and its surface Delaunay ball centre, relative like size."},
     "max_vertices": {"type": "integer", "default": 1000000, "minimum": 4, "maximum": 50000000,
@@ -32,45 +64,143 @@ constexpr const char* kSchema = R"json({
   }
 })json";
 
+// The distance to the measure at a spread of the points, its median: the scale of the
+// sampling (and noise) that an offset must exceed to be closed.
+double median_distance_to_measure(const std::vector<double>& xyz, size_t k) {
+  const ImplicitFunction d = distance_to_measure_implicit(xyz, k, 0);
+  const size_t n = xyz.size() / 3, stride = std::max<size_t>(1, n / 2000);
+  std::vector<double> values;
+  for (size_t i = 0; i < n; i += stride)
+    values.push_back(d.f({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}));
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+// The input's vertices as a point set, with oriented normals: its NORMAL attribute, or
+// robust PCA normals oriented along a spanning tree (normals.estimate's defaults).
+std::vector<double> oriented_normals(Host& host, delone_mesh input, const std::vector<double>& xyz,
+                                     nlohmann::json& report) {
+  const size_t n = xyz.size() / 3;
+  const std::vector<float> given = host.read_float_attribute(input, "NORMAL", DELONE_DOMAIN_VERTEX, 3);
+  if (given.size() == xyz.size()) {
+    report["normals"] = "input";
+    std::vector<double> out(given.begin(), given.end());
+    for (size_t i = 0; i < n; ++i) {
+      const double l = std::sqrt(out[3 * i] * out[3 * i] + out[3 * i + 1] * out[3 * i + 1] + out[3 * i + 2] * out[3 * i + 2]);
+      for (int k = 0; k < 3; ++k)
+        out[3 * i + k] = l > 0 ? out[3 * i + k] / l : 0;
+    }
+    return out;
+  }
+  StageTimer t(host, "normals");
+  host.progress(0.02, "normals");
+  const PointIndex index(xyz);
+  const NeighborGraph graph = knn_graph(index, xyz, std::min<size_t>(18, n));
+  std::vector<double> normals = robust_normals(xyz, graph, 3);
+  const OrientationSummary s = orient_normals_mst(xyz, graph, normals);
+  report["normals"] = {{"estimated", "robust, k 18, mst"}, {"unoriented", s.unoriented}};
+  return normals;
+}
+
 delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs, size_t input_count,
                   delone_mesh* output) {
   return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& p) {
     const std::string kind = p["domain"];
     std::unique_ptr<SurfaceDomain> domain;
+    std::optional<ImplicitFunction> implicit; // for the report's distance to the surface
+    nlohmann::json report = {{"domain", kind}};
+    double scale = 1; // what size and distance are relative to
+    std::function<double(const Vec3&)> size_field;
+    double level_cap = std::numeric_limits<double>::infinity();
+    const std::string size_expression = p["size_expression"];
     {
       StageTimer t(host, "initialise");
+      if (!size_expression.empty()) {
+        // A sizing expression: muparser's error, named for this parameter.
+        try {
+          size_field = expression_implicit(size_expression, {0, 0, 0}, 1).f;
+        } catch (const PluginError& e) {
+          std::string m = e.what();
+          const std::string from = "parameter 'expression'";
+          if (m.rfind(from, 0) == 0) m = "parameter 'size_expression'" + m.substr(from.size());
+          throw PluginError(DELONE_ERROR_INVALID_ARGUMENT, m);
+        }
+        // Sizes at or below zero (or NaN) would stall the refinement: the smallest positive
+        // ball the oracle resolves stands in.
+        size_field = [f = size_field](const Vec3& x) {
+          const double s = f(x);
+          return s > 0 ? s : std::numeric_limits<double>::infinity();
+        };
+      }
       if (kind == "mesh") {
         if (input_count < 1 || services->mesh_triangle_count(inputs[0]) == 0)
           throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
                             "surface.mesh with domain 'mesh' needs a closed triangle mesh as input");
-        domain = make_mesh_domain(host, inputs[0], 24);
+        scale = host.read(inputs[0]).diagonal();
+        domain = make_mesh_domain(host, inputs[0], 24, p["size_attribute"], size_field);
       } else {
-        domain = make_implicit_domain(named_implicit(p["surface"]));
+        if (kind == "implicit") {
+          const std::string expression = p["expression"];
+          if (!expression.empty()) {
+            const std::vector<double> c = p["bounding_centre"].get<std::vector<double>>();
+            implicit = expression_implicit(expression, {c[0], c[1], c[2]}, p["bounding_radius"].get<double>());
+          } else {
+            implicit = named_implicit(p["surface"]);
+          }
+          scale = 2 * implicit->radius;
+        } else if (kind == "image") {
+          implicit = image_implicit({p["image"], p["grid"], p["iso"].get<double>(), p["inside"]});
+          scale = 2 * implicit->radius;
+        } else {
+          if (input_count < 1 || services->mesh_vertex_count(inputs[0]) < 4)
+            throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
+                              "surface.mesh with domain 'points' needs a point set of at least 4 points as input");
+          const SurfaceMesh in = host.read(inputs[0]);
+          scale = in.diagonal();
+          if (!(scale > 0)) throw PluginError(DELONE_ERROR_BAD_INPUT, "the input points all coincide");
+          const std::string method = p["method"];
+          report["method"] = method;
+          report["points"] = in.vertex_count();
+          if (method == "implicit") {
+            std::vector<double> normals = oriented_normals(host, inputs[0], in.positions, report);
+            implicit = point_set_implicit(in.positions, std::move(normals), p["k"].get<size_t>());
+          } else {
+            const size_t k = std::max<size_t>(1, size_t(std::ceil(p["mass"].get<double>() * double(in.vertex_count()))));
+            report["k"] = k;
+            double level = p["level"].get<double>() * scale;
+            if (level == 0) level = 2 * median_distance_to_measure(in.positions, k);
+            report["level"] = level;
+            implicit = distance_to_measure_implicit(in.positions, k, level);
+            // The two sheets of the offset are 2 level apart and the inner one's curvature radius
+            // can be as small as the level: balls larger than it would bridge the sheets.
+            level_cap = level;
+          }
+        }
+        report["surface"] = implicit->what;
+        domain = make_implicit_domain(*implicit, size_field);
       }
     }
-    const double scale = 2 * domain->radius() / 1.05; // the bounding-box diagonal (ball diameter)
     RefinementCriteria c;
     c.angle_degrees = p["angle"];
-    c.size = p["size"].get<double>() * scale;
+    c.size = std::min(p["size"].get<double>() * scale, level_cap);
     c.distance = p["distance"].get<double>() * scale;
     c.max_points = p["max_vertices"];
     // Below a tenth of the size bound the angle bound is not enforced: a mesh input's creases
     // would otherwise make it cascade (the report's min_angle shows what remains).
     if (kind == "mesh") c.angle_min_radius = 0.1 * c.size;
     c.manifold = p["manifold"];
-    host.progress(0, "refine");
+    host.progress(0.05, "refine");
     RefinementResult r;
     {
       StageTimer t(host, "refine");
-      r = refine_restricted_delaunay(*domain, c, [&](double f) { host.progress(0.9 * f, "refine"); });
+      r = refine_restricted_delaunay(*domain, c, [&](double f) { host.progress(0.05 + 0.85 * f, "refine"); });
     }
     if (r.mesh.triangle_count() == 0)
       throw PluginError(DELONE_ERROR_OPERATION_FAILED,
                         "surface.mesh found no restricted facet (is the surface inside its domain?)");
     const Topology t = compute_topology(r.mesh);
     const QualitySummary q = summarize_quality(r.mesh);
-    nlohmann::json report = {
-        {"domain", kind},
+    report.update({
         {"vertices", r.mesh.vertex_count()},
         {"triangles", r.mesh.triangle_count()},
         {"delaunay_vertices", r.points},
@@ -86,20 +216,25 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         {"closed", t.closed()},
         {"manifold", t.manifold()},
         {"components", t.components},
+        {"euler_characteristic", t.euler},
         {"genus", t.genus >= 0 ? nlohmann::json(t.genus) : nlohmann::json(nullptr)},
-    };
-    if (kind == "implicit") {
-      // Distance of the facets to the surface, to first order: |f| / |grad f| at facet samples.
-      const ImplicitFunction f = named_implicit(p["surface"]);
+    });
+    if (size_field || !p["size_attribute"].get<std::string>().empty())
+      report["max_ball_radius_over_local_size"] = r.max_size_ratio;
+    if (implicit) {
+      // Distance of the facets to the surface, to first order: |f| / |grad f| at facet samples
+      // (central differences; samples where f is undefined, outside an image's grid, skipped).
+      StageTimer st(host, "distance");
       const std::vector<double> s = sample_surface(r.mesh, 20000, 1);
       double worst = 0;
       for (size_t i = 0; i < s.size(); i += 3) {
         const Vec3 x = {s[i], s[i + 1], s[i + 2]};
         const double h = 1e-6 * scale;
-        const Vec3 g = {(f.f(add(x, {h, 0, 0})) - f.f(add(x, {-h, 0, 0}))) / (2 * h),
-                        (f.f(add(x, {0, h, 0})) - f.f(add(x, {0, -h, 0}))) / (2 * h),
-                        (f.f(add(x, {0, 0, h})) - f.f(add(x, {0, 0, -h}))) / (2 * h)};
-        worst = std::max(worst, std::abs(f.f(x)) / std::max(norm(g), 1e-300));
+        const Vec3 g = {(implicit->f(add(x, {h, 0, 0})) - implicit->f(add(x, {-h, 0, 0}))) / (2 * h),
+                        (implicit->f(add(x, {0, h, 0})) - implicit->f(add(x, {0, -h, 0}))) / (2 * h),
+                        (implicit->f(add(x, {0, 0, h})) - implicit->f(add(x, {0, 0, -h}))) / (2 * h)};
+        const double d = std::abs(implicit->f(x)) / std::max(norm(g), 1e-300);
+        if (std::isfinite(d)) worst = std::max(worst, d);
       }
       report["max_distance_to_surface"] = worst;
     }
@@ -116,12 +251,11 @@ const delone_operation_desc mesh_operation = {
     "surface.mesh",
     "Surface mesh (restricted Delaunay)",
     "Meshes a surface by Delaunay refinement of its restricted Delaunay triangulation (Boissonnat-Oudot): "
-    "facets "
-    "whose smallest angle, surface Delaunay ball radius or centre distance exceed the bounds are refined by "
-    "inserting "
-    "the ball's centre, then facets at boundary or non-manifold edges, so the output is a closed 2-manifold. "
-    "Domains: "
-    "a closed triangle mesh (Embree oracle) or a named implicit surface (bipolar oracle).",
+    "facets whose smallest angle, surface Delaunay ball radius or centre distance exceed the bounds are "
+    "refined by inserting the ball's centre, then facets at boundary or non-manifold edges, so the output is "
+    "a closed 2-manifold. Domains: a closed triangle mesh (Embree oracle), a named implicit surface or a "
+    "muparser expression, a 3D image (NRRD, OpenVDB) at an iso value, or a point set (partition-of-unity "
+    "implicit, or the distance to a measure for sets with outliers).",
     kSchema,
     DELONE_OP_CONCURRENT | DELONE_OP_PRODUCES_MESH,
     0,

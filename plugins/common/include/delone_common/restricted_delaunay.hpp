@@ -27,6 +27,9 @@ public:
   // A ball containing the surface (clips the unbounded dual rays of hull facets).
   virtual Vec3 centre() const = 0;
   virtual double radius() const = 0;
+  // A local bound on the surface Delaunay ball radius at a surface point (a sizing field),
+  // combined with RefinementCriteria::size by taking the smaller.
+  virtual double sizing(const Vec3&) const { return std::numeric_limits<double>::infinity(); }
 };
 
 struct RefinementCriteria {
@@ -45,6 +48,7 @@ struct RefinementResult {
   size_t manifold_steps = 0;
   bool converged = true; // no bad facet left (false: max_points reached)
   double min_angle = 0, max_radius = 0, max_distance = 0;
+  double max_size_ratio = 0; // largest ball radius / the size bound at its centre (<= 1 when converged)
 };
 
 RefinementResult refine_restricted_delaunay(const SurfaceDomain& domain, const RefinementCriteria& criteria,
