@@ -104,8 +104,8 @@ public:
     double b = 0;
     // The angle bound terminates on smooth surfaces (Exercise 7.12); at the creases of a
     // piecewise-linear input it can cascade to ever smaller facets, so it applies only to
-    // facets whose ball is larger than angle_min_radius.
-    if (e.min_angle < criteria_.angle_degrees && e.radius > criteria_.angle_min_radius)
+    // facets whose ball is larger than angle_exempt_fraction of the local size bound.
+    if (e.min_angle < criteria_.angle_degrees && !(e.radius <= criteria_.angle_exempt_fraction * e.size))
       b = std::max(b, criteria_.angle_degrees / std::max(e.min_angle, 1e-3));
     if (e.radius > e.size) b = std::max(b, e.radius / e.size);
     if (e.distance > criteria_.distance) b = std::max(b, e.distance / criteria_.distance);

@@ -187,7 +187,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     c.max_points = p["max_vertices"];
     // Below a tenth of the size bound the angle bound is not enforced: a mesh input's creases
     // would otherwise make it cascade (the report's min_angle shows what remains).
-    if (kind == "mesh") c.angle_min_radius = 0.1 * c.size;
+    if (kind == "mesh") c.angle_exempt_fraction = 0.1;
     c.manifold = p["manifold"];
     host.progress(0.05, "refine");
     RefinementResult r;
@@ -195,9 +195,15 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       StageTimer t(host, "refine");
       r = refine_restricted_delaunay(*domain, c, [&](double f) { host.progress(0.05 + 0.85 * f, "refine"); });
     }
-    if (r.mesh.triangle_count() == 0)
+    if (r.mesh.triangle_count() == 0) {
+      if (!implicit)
+        throw PluginError(DELONE_ERROR_OPERATION_FAILED, "surface.mesh found no restricted facet");
+      const Vec3 o = implicit->centre;
       throw PluginError(DELONE_ERROR_OPERATION_FAILED,
-                        "surface.mesh found no restricted facet (is the surface inside its domain?)");
+                        "surface.mesh found no surface: the " + implicit->what +
+                            " does not change sign in its bounding ball (centre " + nlohmann::json(o).dump() +
+                            ", radius " + nlohmann::json(implicit->radius).dump() + ")");
+    }
     const Topology t = compute_topology(r.mesh);
     const QualitySummary q = summarize_quality(r.mesh);
     report.update({

@@ -13,13 +13,20 @@ namespace {
   throw PluginError(DELONE_ERROR_BAD_INPUT, "cannot read the 3D image '" + path + "': " + why);
 }
 
+// teem stacks one line per call level, outermost first ("[nrrd] nrrdLoad: trouble reading"):
+// the innermost line says what is wrong; keep it without its "[nrrd] function:" prefix.
 std::string teem_error() {
   char* err = biffGetDone(NRRD);
-  std::string s = err ? err : "unknown error";
+  std::string s = err ? err : "";
   std::free(err);
   while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
     s.pop_back();
-  return s;
+  std::string line = s.substr(s.rfind('\n') == std::string::npos ? 0 : s.rfind('\n') + 1);
+  if (line.rfind("[nrrd] ", 0) == 0) {
+    const size_t colon = line.find(": ");
+    line = colon == std::string::npos ? line.substr(7) : line.substr(colon + 2);
+  }
+  return line.empty() ? "unreadable NRRD" : line;
 }
 
 } // namespace

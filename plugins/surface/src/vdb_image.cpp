@@ -1,8 +1,12 @@
 // 3D images from OpenVDB files (the format of Blender's volumes), sampled trilinearly.
 #include "image_sources.hpp"
 
+// OpenVDB's headers need default visibility: with -fvisibility=hidden, initialize() crashes
+// registering its grid types (measured with Debian's OpenVDB 10).
+#pragma GCC visibility push(default)
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Interpolation.h>
+#pragma GCC visibility pop
 
 #include <mutex>
 

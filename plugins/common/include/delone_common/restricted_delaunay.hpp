@@ -36,7 +36,9 @@ struct RefinementCriteria {
   double angle_degrees = 30; // facets with a smaller angle are bad (at most 30: termination)
   double size = std::numeric_limits<double>::infinity();     // surface Delaunay ball radius bound
   double distance = std::numeric_limits<double>::infinity(); // ball centre to facet circumcentre
-  double angle_min_radius = 0; // facets with a smaller ball are not refined for their angle
+  // Facets whose ball is smaller than this fraction of the local size bound are not refined
+  // for their angle (0: all are).
+  double angle_exempt_fraction = 0;
   size_t max_points = 2000000; // a safety stop; reported as not converged
   bool manifold = true;        // also refine facets at boundary and non-manifold edges
 };
