@@ -32,3 +32,6 @@ target_compile_definitions(delone_bench_remesh_cgal PRIVATE CGAL_CONCURRENT_MESH
 add_executable(delone_bench_split split_mesh.cpp)
 target_link_libraries(delone_bench_split PRIVATE delone::delone)
 delone_strict(delone_bench_split)
+
+add_executable(delone_bench_surface_implicit_cgal surface_implicit_peer_cgal.cpp)
+target_link_libraries(delone_bench_surface_implicit_cgal PRIVATE CGAL::CGAL)
