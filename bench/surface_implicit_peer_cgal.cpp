@@ -4,6 +4,9 @@
 // functions as Delone's named surfaces. Writes the surface (OFF) for measure.hausdorff.
 // Usage: delone_bench_surface_implicit_cgal sphere|torus|ellipsoid|genus3 mesh3|surface_mesher
 //        ANGLE SIZE DISTANCE OUT.off        (SIZE, DISTANCE absolute)
+//        delone_bench_surface_implicit_cgal NAME measure MESH.off
+//        (the largest first-order distance |f| / |grad f| to the surface over the vertices and
+//        200k points uniform on the triangles, the same for every tool's output)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Labeled_mesh_domain_3.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
@@ -20,9 +23,12 @@
 #include <CGAL/make_surface_mesh.h>
 
 #include <chrono>
+#include <random>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
+#include <array>
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
@@ -46,7 +52,48 @@ double genus3(const Point& p) {
   return p.z() * p.z() + 0.05 * phi;
 }
 
+double distance_to_surface(const Named& named, const char* path) {
+  CGAL::Polyhedron_3<K> mesh;
+  if (!CGAL::IO::read_polygon_mesh(path, mesh)) return -1;
+  auto distance = [&](const Point& x) {
+    const double h = 1e-7, f = named.f(x);
+    const double gx = (named.f(Point(x.x() + h, x.y(), x.z())) - named.f(Point(x.x() - h, x.y(), x.z()))) / (2 * h);
+    const double gy = (named.f(Point(x.x(), x.y() + h, x.z())) - named.f(Point(x.x(), x.y() - h, x.z()))) / (2 * h);
+    const double gz = (named.f(Point(x.x(), x.y(), x.z() + h)) - named.f(Point(x.x(), x.y(), x.z() - h))) / (2 * h);
+    return std::abs(f) / std::max(std::sqrt(gx * gx + gy * gy + gz * gz), 1e-300);
+  };
+  double worst = 0, total_area = 0;
+  std::vector<std::array<Point, 3>> tris;
+  std::vector<double> area;
+  for (auto f = mesh.facets_begin(); f != mesh.facets_end(); ++f) {
+    auto h = f->halfedge();
+    tris.push_back({h->vertex()->point(), h->next()->vertex()->point(), h->next()->next()->vertex()->point()});
+    area.push_back(std::sqrt(CGAL::squared_area(tris.back()[0], tris.back()[1], tris.back()[2])));
+    total_area += area.back();
+  }
+  for (auto v = mesh.vertices_begin(); v != mesh.vertices_end(); ++v)
+    worst = std::max(worst, distance(v->point()));
+  std::mt19937_64 rng(1);
+  std::discrete_distribution<size_t> pick(area.begin(), area.end());
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int i = 0; i < 200000; ++i) {
+    const auto& t = tris[pick(rng)];
+    double a = u(rng), b = u(rng);
+    if (a + b > 1) a = 1 - a, b = 1 - b;
+    const Point x = t[0] + a * (t[1] - t[0]) + b * (t[2] - t[0]);
+    worst = std::max(worst, distance(x));
+  }
+  return worst;
+}
+
 int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[2]) == "measure") {
+    const std::string name = argv[1];
+    const Named named = name == "sphere" ? Named{sphere, 1.5} : name == "torus" ? Named{torus, 1.8}
+                        : name == "ellipsoid" ? Named{ellipsoid, 2.5} : Named{genus3, 2.5};
+    std::printf("%.6g\n", distance_to_surface(named, argv[3]));
+    return 0;
+  }
   if (argc < 7) {
     std::fprintf(stderr, "usage: %s sphere|torus|ellipsoid|genus3 mesh3|surface_mesher ANGLE SIZE DISTANCE OUT.off\n",
                  argv[0]);
@@ -72,7 +119,7 @@ int main(int argc, char** argv) {
     namespace params = CGAL::parameters;
     Domain domain = Domain::create_implicit_mesh_domain(
         [&](const Point& p) { return named.f(p); }, K::Sphere_3(CGAL::ORIGIN, named.radius * named.radius),
-        params::relative_error_bound(1e-12 * named.radius));
+        params::relative_error_bound = 1e-12);
     CGAL::Mesh_criteria_3<Tr> criteria(params::facet_angle = angle, params::facet_size = size,
                                        params::facet_distance = distance);
     C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude(), params::manifold());

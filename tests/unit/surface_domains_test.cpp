@@ -66,6 +66,15 @@ double worst_vertex_error(const Mesh& m, double offset = 0) {
   return worst;
 }
 
+// The two-sided Hausdorff distance (measure.hausdorff) to a fine mesh of the torus whose
+// vertices lie on it; the mesh's own chords are within 0.0004 of the torus.
+double hausdorff_to_torus(const Mesh& m, double offset = 0) {
+  const Mesh torus = test::to_mesh(test::torus(1.0, 0.4 + offset, 512, 256));
+  RunResult h = engine().run("measure.hausdorff", R"({"samples": 100000})", {&m, &torus});
+  EXPECT_EQ(h.status, DELONE_OK) << h.message;
+  return nlohmann::json::parse(h.report_json)["hausdorff"]["max"].get<double>();
+}
+
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("delone_surface_" + name)).string();
 }
@@ -186,6 +195,9 @@ TEST(Image, NrrdSignedDistanceOfATorus) {
   EXPECT_EQ(m.topology["genus"], 1);
   EXPECT_EQ(m.topology["components"], 1);
   EXPECT_LE(worst_vertex_error(m.mesh), 0.25 * kH);
+  // Both ways: facets within the distance criterion's reach (2.5 x its bound, as for the
+  // analytic surfaces) plus the interpolation error.
+  EXPECT_LE(hausdorff_to_torus(m.mesh), 2.5 * m.report["distance_bound"].get<double>() + 0.25 * kH);
   // The same surface as a density (inside above the iso value), the default for NRRD.
   write_torus_nrrd(path, true);
   const Meshed d = run_surface({{"domain", "image"}, {"image", path}});
@@ -243,6 +255,7 @@ TEST(Image, OpenVdbLevelSetOfATorus) {
   EXPECT_EQ(m.topology["components"], 1);
   EXPECT_EQ(m.report["surface"], "OpenVDB grid 'torus' of " + path);
   EXPECT_LE(worst_vertex_error(m.mesh), 0.25 * h);
+  EXPECT_LE(hausdorff_to_torus(m.mesh), 2.5 * m.report["distance_bound"].get<double>() + 0.25 * h);
   RunResult r = engine().run("surface.mesh", nlohmann::json{{"domain", "image"}, {"image", path}, {"grid", "density"}}.dump(), {});
   EXPECT_EQ(r.message, "cannot read the 3D image '" + path + "': it has no grid named 'density'");
   std::filesystem::remove(path);
@@ -268,6 +281,7 @@ TEST(Points, OrientedSampleOfATorus) {
   EXPECT_EQ(m.topology["components"], 1);
   EXPECT_EQ(m.report["normals"], "input");
   EXPECT_LE(worst_vertex_error(m.mesh), 0.02);
+  EXPECT_LE(hausdorff_to_torus(m.mesh), 2.5 * m.report["distance_bound"].get<double>() + 0.02);
 }
 
 TEST(Points, UnorientedSampleGetsEstimatedNormals) {
@@ -277,6 +291,7 @@ TEST(Points, UnorientedSampleGetsEstimatedNormals) {
   EXPECT_EQ(m.topology["components"], 1);
   EXPECT_EQ(m.report["normals"]["unoriented"], 0);
   EXPECT_LE(worst_vertex_error(m.mesh), 0.02);
+  EXPECT_LE(hausdorff_to_torus(m.mesh), 2.5 * m.report["distance_bound"].get<double>() + 0.02);
 }
 
 // 10 percent of the points replaced by outliers uniform in the bounding box: the level set of

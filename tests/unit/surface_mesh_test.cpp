@@ -89,10 +89,12 @@ TEST_P(MeshDomain, RealMeshesKeepTheirTopologyAndStayClose) {
   const Meshed m = mesh_surface(R"({"size": 0.02, "distance": 0.002})", {&input});
   expect_closed_manifold(m, genus);
   // Facets whose ball is below a tenth of the size bound are exempt from the angle bound on
-  // mesh inputs (crease cascades): on fandisk, whose creases are sampled, such facets occur
-  // and their angles vary from run to run (the refinement order follows CGAL's cell order).
-  const double floor = std::string(name) == "fandisk.off" ? 10.0 : 30.0;
-  EXPECT_GE(m.quality["quality"]["min_angle"].get<double>(), floor - 1e-9);
+  // mesh inputs (crease cascades); every other facet meets it, and the exempt ones are few.
+  // (Which small facets occur varies between runs: Embree's parallel BVH build answers to the
+  // last bits differently.) measure.quality sees the same minimum as the report.
+  EXPECT_GE(m.report["min_angle_enforced"].get<double>(), 30.0 - 1e-9);
+  EXPECT_LE(m.report["angle_exempt_facets"].get<double>(), 0.01 * m.report["triangles"].get<double>());
+  EXPECT_NEAR(m.quality["quality"]["min_angle"].get<double>(), m.report["min_angle"].get<double>(), 1e-6);
   // Hausdorff distance both ways, measured by measure.hausdorff: within the size bound (the
   // Frechet bound of Theorem 7.2 is phi0 rch(S); the ball radius is the practical proxy).
   RunResult h = engine().run("measure.hausdorff", R"({"samples": 50000})", {&m.mesh, &input});
@@ -105,7 +107,7 @@ TEST_P(MeshDomain, RealMeshesKeepTheirTopologyAndStayClose) {
 // output is a closed manifold of the right genus whose creases are rounded within the bounds.
 INSTANTIATE_TEST_SUITE_P(Cgal, MeshDomain,
                          ::testing::Values(std::make_pair("armadillo.off", 0),
-                                           std::make_pair("elephant.off", 3),
+                                           std::make_pair("elephant.off", 3), std::make_pair("knot1.off", 1),
                                            std::make_pair("fandisk.off", 0)),
                          [](const auto& info) {
                            std::string n = info.param.first;

@@ -4,11 +4,11 @@
 #include <delone_common/triangle_quality.hpp>
 
 #include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Delaunay_triangulation_cell_base_with_circumcenter_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <queue>
 #include <unordered_map>
 
@@ -16,7 +16,11 @@ namespace delone {
 namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Dt = CGAL::Delaunay_triangulation_3<K>;
+// Cells cache their circumcentre: every facet evaluation needs its two cells' (the ends of
+// its dual edge), and a cell is asked from each of its four facets.
+using Tds = CGAL::Triangulation_data_structure_3<CGAL::Triangulation_vertex_base_3<K>,
+                                                 CGAL::Delaunay_triangulation_cell_base_with_circumcenter_3<K>>;
+using Dt = CGAL::Delaunay_triangulation_3<K, Tds>;
 using Point = K::Point_3;
 using Vh = Dt::Vertex_handle;
 using Ch = Dt::Cell_handle;
@@ -42,14 +46,13 @@ class Refiner {
 public:
   Refiner(const SurfaceDomain& d, const RefinementCriteria& c) : domain_(d), criteria_(c) {}
 
-  FacetEval evaluate(const Dt::Facet& f) const {
-    FacetEval e;
+  // The facet's dual Voronoi edge, clipped to the domain's ball; false when it misses the ball.
+  bool dual_segment(const Dt::Facet& f, Vec3& a, Vec3& b) const {
     const Ch c = f.first;
     const int i = f.second;
     const Dt::Facet m = dt_.mirror_facet(f);
     const bool c_inf = dt_.is_infinite(c), m_inf = dt_.is_infinite(m.first);
-    if (c_inf && m_inf) return e;
-    Vec3 a, b;
+    if (c_inf && m_inf) return false;
     if (!c_inf && !m_inf) {
       a = v3(dt_.dual(c));
       b = v3(dt_.dual(m.first));
@@ -64,7 +67,7 @@ public:
       const Vec3 opposite = v3(fin->vertex(fi)->point());
       if (dot(n, sub(opposite, v3(p0))) > 0) n = scale(-1, n);
       const double l = norm(n);
-      if (!(l > 0)) return e;
+      if (!(l > 0)) return false;
       a = v3(dt_.dual(fin));
       const double reach = norm(sub(a, domain_.centre())) + 2 * domain_.radius();
       b = add(a, scale(reach / l, n));
@@ -75,15 +78,27 @@ public:
       const Vec3 d = sub(b, a), m = sub(a, domain_.centre());
       const double A = dot(d, d), B = 2 * dot(m, d), C = dot(m, m) - domain_.radius() * domain_.radius();
       const double disc = B * B - 4 * A * C;
-      if (!(A > 0) || !(disc >= 0)) return e;
+      if (!(A > 0) || !(disc >= 0)) return false;
       const double sq = std::sqrt(disc);
       const double t0 = std::max(0.0, (-B - sq) / (2 * A)), t1 = std::min(1.0, (-B + sq) / (2 * A));
-      if (!(t0 <= t1)) return e;
+      if (!(t0 <= t1)) return false;
       const Vec3 a2 = add(a, scale(t0, d)), b2 = add(a, scale(t1, d));
       a = a2, b = b2;
     }
-    Vec3 hit;
-    if (!domain_.intersect(a, b, hit)) return e;
+    return true;
+  }
+
+  FacetEval evaluate(const Dt::Facet& f) const {
+    Vec3 a, b, hit;
+    if (!dual_segment(f, a, b) || !domain_.intersect(a, b, hit)) return FacetEval{};
+    return restricted(f, a, b, hit);
+  }
+
+  // A restricted facet's surface Delaunay ball (centre `hit` on its dual edge a-b) and shape.
+  FacetEval restricted(const Dt::Facet& f, const Vec3& a, const Vec3& b, const Vec3& hit) const {
+    FacetEval e;
+    const Ch c = f.first;
+    const int i = f.second;
     e.restricted = true;
     e.centre = hit;
     const Vec3 p0 = v3(c->vertex((i + 1) & 3)->point()), p1 = v3(c->vertex((i + 2) & 3)->point()),
@@ -137,6 +152,10 @@ public:
     hint_ = v->cell();
     std::vector<Ch> cells;
     dt_.incident_cells(v, std::back_inserter(cells));
+    // Every facet of the new cells, those through v from both their cells: each side's dual
+    // segment runs the other way, and where it crosses the surface more than once the two
+    // find different ball centres; considering one side only (tried) let facets whose other
+    // crossing is bad through, and the output lost its manifoldness on armadillo.
     for (const Ch& c : cells)
       for (int i = 0; i < 4; ++i)
         consider(Dt::Facet(c, i));
@@ -188,25 +207,33 @@ public:
         break;
       }
       facets = restricted_facets();
-      std::map<std::pair<Vh, Vh>, int> edge_count;
-      for (const auto& [f, e] : facets)
-        for (int k = 0; k < 3; ++k) {
-          Vh a = f.first->vertex((f.second + 1 + k) & 3),
-             b = f.first->vertex((f.second + 1 + (k + 1) % 3) & 3);
-          if (b < a) std::swap(a, b);
-          edge_count[{a, b}]++;
-        }
-      size_t added = 0;
+      // Edges by their vertices' addresses, sorted: an edge is bad unless it occurs twice.
+      using Edge = std::pair<const void*, const void*>;
+      auto edge = [](const Dt::Facet& f, int k) {
+        const void* a = &*f.first->vertex((f.second + 1 + k) & 3);
+        const void* b = &*f.first->vertex((f.second + 1 + (k + 1) % 3) & 3);
+        return a < b ? Edge{a, b} : Edge{b, a};
+      };
+      std::vector<Edge> edges;
+      edges.reserve(3 * facets.size());
+      for (const auto& fe : facets)
+        for (int k = 0; k < 3; ++k)
+          edges.push_back(edge(fe.first, k));
+      std::sort(edges.begin(), edges.end());
+      auto count = [&](const Edge& e) {
+        const auto range = std::equal_range(edges.begin(), edges.end(), e);
+        return range.second - range.first;
+      };
+      std::vector<Vec3> centres;
       for (const auto& [f, e] : facets) {
         bool bad = false;
-        for (int k = 0; k < 3 && !bad; ++k) {
-          Vh a = f.first->vertex((f.second + 1 + k) & 3),
-             b = f.first->vertex((f.second + 1 + (k + 1) % 3) & 3);
-          if (b < a) std::swap(a, b);
-          bad = edge_count[{a, b}] != 2;
-        }
-        if (bad && insert(e.centre)) ++added;
+        for (int k = 0; k < 3 && !bad; ++k)
+          bad = count(edge(f, k)) != 2;
+        if (bad) centres.push_back(e.centre);
       }
+      size_t added = 0;
+      for (const Vec3& c : centres)
+        if (insert(c)) ++added;
       if (!added) {
         facets_current = true;
         break;
@@ -219,7 +246,16 @@ public:
     std::unordered_map<const void*, uint32_t> index;
     r.min_angle = 180;
     if (!facets_current) facets = restricted_facets();
-    for (const auto& [f, e] : facets) {
+    // Both ends of the dual edge may lie on the same side of the facet's plane, so orient by
+    // the direction in which the edge leaves the inside, not by either end (one batch).
+    std::vector<Vec3> starts;
+    starts.reserve(facets.size());
+    for (const auto& fe : facets)
+      starts.push_back(fe.second.dual_a);
+    std::vector<uint8_t> starts_inside;
+    domain_.inside_all(starts, starts_inside);
+    for (size_t n = 0; n < facets.size(); ++n) {
+      const auto& [f, e] = facets[n];
       uint32_t ids[3];
       for (int k = 0; k < 3; ++k) {
         const Vh v = f.first->vertex((f.second + 1 + k) & 3);
@@ -232,15 +268,17 @@ public:
         ids[k] = it->second;
       }
       const Vec3 a = r.mesh.vertex(ids[0]), b = r.mesh.vertex(ids[1]), c = r.mesh.vertex(ids[2]);
-      // Both ends of the dual edge may lie on the same side of the facet's plane, so orient by
-      // the direction in which the edge leaves the inside, not by either end.
-      const Vec3 outward = domain_.inside(e.dual_a) ? sub(e.dual_b, e.dual_a) : sub(e.dual_a, e.dual_b);
+      const Vec3 outward = starts_inside[n] ? sub(e.dual_b, e.dual_a) : sub(e.dual_a, e.dual_b);
       if (dot(cross(sub(b, a), sub(c, a)), outward) < 0) std::swap(ids[1], ids[2]);
       r.mesh.triangles.insert(r.mesh.triangles.end(), {ids[0], ids[1], ids[2]});
       r.min_angle = std::min(r.min_angle, e.min_angle);
       r.max_radius = std::max(r.max_radius, e.radius);
       r.max_distance = std::max(r.max_distance, e.distance);
       r.max_size_ratio = std::max(r.max_size_ratio, e.radius / e.size);
+      if (e.radius <= criteria_.angle_exempt_fraction * e.size)
+        ++r.angle_exempt_facets;
+      else
+        r.min_angle_enforced = std::min(r.min_angle_enforced, e.min_angle);
     }
     // The per-facet inside test decides each facet alone and can err where the surface
     // oracle's inside test grazes an edge; propagation makes the winding agree everywhere and
@@ -251,12 +289,24 @@ public:
     return r;
   }
 
+  // Every restricted facet: the dual edges first, then one batch through the oracle (the
+  // mesh domain's runs in parallel).
   std::vector<std::pair<Dt::Facet, FacetEval>> restricted_facets() const {
-    std::vector<std::pair<Dt::Facet, FacetEval>> out;
+    std::vector<Dt::Facet> candidates;
+    std::vector<Vec3> ends;
     for (auto f = dt_.finite_facets_begin(); f != dt_.finite_facets_end(); ++f) {
-      const FacetEval e = evaluate(*f);
-      if (e.restricted) out.emplace_back(*f, e);
+      Vec3 a, b;
+      if (!dual_segment(*f, a, b)) continue;
+      candidates.push_back(*f);
+      ends.push_back(a);
+      ends.push_back(b);
     }
+    std::vector<uint8_t> crosses;
+    std::vector<Vec3> hits;
+    domain_.intersect_all(ends, crosses, hits);
+    std::vector<std::pair<Dt::Facet, FacetEval>> out;
+    for (size_t k = 0; k < candidates.size(); ++k)
+      if (crosses[k]) out.emplace_back(candidates[k], restricted(candidates[k], ends[2 * k], ends[2 * k + 1], hits[k]));
     return out;
   }
 

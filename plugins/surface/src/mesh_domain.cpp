@@ -47,6 +47,23 @@ public:
     hit = {h.point[0], h.point[1], h.point[2]};
     return true;
   }
+  // One oracle call for the batch: the engine's oracle runs it in parallel.
+  void intersect_all(const std::vector<Vec3>& ends, std::vector<uint8_t>& crosses,
+                     std::vector<Vec3>& hits) const override {
+    const size_t n = ends.size() / 2;
+    std::vector<delone_hit> h(n);
+    services->oracle_segments(oracle_, ends.empty() ? nullptr : ends.front().data(), n, h.data());
+    crosses.resize(n);
+    hits.resize(n);
+    for (size_t k = 0; k < n; ++k) {
+      crosses[k] = h[k].triangle != UINT32_MAX;
+      hits[k] = {h[k].point[0], h[k].point[1], h[k].point[2]};
+    }
+  }
+  void inside_all(const std::vector<Vec3>& points, std::vector<uint8_t>& in) const override {
+    in.assign(points.size(), 0);
+    services->oracle_inside(oracle_, points.empty() ? nullptr : points.front().data(), points.size(), in.data());
+  }
   bool inside(const Vec3& p) const override {
     uint8_t in = 0;
     services->oracle_inside(oracle_, p.data(), 1, &in);

@@ -215,6 +215,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         {"converged", r.converged},
         {"min_angle", q.min_angle},
         {"angle_bound", c.angle_degrees},
+        {"min_angle_enforced", r.min_angle_enforced},
+        {"angle_exempt_facets", r.angle_exempt_facets},
         {"max_ball_radius", r.max_radius},
         {"size_bound", c.size},
         {"max_centre_distance", r.max_distance},

@@ -8,6 +8,7 @@
 #include <delone_common/point_neighbors.hpp>
 #include <delone_common/surface_mesh.hpp>
 
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -27,6 +28,20 @@ public:
   // A ball containing the surface (clips the unbounded dual rays of hull facets).
   virtual Vec3 centre() const = 0;
   virtual double radius() const = 0;
+  // Many segments at once (2 ends each in `ends`): crosses[k] and hits[k] as intersect()
+  // answers for segment k. Domains whose oracle is thread-safe answer in parallel.
+  virtual void intersect_all(const std::vector<Vec3>& ends, std::vector<uint8_t>& crosses,
+                             std::vector<Vec3>& hits) const {
+    crosses.assign(ends.size() / 2, 0);
+    hits.assign(ends.size() / 2, Vec3{0, 0, 0});
+    for (size_t k = 0; k < crosses.size(); ++k)
+      crosses[k] = intersect(ends[2 * k], ends[2 * k + 1], hits[k]);
+  }
+  virtual void inside_all(const std::vector<Vec3>& points, std::vector<uint8_t>& in) const {
+    in.resize(points.size());
+    for (size_t k = 0; k < points.size(); ++k)
+      in[k] = inside(points[k]);
+  }
   // A local bound on the surface Delaunay ball radius at a surface point (a sizing field),
   // combined with RefinementCriteria::size by taking the smaller.
   virtual double sizing(const Vec3&) const { return std::numeric_limits<double>::infinity(); }
@@ -51,6 +66,9 @@ struct RefinementResult {
   bool converged = true; // no bad facet left (false: max_points reached)
   double min_angle = 0, max_radius = 0, max_distance = 0;
   double max_size_ratio = 0; // largest ball radius / the size bound at its centre (<= 1 when converged)
+  // Over the facets the angle bound applies to (all but those under angle_exempt_fraction):
+  double min_angle_enforced = 180;
+  size_t angle_exempt_facets = 0;
 };
 
 RefinementResult refine_restricted_delaunay(const SurfaceDomain& domain, const RefinementCriteria& criteria,
