@@ -138,6 +138,25 @@ def main():
     check("remeshed vertices in Blender", abs(len(arm.data.vertices) - 1500) <= 15, str(len(arm.data.vertices)))
     check("_EPSILON attribute", "_EPSILON" in arm.data.attributes, str(list(arm.data.attributes.keys())))
 
+    # surface.mesh: an icosphere remeshed by restricted Delaunay refinement (mesh domain),
+    # then the implicit torus and a user expression in place of it (the input is ignored).
+    bpy.ops.mesh.primitive_ico_sphere_add(subdivisions=4, radius=1.0)
+    ico = bpy.context.active_object
+    check("surface.mesh on an icosphere", bpy.ops.mesh.delone_surface_mesh(size=0.05) == {"FINISHED"})
+    rep = report_of(ico)["surface"]
+    check("surface.mesh report", rep["closed"] and rep["manifold"] and rep["genus"] == 0 and
+          rep["min_angle_enforced"] >= 30 - 1e-9, json.dumps(rep)[:300])
+    check("surface.mesh vertices in Blender", len(ico.data.vertices) == rep["vertices"], str(len(ico.data.vertices)))
+    check("surface.mesh implicit torus",
+          bpy.ops.mesh.delone_surface_mesh(domain="implicit", surface="torus") == {"FINISHED"})
+    rep = report_of(ico)["surface"]
+    check("implicit torus genus", rep["genus"] == 1 and rep["min_angle"] >= 30 - 1e-9, json.dumps(rep)[:300])
+    check("surface.mesh expression", bpy.ops.mesh.delone_surface_mesh(
+        domain="implicit", expression="x^2 + y^2 + z^2 - 0.25", bounding_radius=1.0) == {"FINISHED"})
+    rep = report_of(ico)["surface"]
+    check("expression sphere", rep["genus"] == 0 and rep["max_distance_to_surface"] <= 2.5 * rep["distance_bound"],
+          json.dumps(rep)[:300])
+
     # A new object instead of a new data-block (the preference).
     prefs.new_object = True
     count = len(bpy.data.objects)

@@ -32,5 +32,10 @@ files+=("$out/kitten_normals.glb" "$out/fandisk_normals.gltf")
 "$cli" run remesh.enet -i "$meshes/elephant.off" -o "$out/elephant_enet.glb" --set vertices=800 --set hausdorff_samples=0 --progress none >/dev/null
 "$cli" run remesh.enet -i "$meshes/fandisk.off" -o "$out/fandisk_enet.gltf" --set vertices=800 --set hausdorff_samples=0 --progress none >/dev/null
 files+=("$out/elephant_enet.glb" "$out/fandisk_enet.gltf")
+# Surface meshes by restricted Delaunay refinement: of a mesh, of the trefoil tube, of an expression.
+"$cli" run surface.mesh -i "$meshes/elephant.off" -o "$out/elephant_rdt.glb" --progress none >/dev/null
+"$cli" run surface.mesh -o "$out/trefoil.gltf" --set domain=implicit --set surface=trefoil --progress none >/dev/null
+"$cli" run surface.mesh -o "$out/quartic.glb" --set domain=implicit --set 'expression=x^4 + y^4 + z^4 - 1' --progress none >/dev/null
+files+=("$out/elephant_rdt.glb" "$out/trefoil.gltf" "$out/quartic.glb")
 node "$validator/validate.mjs" "${files[@]}"
 echo "gltf.khronos_validator: ${#files[@]} files, 0 errors, 0 warnings"
