@@ -8,6 +8,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <queue>
 #include <unordered_map>
@@ -88,7 +89,20 @@ public:
     return true;
   }
 
-  FacetEval evaluate(const Dt::Facet& f) const {
+  // One side of each facet stands for it, so its dual segment always runs the same way and
+  // the oracle (a first hit, a bisection) always answers the same centre, wherever the facet
+  // is reached from: the side whose opposite vertex is lexicographically smaller (the
+  // infinite vertex last). Memory addresses would do within a run but not across runs.
+  Dt::Facet canonical(const Dt::Facet& f) const {
+    const Dt::Facet m = dt_.mirror_facet(f);
+    const Vh p = f.first->vertex(f.second), q = m.first->vertex(m.second);
+    if (dt_.is_infinite(p)) return m;
+    if (dt_.is_infinite(q)) return f;
+    return q->point() < p->point() ? m : f;
+  }
+
+  FacetEval evaluate(const Dt::Facet& facet) const {
+    const Dt::Facet f = canonical(facet);
     Vec3 a, b, hit;
     if (!dual_segment(f, a, b) || !domain_.intersect(a, b, hit)) return FacetEval{};
     return restricted(f, a, b, hit);
@@ -152,13 +166,26 @@ public:
     hint_ = v->cell();
     std::vector<Ch> cells;
     dt_.incident_cells(v, std::back_inserter(cells));
-    // Every facet of the new cells, those through v from both their cells: each side's dual
-    // segment runs the other way, and where it crosses the surface more than once the two
-    // find different ball centres; considering one side only (tried) let facets whose other
-    // crossing is bad through, and the output lost its manifoldness on armadillo.
-    for (const Ch& c : cells)
-      for (int i = 0; i < 4; ++i)
+    // The facets of the new cells: the star's boundary facets (opposite v) once each, and
+    // those through v, each shared by two new cells, once (evaluation does not depend on the
+    // side it is reached from).
+    seen_.clear();
+    for (const Ch& c : cells) {
+      const int opposite = c->index(v);
+      for (int i = 0; i < 4; ++i) {
+        if (i != opposite) {
+          Vh x = c->vertex((i + 1) & 3), y = c->vertex((i + 2) & 3);
+          if (x == v) x = c->vertex((i + 3) & 3);
+          if (y == v) y = c->vertex((i + 3) & 3);
+          const std::pair<const void*, const void*> key =
+              &*x < &*y ? std::make_pair<const void*, const void*>(&*x, &*y)
+                        : std::make_pair<const void*, const void*>(&*y, &*x);
+          if (std::find(seen_.begin(), seen_.end(), key) != seen_.end()) continue;
+          seen_.push_back(key);
+        }
         consider(Dt::Facet(c, i));
+      }
+    }
     return true;
   }
 
@@ -224,16 +251,40 @@ public:
         const auto range = std::equal_range(edges.begin(), edges.end(), e);
         return range.second - range.first;
       };
-      std::vector<Vec3> centres;
-      for (const auto& [f, e] : facets) {
-        bool bad = false;
-        for (int k = 0; k < 3 && !bad; ++k)
-          bad = count(edge(f, k)) != 2;
-        if (bad) centres.push_back(e.centre);
+      // Per bad edge, only its facet with the largest ball, largest first, and only while that
+      // facet still exists: inserting every facet's centre at once crowded points around
+      // non-manifold spots and the manifold phase cascaded (armadillo at size 0.0032).
+      std::vector<std::pair<Edge, size_t>> largest; // bad edge -> facet index
+      for (size_t n = 0; n < facets.size(); ++n)
+        for (int k = 0; k < 3; ++k) {
+          const Edge e = edge(facets[n].first, k);
+          if (count(e) != 2) largest.emplace_back(e, n);
+        }
+      std::sort(largest.begin(), largest.end(), [&](const auto& x, const auto& y) {
+        return x.first != y.first ? x.first < y.first : facets[x.second].second.radius > facets[y.second].second.radius;
+      });
+      std::vector<size_t> chosen;
+      for (size_t n = 0; n < largest.size(); ++n)
+        if (n == 0 || largest[n].first != largest[n - 1].first) chosen.push_back(largest[n].second);
+      std::sort(chosen.begin(), chosen.end());
+      chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
+      std::sort(chosen.begin(), chosen.end(), [&](size_t x, size_t y) {
+        return facets[x].second.radius != facets[y].second.radius ? facets[x].second.radius > facets[y].second.radius
+                                                                  : x < y;
+      });
+      std::vector<std::array<Vh, 3>> triples;
+      for (size_t n : chosen) {
+        const Dt::Facet& f = facets[n].first;
+        triples.push_back({f.first->vertex((f.second + 1) & 3), f.first->vertex((f.second + 2) & 3),
+                           f.first->vertex((f.second + 3) & 3)});
       }
       size_t added = 0;
-      for (const Vec3& c : centres)
-        if (insert(c)) ++added;
+      for (size_t m = 0; m < chosen.size(); ++m) {
+        Ch c;
+        int i, j, k;
+        if (!dt_.is_facet(triples[m][0], triples[m][1], triples[m][2], c, i, j, k)) continue;
+        if (insert(facets[chosen[m]].second.centre)) ++added;
+      }
       if (!added) {
         facets_current = true;
         break;
@@ -294,10 +345,11 @@ public:
   std::vector<std::pair<Dt::Facet, FacetEval>> restricted_facets() const {
     std::vector<Dt::Facet> candidates;
     std::vector<Vec3> ends;
-    for (auto f = dt_.finite_facets_begin(); f != dt_.finite_facets_end(); ++f) {
+    for (auto it = dt_.finite_facets_begin(); it != dt_.finite_facets_end(); ++it) {
+      const Dt::Facet f = canonical(*it);
       Vec3 a, b;
-      if (!dual_segment(*f, a, b)) continue;
-      candidates.push_back(*f);
+      if (!dual_segment(f, a, b)) continue;
+      candidates.push_back(f);
       ends.push_back(a);
       ends.push_back(b);
     }
@@ -316,6 +368,7 @@ private:
   Dt dt_;
   Ch hint_;
   std::priority_queue<Entry> queue_;
+  std::vector<std::pair<const void*, const void*>> seen_; // facets through the new vertex
 };
 
 } // namespace
