@@ -159,9 +159,10 @@ public:
   }
 
   // Inserts p; returns false if it was already a vertex (then nothing changes).
-  bool insert(const Vec3& p) {
+  // `near` starts the point location (default: the last insertion's cell).
+  bool insert(const Vec3& p, Ch near = Ch()) {
     const size_t before = dt_.number_of_vertices();
-    const Vh v = dt_.insert(pt(p), hint_);
+    const Vh v = dt_.insert(pt(p), near != Ch() ? near : hint_);
     if (dt_.number_of_vertices() == before) return false;
     hint_ = v->cell();
     std::vector<Ch> cells;
@@ -210,7 +211,9 @@ public:
           r.converged = false;
           return;
         }
-        if (insert(ev.centre)) ++counter;
+        // The centre is on the facet's dual edge, in conflict with its cells: locating it from
+        // one of them is a short walk, where the last insertion may be across the surface.
+        if (insert(ev.centre, dt_.is_infinite(c) ? dt_.mirror_facet(f).first : c)) ++counter;
         if (progress && ++since_report == 1000) {
           since_report = 0;
           progress(std::min(0.95, double(dt_.number_of_vertices()) / double(criteria_.max_points)));
