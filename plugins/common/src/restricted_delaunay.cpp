@@ -74,17 +74,30 @@ public:
       b = add(a, scale(reach / l, n));
     }
     // The surface lies in the domain's ball: clip the dual edge to it (circumcentres of flat
-    // cells can be arbitrarily far, beyond what an oracle in float can take).
+    // cells can be arbitrarily far, beyond what an oracle in float can take). Clip from the
+    // end nearer the ball's centre along a unit direction: the circumcentre of a nearly flat
+    // cell (four samples on one flat input triangle, common once the size is below the
+    // input's edge length) can be 1e15 away, and a + t (b - a) then keeps no digit near the
+    // ball, so neighbouring facets disagreed on crossings and the restricted surface got holes.
+    // An end inside the ball is kept exactly, so facets sharing it see the same point.
     {
-      const Vec3 d = sub(b, a), m = sub(a, domain_.centre());
-      const double A = dot(d, d), B = 2 * dot(m, d), C = dot(m, m) - domain_.radius() * domain_.radius();
-      const double disc = B * B - 4 * A * C;
-      if (!(A > 0) || !(disc >= 0)) return false;
+      const Vec3 c = domain_.centre();
+      const double R = domain_.radius();
+      const bool from_b = dot(sub(b, c), sub(b, c)) < dot(sub(a, c), sub(a, c));
+      const Vec3 p = from_b ? b : a, q = from_b ? a : b;
+      const Vec3 d = sub(q, p);
+      const double L = norm(d);
+      if (!(L > 0) || !std::isfinite(L)) return false;
+      const Vec3 u = scale(1 / L, d), m = sub(p, c);
+      const double B = dot(m, u), C = dot(m, m) - R * R;
+      const double disc = B * B - C;
+      if (!(disc >= 0)) return false;
       const double sq = std::sqrt(disc);
-      const double t0 = std::max(0.0, (-B - sq) / (2 * A)), t1 = std::min(1.0, (-B + sq) / (2 * A));
+      const double t0 = std::max(0.0, -B - sq), t1 = std::min(L, -B + sq);
       if (!(t0 <= t1)) return false;
-      const Vec3 a2 = add(a, scale(t0, d)), b2 = add(a, scale(t1, d));
-      a = a2, b = b2;
+      const Vec3 p2 = t0 == 0 ? p : add(p, scale(t0, u)), q2 = t1 == L ? q : add(p, scale(t1, u));
+      a = from_b ? q2 : p2;
+      b = from_b ? p2 : q2;
     }
     return true;
   }
