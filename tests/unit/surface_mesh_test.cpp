@@ -114,6 +114,20 @@ INSTANTIATE_TEST_SUITE_P(Cgal, MeshDomain,
                            return n.substr(0, n.find('.'));
                          });
 
+// Sizes below the input's edge lengths put many samples on one flat input triangle, whose
+// Delaunay cells are nearly flat with circumcentres far away: the dual edges must be clipped
+// without losing their digits, or the restricted surface gets holes and the manifold phase
+// cascades (it did, on elephant at this size, until the clipping was fixed).
+TEST(MeshDomainFine, SizesBelowTheInputsEdgeLengthsConverge) {
+  const Mesh input = Mesh::read(test::mesh_path("elephant.off"));
+  const Meshed m = mesh_surface(R"({"size": 0.005, "distance": 0.0005})", {&input});
+  expect_closed_manifold(m, 3);
+  EXPECT_EQ(m.report["manifold_steps"], 0);
+  EXPECT_EQ(m.report["angle_exempt_facets"], 0);
+  EXPECT_GE(m.quality["quality"]["min_angle"].get<double>(), 30.0 - 1e-9);
+  EXPECT_LE(m.report["max_ball_radius"].get<double>(), m.report["size_bound"].get<double>());
+}
+
 TEST(MeshDomainErrors, OpenMeshesAndMissingInputsAreRefused) {
   const Mesh grid = test::to_mesh(test::grid(4));
   RunResult r = engine().run("surface.mesh", "{}", {&grid});
