@@ -48,7 +48,9 @@ public:
   Refiner(const SurfaceDomain& d, const RefinementCriteria& c) : domain_(d), criteria_(c) {}
 
   // The facet's dual Voronoi edge, clipped to the domain's ball; false when it misses the ball.
-  bool dual_segment(const Dt::Facet& f, Vec3& a, Vec3& b) const {
+  // `far`: an end was more than a thousand ball radii away (a nearly flat cell), where the
+  // computed circumcentre may not be the Voronoi vertex; see empty_ball().
+  bool dual_segment(const Dt::Facet& f, Vec3& a, Vec3& b, bool* far = nullptr) const {
     const Ch c = f.first;
     const int i = f.second;
     const Dt::Facet m = dt_.mirror_facet(f);
@@ -73,31 +75,35 @@ public:
       const double reach = norm(sub(a, domain_.centre())) + 2 * domain_.radius();
       b = add(a, scale(reach / l, n));
     }
-    // The surface lies in the domain's ball: clip the dual edge to it (circumcentres of flat
-    // cells can be arbitrarily far, beyond what an oracle in float can take). Clip from the
-    // end nearer the ball's centre along a unit direction: the circumcentre of a nearly flat
-    // cell (four samples on one flat input triangle, common once the size is below the
-    // input's edge length) can be 1e15 away, and a + t (b - a) then keeps no digit near the
-    // ball, so neighbouring facets disagreed on crossings and the restricted surface got holes.
-    // An end inside the ball is kept exactly, so facets sharing it see the same point.
+    // The surface lies in the domain's ball: clip the dual edge to it. The edge lies on the
+    // line through the facet's circumcentre along its normal; parametrise it from there, not
+    // from its ends: the circumcentre of a nearly flat cell (four samples on one flat input
+    // triangle, common once the size is below the input's edge length) can be 1e15 away, and
+    // a + t (b - a), or a quadratic with 1e24 terms, then keeps no digit near the ball, so
+    // neighbouring facets disagreed on crossings and the restricted surface got holes. An
+    // end inside the ball is kept exactly, so facets sharing it see the same point.
     {
+      const Point q0 = f.first->vertex((i + 1) & 3)->point(), q1 = f.first->vertex((i + 2) & 3)->point(),
+                  q2 = f.first->vertex((i + 3) & 3)->point();
+      const Vec3 cc = v3(CGAL::circumcenter(q0, q1, q2));
+      const Vec3 d = sub(b, a);
+      Vec3 n = v3(CGAL::ORIGIN + CGAL::cross_product(q1 - q0, q2 - q0));
+      const double ln = norm(n);
+      if (!(ln > 0) || !std::isfinite(ln)) return false;
+      n = scale((dot(n, d) < 0 ? -1.0 : 1.0) / ln, n); // along a -> b
+      const double sa = dot(sub(a, cc), n), sb = dot(sub(b, cc), n);
+      if (far) *far = std::abs(sa) > 1e3 * domain_.radius() || std::abs(sb) > 1e3 * domain_.radius();
       const Vec3 c = domain_.centre();
       const double R = domain_.radius();
-      const bool from_b = dot(sub(b, c), sub(b, c)) < dot(sub(a, c), sub(a, c));
-      const Vec3 p = from_b ? b : a, q = from_b ? a : b;
-      const Vec3 d = sub(q, p);
-      const double L = norm(d);
-      if (!(L > 0) || !std::isfinite(L)) return false;
-      const Vec3 u = scale(1 / L, d), m = sub(p, c);
-      const double B = dot(m, u), C = dot(m, m) - R * R;
-      const double disc = B * B - C;
+      const double foot = dot(sub(c, cc), n);
+      const Vec3 off = sub(add(cc, scale(foot, n)), c);
+      const double disc = R * R - dot(off, off);
       if (!(disc >= 0)) return false;
-      const double sq = std::sqrt(disc);
-      const double t0 = std::max(0.0, -B - sq), t1 = std::min(L, -B + sq);
-      if (!(t0 <= t1)) return false;
-      const Vec3 p2 = t0 == 0 ? p : add(p, scale(t0, u)), q2 = t1 == L ? q : add(p, scale(t1, u));
-      a = from_b ? q2 : p2;
-      b = from_b ? p2 : q2;
+      const double half = std::sqrt(disc);
+      const double s0 = std::max(sa, foot - half), s1 = std::min(sb, foot + half);
+      if (!(s0 <= s1)) return false;
+      const Vec3 a2 = s0 == sa ? a : add(cc, scale(s0, n)), b2 = s1 == sb ? b : add(cc, scale(s1, n));
+      a = a2, b = b2;
     }
     return true;
   }
@@ -117,8 +123,20 @@ public:
   FacetEval evaluate(const Dt::Facet& facet) const {
     const Dt::Facet f = canonical(facet);
     Vec3 a, b, hit;
-    if (!dual_segment(f, a, b) || !domain_.intersect(a, b, hit)) return FacetEval{};
+    bool far = false;
+    if (!dual_segment(f, a, b, &far) || !domain_.intersect(a, b, hit)) return FacetEval{};
+    if (far && !empty_ball(f, hit)) return FacetEval{};
     return restricted(f, a, b, hit);
+  }
+
+  // Whether no vertex is nearer to the ball centre than the facet's own: true on the exact
+  // Voronoi edge; a segment between two far, inexact circumcentres can stray off it, and its
+  // crossing is then no surface Delaunay ball (knot1 at size 0.005 proposed centres that were
+  // vertices already).
+  bool empty_ball(const Dt::Facet& f, const Vec3& centre) const {
+    const double r = norm(sub(centre, v3(f.first->vertex((f.second + 1) & 3)->point())));
+    const Vh nearest = dt_.nearest_vertex(pt(centre), f.first);
+    return !(norm(sub(v3(nearest->point()), centre)) < r * (1 - 1e-9));
   }
 
   // A restricted facet's surface Delaunay ball (centre `hit` on its dual edge a-b) and shape.
@@ -361,11 +379,14 @@ public:
   std::vector<std::pair<Dt::Facet, FacetEval>> restricted_facets() const {
     std::vector<Dt::Facet> candidates;
     std::vector<Vec3> ends;
+    std::vector<uint8_t> far_ends;
     for (auto it = dt_.finite_facets_begin(); it != dt_.finite_facets_end(); ++it) {
       const Dt::Facet f = canonical(*it);
       Vec3 a, b;
-      if (!dual_segment(f, a, b)) continue;
+      bool far = false;
+      if (!dual_segment(f, a, b, &far)) continue;
       candidates.push_back(f);
+      far_ends.push_back(far);
       ends.push_back(a);
       ends.push_back(b);
     }
@@ -374,7 +395,8 @@ public:
     domain_.intersect_all(ends, crosses, hits);
     std::vector<std::pair<Dt::Facet, FacetEval>> out;
     for (size_t k = 0; k < candidates.size(); ++k)
-      if (crosses[k]) out.emplace_back(candidates[k], restricted(candidates[k], ends[2 * k], ends[2 * k + 1], hits[k]));
+      if (crosses[k] && (!far_ends[k] || empty_ball(candidates[k], hits[k])))
+        out.emplace_back(candidates[k], restricted(candidates[k], ends[2 * k], ends[2 * k + 1], hits[k]));
     return out;
   }
 
