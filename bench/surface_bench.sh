@@ -24,7 +24,7 @@ echo "|---|---|---|---|---|---|---|---|"
 for rel in $sizes; do
   size=$(/usr/bin/python3 -c "print($rel * $diag)")
   dist=$(/usr/bin/python3 -c "print($rel * $diag / 10)")
-  "$cli" run surface.mesh -i "$mesh" -o "$tmp/delone.off" --set size="$rel" --set distance="$(/usr/bin/python3 -c "print($rel / 10)")" \
+  "$cli" run surface.mesh -i "$mesh" -o "$tmp/delone.off" --set size="$rel" --set distance="$(/usr/bin/python3 -c "print($rel / 10)")" --set hausdorff_samples=0 \
     --report "$tmp/d.json" --progress none >/dev/null
   t=$(/usr/bin/python3 -c "import json; print(round(json.load(open('$tmp/d.json'))['timings']['total'], 3))")
   echo "| $rel | Delone | $t | $(measure "$tmp/delone.off" | tr ' ' '|' | sed 's/|/ | /g') |"

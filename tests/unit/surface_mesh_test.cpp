@@ -97,10 +97,13 @@ TEST_P(MeshDomain, RealMeshesKeepTheirTopologyAndStayClose) {
   EXPECT_NEAR(m.quality["quality"]["min_angle"].get<double>(), m.report["min_angle"].get<double>(), 1e-6);
   // Hausdorff distance both ways, measured by measure.hausdorff: within the size bound (the
   // Frechet bound of Theorem 7.2 is phi0 rch(S); the ball radius is the practical proxy).
-  RunResult h = engine().run("measure.hausdorff", R"({"samples": 50000})", {&m.mesh, &input});
+  RunResult h = engine().run("measure.hausdorff", R"({"samples": 100000})", {&m.mesh, &input});
   ASSERT_EQ(h.status, DELONE_OK) << h.message;
   const auto hd = nlohmann::json::parse(h.report_json)["hausdorff"];
   EXPECT_LE(hd["max"].get<double>(), m.report["size_bound"].get<double>());
+  // The report's own distance to the input is measure.hausdorff's (same sampling size, other
+  // samples: within 25 percent).
+  EXPECT_NEAR(m.report["hausdorff"]["max"].get<double>(), hd["max"].get<double>(), 0.25 * hd["max"].get<double>());
 }
 
 // fandisk has sharp creases; without protection they are sampled, not followed, so the

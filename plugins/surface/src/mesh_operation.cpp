@@ -3,6 +3,7 @@
 // guarantees measured in the report.
 #include "domains.hpp"
 
+#include <delone_common/hausdorff_distance.hpp>
 #include <delone_common/mesh_topology.hpp>
 #include <delone_common/normal_estimation.hpp>
 #include <delone_common/normal_orientation.hpp>
@@ -59,6 +60,8 @@ constexpr const char* kSchema = R"json({
       "title": "Distance", "description": "Largest distance between a facet's circumcentre and its surface Delaunay ball centre, relative like size."},
     "max_vertices": {"type": "integer", "default": 1000000, "minimum": 4, "maximum": 50000000,
       "title": "Vertex limit", "description": "Refinement stops here and reports not converged."},
+    "hausdorff_samples": {"type": "integer", "default": 100000, "minimum": 0, "maximum": 100000000,
+      "title": "Hausdorff samples", "description": "With domain = mesh: samples per side of the two-sided Hausdorff distance to the input in the report, as measure.hausdorff takes them; 0 skips it."},
     "manifold": {"type": "boolean", "default": true,
       "title": "Manifold", "description": "Also refine facets on boundary or non-manifold edges until the output is a closed 2-manifold."}
   }
@@ -246,8 +249,23 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       }
       report["max_distance_to_surface"] = worst;
     }
+    OwnedMesh out(host, host.create(r.mesh));
+    const size_t hausdorff_samples = p["hausdorff_samples"];
+    if (kind == "mesh" && hausdorff_samples > 0) {
+      // The distance to the surface for a mesh domain: measure.hausdorff's, both ways.
+      StageTimer st(host, "hausdorff");
+      const OneSidedDistance to_input =
+          one_sided_distance(host, r.mesh, inputs[0], hausdorff_samples, 1, 0.9, 0.05, "hausdorff");
+      const OneSidedDistance to_output =
+          one_sided_distance(host, host.read(inputs[0]), out.get(), hausdorff_samples, 2, 0.95, 0.05, "hausdorff");
+      const double h = std::max(to_input.max, to_output.max);
+      report["hausdorff"] = {{"max", h},
+                             {"relative", h / scale},
+                             {"output_to_input", to_input.to_json()},
+                             {"input_to_output", to_output.to_json()}};
+    }
     host.report({{"surface", report}});
-    *output = host.create(r.mesh);
+    *output = out.release();
     host.progress(1, "done");
   });
 }
