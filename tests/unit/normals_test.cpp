@@ -3,6 +3,7 @@
 // per-vertex normals of meshes; orientation.
 #include "noisy_samples.hpp"
 #include "shape_mesh.hpp"
+#include "test_engine.hpp"
 #include "test_paths.hpp"
 
 #include <gtest/gtest.h>
@@ -14,10 +15,7 @@ using namespace delone;
 
 namespace {
 
-Engine& engine() {
-  static Engine e(test::plugin_dir().c_str(), DELONE_ENGINE_NO_DEFAULT_PLUGINS);
-  return e;
-}
+using test::engine;
 
 nlohmann::json estimate(const Mesh& m, const std::string& params) {
   RunResult r = engine().run("normals.estimate", params, {&m});

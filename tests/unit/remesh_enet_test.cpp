@@ -2,6 +2,7 @@
 // (measure.quality for topology and angles, measure.hausdorff for the distance), on analytic
 // shapes and on real meshes from libcgal-demo; determinism, targets, progress and bad input.
 #include "shape_mesh.hpp"
+#include "test_engine.hpp"
 #include "test_paths.hpp"
 
 #include <gtest/gtest.h>
@@ -16,10 +17,7 @@ using namespace delone;
 
 namespace {
 
-Engine& engine() {
-  static Engine e(test::plugin_dir().c_str(), DELONE_ENGINE_NO_DEFAULT_PLUGINS);
-  return e;
-}
+using test::engine;
 
 struct Remeshed {
   Mesh mesh{nullptr};

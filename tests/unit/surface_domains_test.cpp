@@ -3,6 +3,7 @@
 // sizing fields. Every answer is checked against the analytic torus or sphere.
 #include "noisy_samples.hpp"
 #include "shape_mesh.hpp"
+#include "test_engine.hpp"
 #include "test_paths.hpp"
 
 #include <gtest/gtest.h>
@@ -24,10 +25,7 @@ using namespace delone;
 
 namespace {
 
-Engine& engine() {
-  static Engine e(test::plugin_dir().c_str(), DELONE_ENGINE_NO_DEFAULT_PLUGINS);
-  return e;
-}
+using test::engine;
 
 struct Meshed {
   Mesh mesh{nullptr};

@@ -2,6 +2,7 @@
 // on real closed meshes; the guarantees of paper 000 Theorem 7.2 and Exercise 7.12 checked
 // independently with measure.quality and measure.hausdorff.
 #include "shape_mesh.hpp"
+#include "test_engine.hpp"
 #include "test_paths.hpp"
 
 #include <gtest/gtest.h>
@@ -13,10 +14,7 @@ using namespace delone;
 
 namespace {
 
-Engine& engine() {
-  static Engine e(test::plugin_dir().c_str(), DELONE_ENGINE_NO_DEFAULT_PLUGINS);
-  return e;
-}
+using test::engine;
 
 struct Meshed {
   Mesh mesh{nullptr};

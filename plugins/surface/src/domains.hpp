@@ -18,7 +18,9 @@ extern const delone_operation_desc mesh_operation;
 // A closed triangle mesh, queried through the engine's Embree oracle. With a sizing attribute
 // (one float per vertex, model units), sizing() interpolates it at the closest surface point.
 // A sizing function, when given, bounds the ball radius too (the smaller applies).
-std::unique_ptr<SurfaceDomain> make_mesh_domain(const Host& host, delone_mesh mesh, size_t initial_per_component,
+// `surface` is `mesh` as read by the host.
+std::unique_ptr<SurfaceDomain> make_mesh_domain(const Host& host, delone_mesh mesh,
+                                                const SurfaceMesh& surface, size_t initial_per_component,
                                                 const std::string& size_attribute,
                                                 std::function<double(const Vec3&)> sizing = {});
 
@@ -41,8 +43,10 @@ struct ImplicitFunction {
 // Named surfaces: sphere, torus, ellipsoid, genus3 (a thickened disk with three holes),
 // trefoil (a tube around a trefoil knot).
 ImplicitFunction named_implicit(const std::string& name);
-// A user expression in x, y, z (muparser), negative inside, in the ball (centre, radius).
-ImplicitFunction expression_implicit(const std::string& expression, const Vec3& centre, double radius);
+// A user expression in x, y, z (muparser), negative inside, in the ball (centre, radius);
+// parse errors name `parameter`.
+ImplicitFunction expression_implicit(const std::string& expression, const Vec3& centre, double radius,
+                                     const std::string& parameter = "expression");
 
 // A 3D image and an iso value, trilinearly interpolated (paper 000, Figure 7.9). `inside` is
 // "above" (values above the iso value are inside, as for CT densities), "below" (signed

@@ -19,7 +19,8 @@ struct Expression {
 
 } // namespace
 
-ImplicitFunction expression_implicit(const std::string& text, const Vec3& centre, double radius) {
+ImplicitFunction expression_implicit(const std::string& text, const Vec3& centre, double radius,
+                                     const std::string& parameter) {
   auto e = std::make_shared<Expression>();
   try {
     e->parser.DefineVar("x", &e->x);
@@ -30,8 +31,8 @@ ImplicitFunction expression_implicit(const std::string& text, const Vec3& centre
     // not a failure in the middle of the refinement.
     (*e)(centre);
   } catch (const mu::Parser::exception_type& error) {
-    throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
-                      "parameter 'expression' of 'surface.mesh': " + error.GetMsg() + " in '" + text + "'");
+    throw PluginError(DELONE_ERROR_INVALID_ARGUMENT, "parameter '" + parameter + "' of 'surface.mesh': " +
+                                                         error.GetMsg() + " in '" + text + "'");
   }
   ImplicitFunction f;
   f.f = [e](const Vec3& p) {

@@ -6,7 +6,8 @@
 
 namespace delone::surface {
 
-std::function<double(const Vec3&)> trilinear(std::shared_ptr<const DenseImage> image, Vec3& centre, double& radius) {
+std::function<double(const Vec3&)> trilinear(std::shared_ptr<const DenseImage> image, Vec3& centre,
+                                             double& radius) {
   // world = origin + A index, A's columns the axes: index = A^-1 (world - origin).
   const Vec3 &a = image->axes[0], &b = image->axes[1], &c = image->axes[2];
   const Vec3 bc = cross(b, c), ca = cross(c, a), ab = cross(a, b);
@@ -48,7 +49,9 @@ std::function<double(const Vec3&)> trilinear(std::shared_ptr<const DenseImage> i
 
 ImplicitFunction image_implicit(const ImageOptions& o) {
   if (o.path.empty())
-    throw PluginError(DELONE_ERROR_INVALID_ARGUMENT, "surface.mesh with domain 'image' needs the parameter 'image' (a .nrrd, .nhdr or .vdb file)");
+    throw PluginError(
+        DELONE_ERROR_INVALID_ARGUMENT,
+        "surface.mesh with domain 'image' needs the parameter 'image' (a .nrrd, .nhdr or .vdb file)");
   auto ends_with = [&](const char* ext) {
     const std::string e = ext;
     return o.path.size() >= e.size() && o.path.compare(o.path.size() - e.size(), e.size(), e) == 0;
@@ -68,8 +71,8 @@ ImplicitFunction image_implicit(const ImageOptions& o) {
     value = trilinear(image, f.centre, f.radius);
     f.what = "NRRD image " + o.path;
   } else {
-    throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
-                      "parameter 'image' of 'surface.mesh': '" + o.path + "' is not a .nrrd, .nhdr or .vdb file");
+    throw PluginError(DELONE_ERROR_INVALID_ARGUMENT, "parameter 'image' of 'surface.mesh': '" + o.path +
+                                                         "' is not a .nrrd, .nhdr or .vdb file");
   }
   const bool below = o.inside == "below" || (o.inside == "auto" && level_set);
   const double iso = o.iso;

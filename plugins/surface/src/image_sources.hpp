@@ -20,7 +20,8 @@ DenseImage read_nrrd(const std::string& path);
 
 // value(p) trilinear in the voxel around p (paper 000, Figure 7.9), NaN outside the grid;
 // `bounds` receives a ball containing the grid.
-std::function<double(const Vec3&)> trilinear(std::shared_ptr<const DenseImage> image, Vec3& centre, double& radius);
+std::function<double(const Vec3&)> trilinear(std::shared_ptr<const DenseImage> image, Vec3& centre,
+                                             double& radius);
 
 // An OpenVDB float grid (the named one, or the first), sampled trilinearly; whether it is a
 // level set; a ball containing its active voxels.

@@ -129,7 +129,8 @@ private:
 
 } // namespace
 
-std::unique_ptr<SurfaceDomain> make_implicit_domain(ImplicitFunction f, std::function<double(const Vec3&)> sizing) {
+std::unique_ptr<SurfaceDomain> make_implicit_domain(ImplicitFunction f,
+                                                    std::function<double(const Vec3&)> sizing) {
   return std::make_unique<ImplicitDomain>(std::move(f), std::move(sizing));
 }
 

@@ -14,8 +14,8 @@ namespace {
 
 class MeshDomain : public SurfaceDomain {
 public:
-  MeshDomain(const Host& host, delone_mesh mesh, SurfaceMesh surface, size_t per_component, std::vector<float> sizes,
-             std::function<double(const Vec3&)> sizing)
+  MeshDomain(const Host& host, delone_mesh mesh, SurfaceMesh surface, size_t per_component,
+             std::vector<float> sizes, std::function<double(const Vec3&)> sizing)
       : mesh_(std::move(surface)), sizes_(std::move(sizes)), sizing_(std::move(sizing)) {
     host.check(services->oracle_acquire(host.context(), mesh, &oracle_), "building the surface oracle");
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
@@ -62,7 +62,8 @@ public:
   }
   void inside_all(const std::vector<Vec3>& points, std::vector<uint8_t>& in) const override {
     in.assign(points.size(), 0);
-    services->oracle_inside(oracle_, points.empty() ? nullptr : points.front().data(), points.size(), in.data());
+    services->oracle_inside(oracle_, points.empty() ? nullptr : points.front().data(), points.size(),
+                            in.data());
   }
   bool inside(const Vec3& p) const override {
     uint8_t in = 0;
@@ -91,7 +92,8 @@ private:
     const Vec3 n = cross(sub(b, a), sub(d, a));
     const double area = dot(n, n);
     if (!(area > 0)) return std::min({sizes_[t[0]], sizes_[t[1]], sizes_[t[2]]});
-    const double wa = dot(cross(sub(b, q), sub(d, q)), n) / area, wb = dot(cross(sub(d, q), sub(a, q)), n) / area;
+    const double wa = dot(cross(sub(b, q), sub(d, q)), n) / area,
+                 wb = dot(cross(sub(d, q), sub(a, q)), n) / area;
     return wa * sizes_[t[0]] + wb * sizes_[t[1]] + (1 - wa - wb) * sizes_[t[2]];
   }
 
@@ -106,21 +108,24 @@ private:
 
 } // namespace
 
-std::unique_ptr<SurfaceDomain> make_mesh_domain(const Host& host, delone_mesh mesh, size_t per_component,
+std::unique_ptr<SurfaceDomain> make_mesh_domain(const Host& host, delone_mesh mesh,
+                                                const SurfaceMesh& surface, size_t per_component,
                                                 const std::string& size_attribute,
                                                 std::function<double(const Vec3&)> sizing) {
-  SurfaceMesh m = host.read(mesh);
+  SurfaceMesh m = surface;
   std::vector<float> sizes;
   if (!size_attribute.empty()) {
     sizes = host.read_float_attribute(mesh, size_attribute.c_str(), DELONE_DOMAIN_VERTEX, 1);
     if (sizes.size() != m.vertex_count())
-      throw PluginError(DELONE_ERROR_INVALID_ARGUMENT, "parameter 'size_attribute' of 'surface.mesh': the input has no "
-                                                       "per-vertex float attribute '" + size_attribute + "' with one component");
+      throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
+                        "parameter 'size_attribute' of 'surface.mesh': the input has no "
+                        "per-vertex float attribute '" +
+                            size_attribute + "' with one component");
     for (size_t i = 0; i < sizes.size(); ++i)
       if (!(sizes[i] > 0) || !std::isfinite(sizes[i]))
-        throw PluginError(DELONE_ERROR_BAD_INPUT, "sizing attribute '" + size_attribute + "' is " +
-                                                      std::to_string(sizes[i]) + " at vertex " + std::to_string(i) +
-                                                      "; sizes must be positive and finite");
+        throw PluginError(DELONE_ERROR_BAD_INPUT,
+                          "sizing attribute '" + size_attribute + "' is " + std::to_string(sizes[i]) +
+                              " at vertex " + std::to_string(i) + "; sizes must be positive and finite");
   }
   const Topology t = compute_topology(m);
   if (!t.closed())

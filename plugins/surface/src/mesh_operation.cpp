@@ -89,7 +89,8 @@ std::vector<double> oriented_normals(Host& host, delone_mesh input, const std::v
     report["normals"] = "input";
     std::vector<double> out(given.begin(), given.end());
     for (size_t i = 0; i < n; ++i) {
-      const double l = std::sqrt(out[3 * i] * out[3 * i] + out[3 * i + 1] * out[3 * i + 1] + out[3 * i + 2] * out[3 * i + 2]);
+      const double l = std::sqrt(out[3 * i] * out[3 * i] + out[3 * i + 1] * out[3 * i + 1] +
+                                 out[3 * i + 2] * out[3 * i + 2]);
       for (int k = 0; k < 3; ++k)
         out[3 * i + k] = l > 0 ? out[3 * i + k] / l : 0;
     }
@@ -115,19 +116,12 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     double scale = 1; // what size and distance are relative to
     std::function<double(const Vec3&)> size_field;
     double level_cap = std::numeric_limits<double>::infinity();
+    SurfaceMesh input; // a mesh domain's input, read once
     const std::string size_expression = p["size_expression"];
     {
       StageTimer t(host, "initialise");
       if (!size_expression.empty()) {
-        // A sizing expression: muparser's error, named for this parameter.
-        try {
-          size_field = expression_implicit(size_expression, {0, 0, 0}, 1).f;
-        } catch (const PluginError& e) {
-          std::string m = e.what();
-          const std::string from = "parameter 'expression'";
-          if (m.rfind(from, 0) == 0) m = "parameter 'size_expression'" + m.substr(from.size());
-          throw PluginError(DELONE_ERROR_INVALID_ARGUMENT, m);
-        }
+        size_field = expression_implicit(size_expression, {0, 0, 0}, 1, "size_expression").f;
         // Sizes at or below zero (or NaN) would stall the refinement: the smallest positive
         // ball the oracle resolves stands in.
         size_field = [f = size_field](const Vec3& x) {
@@ -139,14 +133,16 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         if (input_count < 1 || services->mesh_triangle_count(inputs[0]) == 0)
           throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
                             "surface.mesh with domain 'mesh' needs a closed triangle mesh as input");
-        scale = host.read(inputs[0]).diagonal();
-        domain = make_mesh_domain(host, inputs[0], 24, p["size_attribute"], size_field);
+        input = host.read(inputs[0]);
+        scale = input.diagonal();
+        domain = make_mesh_domain(host, inputs[0], input, 24, p["size_attribute"], size_field);
       } else {
         if (kind == "implicit") {
           const std::string expression = p["expression"];
           if (!expression.empty()) {
             const std::vector<double> c = p["bounding_centre"].get<std::vector<double>>();
-            implicit = expression_implicit(expression, {c[0], c[1], c[2]}, p["bounding_radius"].get<double>());
+            implicit =
+                expression_implicit(expression, {c[0], c[1], c[2]}, p["bounding_radius"].get<double>());
           } else {
             implicit = named_implicit(p["surface"]);
           }
@@ -156,8 +152,9 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
           scale = 2 * implicit->radius;
         } else {
           if (input_count < 1 || services->mesh_vertex_count(inputs[0]) < 4)
-            throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
-                              "surface.mesh with domain 'points' needs a point set of at least 4 points as input");
+            throw PluginError(
+                DELONE_ERROR_INVALID_ARGUMENT,
+                "surface.mesh with domain 'points' needs a point set of at least 4 points as input");
           const SurfaceMesh in = host.read(inputs[0]);
           scale = in.diagonal();
           if (!(scale > 0)) throw PluginError(DELONE_ERROR_BAD_INPUT, "the input points all coincide");
@@ -168,7 +165,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
             std::vector<double> normals = oriented_normals(host, inputs[0], in.positions, report);
             implicit = point_set_implicit(in.positions, std::move(normals), p["k"].get<size_t>());
           } else {
-            const size_t k = std::max<size_t>(1, size_t(std::ceil(p["mass"].get<double>() * double(in.vertex_count()))));
+            const size_t k =
+                std::max<size_t>(1, size_t(std::ceil(p["mass"].get<double>() * double(in.vertex_count()))));
             report["k"] = k;
             double level = p["level"].get<double>() * scale;
             if (level == 0) level = 2 * median_distance_to_measure(in.positions, k);
@@ -257,7 +255,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       const OneSidedDistance to_input =
           one_sided_distance(host, r.mesh, inputs[0], hausdorff_samples, 1, 0.9, 0.05, "hausdorff");
       const OneSidedDistance to_output =
-          one_sided_distance(host, host.read(inputs[0]), out.get(), hausdorff_samples, 2, 0.95, 0.05, "hausdorff");
+          one_sided_distance(host, input, out.get(), hausdorff_samples, 2, 0.95, 0.05, "hausdorff");
       const double h = std::max(to_input.max, to_output.max);
       report["hausdorff"] = {{"max", h},
                              {"relative", h / scale},

@@ -63,30 +63,31 @@ ImplicitFunction named_implicit(const std::string& name) {
   };
   if (name == "sphere") return surface([](const Vec3& p) { return dot(p, p) - 1.0; }, {0, 0, 0}, 1.5);
   if (name == "torus")
-    return surface([](const Vec3& p) {
-              const double q = std::sqrt(p[0] * p[0] + p[1] * p[1]) - 1.0;
-              return q * q + p[2] * p[2] - 0.4 * 0.4;
-            },
-            {0, 0, 0}, 1.8);
+    return surface(
+        [](const Vec3& p) {
+          const double q = std::sqrt(p[0] * p[0] + p[1] * p[1]) - 1.0;
+          return q * q + p[2] * p[2] - 0.4 * 0.4;
+        },
+        {0, 0, 0}, 1.8);
   if (name == "ellipsoid")
     return surface([](const Vec3& p) { return p[0] * p[0] / 4.0 + p[1] * p[1] + p[2] * p[2] / 0.25 - 1.0; },
-            {0, 0, 0},
-            2.5);
+                   {0, 0, 0}, 2.5);
   if (name == "genus3")
     // z^2 <= -phi(x, y) thickens the planar region {phi < 0}: a disk of radius 2 with three
     // holes of radius 0.4, so its boundary has genus 3.
-    return surface([](const Vec3& p) {
-              const double x = p[0], y = p[1];
-              double phi = -(4.0 - x * x - y * y);
-              for (double c : {-1.1, 0.0, 1.1})
-                phi *= (x - c) * (x - c) + y * y - 0.16;
-              return p[2] * p[2] + 0.05 * phi;
-            },
-            {0, 0, 0},
-            2.5);
+    return surface(
+        [](const Vec3& p) {
+          const double x = p[0], y = p[1];
+          double phi = -(4.0 - x * x - y * y);
+          for (double c : {-1.1, 0.0, 1.1})
+            phi *= (x - c) * (x - c) + y * y - 0.16;
+          return p[2] * p[2] + 0.05 * phi;
+        },
+        {0, 0, 0}, 2.5);
   if (name == "trefoil") {
     auto knot = std::make_shared<const Trefoil>();
-    ImplicitFunction tube = surface([knot](const Vec3& p) { return knot->distance(p) - 0.35; }, {0, -0.47, 0}, 3.8);
+    ImplicitFunction tube =
+        surface([knot](const Vec3& p) { return knot->distance(p) - 0.35; }, {0, -0.47, 0}, 3.8);
     tube.costly = true;
     return tube;
   }

@@ -50,13 +50,14 @@ VdbImage read_vdb(const std::string& path, const std::string& name) {
   openvdb::Vec3d c = grid->transform().indexToWorld(0.5 * (lo + hi));
   image.centre = {c.x(), c.y(), c.z()};
   for (int corner = 0; corner < 8; ++corner) {
-    const openvdb::Vec3d q(corner & 1 ? hi.x() : lo.x(), corner & 2 ? hi.y() : lo.y(), corner & 4 ? hi.z() : lo.z());
+    const openvdb::Vec3d q(corner & 1 ? hi.x() : lo.x(), corner & 2 ? hi.y() : lo.y(),
+                           corner & 4 ? hi.z() : lo.z());
     image.radius = std::max(image.radius, (grid->transform().indexToWorld(q) - c).length());
   }
   // One accessor (a cache of the last leaf) shared by the copies: evaluation is sequential.
   struct Sampler {
-    explicit Sampler(openvdb::FloatGrid::ConstPtr g) : grid(std::move(g)), accessor(grid->getConstAccessor()),
-          sampler(accessor, grid->transform()) {}
+    explicit Sampler(openvdb::FloatGrid::ConstPtr g)
+        : grid(std::move(g)), accessor(grid->getConstAccessor()), sampler(accessor, grid->transform()) {}
     openvdb::FloatGrid::ConstPtr grid;
     openvdb::FloatGrid::ConstAccessor accessor;
     openvdb::tools::GridSampler<openvdb::FloatGrid::ConstAccessor, openvdb::tools::BoxSampler> sampler;
