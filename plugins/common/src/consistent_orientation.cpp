@@ -1,58 +1,85 @@
 #include <delone_common/consistent_orientation.hpp>
 
 #include <algorithm>
-#include <unordered_map>
-#include <vector>
+#include <utility>
 
 namespace delone {
 
-size_t orient_consistently(SurfaceMesh& mesh) {
+std::vector<uint32_t> orient_components(SurfaceMesh& mesh, size_t* flipped) {
   const size_t nf = mesh.triangle_count();
-  auto key = [](uint32_t a, uint32_t b) { return (uint64_t(std::min(a, b)) << 32) | std::max(a, b); };
-  std::unordered_map<uint64_t, std::vector<uint32_t>> edge_faces;
-  edge_faces.reserve(2 * nf);
+  constexpr uint32_t none = UINT32_MAX;
+  // The triangle across each manifold edge, by sorting the edges (a hash map of edges was
+  // most of the time on 100k-triangle outputs).
+  std::vector<std::pair<uint64_t, uint32_t>> edges(3 * nf);
   for (uint32_t f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k)
-      edge_faces[key(mesh.triangles[3 * f + k], mesh.triangles[3 * f + (k + 1) % 3])].push_back(f);
-  // Whether face f traverses the edge a->b in that direction.
+    for (uint32_t k = 0; k < 3; ++k) {
+      const uint32_t a = mesh.triangles[3 * f + k], b = mesh.triangles[3 * f + (k + 1) % 3];
+      edges[3 * f + k] = {(uint64_t(std::min(a, b)) << 32) | std::max(a, b), 3 * f + k};
+    }
+  std::sort(edges.begin(), edges.end());
+  std::vector<uint32_t> across(3 * nf, none);
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    while (j < edges.size() && edges[j].first == edges[i].first)
+      ++j;
+    if (j - i == 2) { // boundary or non-manifold edges: no agreement to enforce
+      across[edges[i].second] = edges[i + 1].second / 3;
+      across[edges[i + 1].second] = edges[i].second / 3;
+    }
+    i = j;
+  }
+  // Whether face f, as given, traverses the edge a->b in that direction.
   auto has_directed = [&](uint32_t f, uint32_t a, uint32_t b) {
     for (int k = 0; k < 3; ++k)
       if (mesh.triangles[3 * f + k] == a && mesh.triangles[3 * f + (k + 1) % 3] == b) return true;
     return false;
   };
-  auto flip = [&](uint32_t f) { std::swap(mesh.triangles[3 * f + 1], mesh.triangles[3 * f + 2]); };
-  std::vector<char> seen(nf, 0);
-  size_t flipped = 0;
+  // Flips are decided on the triangles as given and applied at the end (a flip renumbers a
+  // triangle's edges, which `across` is indexed by).
+  std::vector<uint8_t> flip(nf, 0);
+  std::vector<uint32_t> component(nf, none);
+  std::vector<uint32_t> queue;
+  uint32_t components = 0;
   for (uint32_t start = 0; start < nf; ++start) {
-    if (seen[start]) continue;
-    std::vector<uint32_t> component{start}, queue{start};
-    seen[start] = 1;
+    if (component[start] != none) continue;
+    component[start] = components;
+    queue.assign(1, start);
     while (!queue.empty()) {
       const uint32_t f = queue.back();
       queue.pop_back();
       for (int k = 0; k < 3; ++k) {
-        const uint32_t a = mesh.triangles[3 * f + k], b = mesh.triangles[3 * f + (k + 1) % 3];
-        const auto& faces = edge_faces[key(a, b)];
-        if (faces.size() != 2) continue; // boundary or non-manifold: no agreement to enforce
-        const uint32_t g = faces[0] == f ? faces[1] : faces[0];
-        if (seen[g]) continue;
-        seen[g] = 1;
+        const uint32_t g = across[3 * f + k];
+        if (g == none || component[g] != none) continue;
+        component[g] = components;
         // Consistent neighbours traverse the shared edge in opposite directions.
-        if (has_directed(g, a, b)) flip(g), ++flipped;
-        component.push_back(g);
+        const uint32_t a = mesh.triangles[3 * f + k], b = mesh.triangles[3 * f + (k + 1) % 3];
+        flip[g] = has_directed(g, a, b) != bool(flip[f]);
         queue.push_back(g);
       }
     }
-    double volume = 0;
-    for (uint32_t f : component) {
-      const Vec3 a = mesh.vertex(mesh.triangles[3 * f]), b = mesh.vertex(mesh.triangles[3 * f + 1]),
-                 c = mesh.vertex(mesh.triangles[3 * f + 2]);
-      volume += dot(a, cross(b, c));
-    }
-    if (volume < 0)
-      for (uint32_t f : component)
-        flip(f), ++flipped;
+    ++components;
   }
+  size_t flips = 0;
+  for (uint32_t f = 0; f < nf; ++f)
+    if (flip[f]) std::swap(mesh.triangles[3 * f + 1], mesh.triangles[3 * f + 2]), ++flips;
+  if (flipped) *flipped = flips;
+  return component;
+}
+
+size_t orient_consistently(SurfaceMesh& mesh) {
+  size_t flipped = 0;
+  const std::vector<uint32_t> component = orient_components(mesh, &flipped);
+  uint32_t components = 0;
+  for (uint32_t c : component)
+    components = std::max(components, c + 1);
+  std::vector<double> volume(components, 0.0);
+  for (size_t f = 0; f < component.size(); ++f) {
+    const Vec3 a = mesh.vertex(mesh.triangles[3 * f]), b = mesh.vertex(mesh.triangles[3 * f + 1]),
+               c = mesh.vertex(mesh.triangles[3 * f + 2]);
+    volume[component[f]] += dot(a, cross(b, c));
+  }
+  for (size_t f = 0; f < component.size(); ++f)
+    if (volume[component[f]] < 0) std::swap(mesh.triangles[3 * f + 1], mesh.triangles[3 * f + 2]), ++flipped;
   return flipped;
 }
 

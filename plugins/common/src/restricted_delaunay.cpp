@@ -3,24 +3,26 @@
 #include <delone_common/restricted_delaunay.hpp>
 #include <delone_common/triangle_quality.hpp>
 
+#include "refinement_cell.hpp"
+
 #include <CGAL/Delaunay_triangulation_3.h>
-#include <CGAL/Delaunay_triangulation_cell_base_with_circumcenter_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <queue>
-#include <unordered_map>
+#include <stdexcept>
 
 namespace delone {
 namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-// Cells cache their circumcentre: every facet evaluation needs its two cells' (the ends of
-// its dual edge), and a cell is asked from each of its four facets.
-using Tds = CGAL::Triangulation_data_structure_3<CGAL::Triangulation_vertex_base_3<K>,
-                                                 CGAL::Delaunay_triangulation_cell_base_with_circumcenter_3<K>>;
+// Vertices carry their index in the output.
+using Tds = CGAL::Triangulation_data_structure_3<CGAL::Triangulation_vertex_base_with_info_3<uint32_t, K>,
+                                                 RefinementCell<K>>;
 using Dt = CGAL::Delaunay_triangulation_3<K, Tds>;
 using Point = K::Point_3;
 using Vh = Dt::Vertex_handle;
@@ -120,15 +122,6 @@ public:
     return q->point() < p->point() ? m : f;
   }
 
-  FacetEval evaluate(const Dt::Facet& facet) const {
-    const Dt::Facet f = canonical(facet);
-    Vec3 a, b, hit;
-    bool far = false;
-    if (!dual_segment(f, a, b, &far) || !domain_.intersect(a, b, hit)) return FacetEval{};
-    if (far && !empty_ball(f, hit)) return FacetEval{};
-    return restricted(f, a, b, hit);
-  }
-
   // Whether no vertex is nearer to the ball centre than the facet's own: true on the exact
   // Voronoi edge; a segment between two far, inexact circumcentres can stray off it, and its
   // crossing is then no surface Delaunay ball (knot1 at size 0.005 proposed centres that were
@@ -175,80 +168,196 @@ public:
   struct Entry {
     double priority;
     Vh v[3];
+    uint32_t eval; // the evaluation it was queued with: current while the facet's slot holds it
     bool operator<(const Entry& o) const { return priority < o.priority; }
   };
 
-  void consider(const Dt::Facet& f) {
-    const FacetEval e = evaluate(f);
-    if (!e.restricted) return;
-    const double b = badness(e);
-    if (b <= 1) return;
-    Entry entry{b,
-                {f.first->vertex((f.second + 1) & 3), f.first->vertex((f.second + 2) & 3),
-                 f.first->vertex((f.second + 3) & 3)}};
-    queue_.push(entry);
+  void release(Ch c, int i) {
+    uint32_t& slot = c->facet_eval[i];
+    if (slot != kNoFacetEval) free_.push_back(slot);
+    slot = kNoFacetEval;
   }
 
-  // Inserts p; returns false if it was already a vertex (then nothing changes).
-  // `near` starts the point location (default: the last insertion's cell).
-  bool insert(const Vec3& p, Ch near = Ch()) {
-    const size_t before = dt_.number_of_vertices();
-    const Vh v = dt_.insert(pt(p), near != Ch() ? near : hint_);
-    if (dt_.number_of_vertices() == before) return false;
-    hint_ = v->cell();
-    std::vector<Ch> cells;
-    dt_.incident_cells(v, std::back_inserter(cells));
-    // The facets of the new cells: the star's boundary facets (opposite v) once each, and
-    // those through v, each shared by two new cells, once (evaluation does not depend on the
-    // side it is reached from).
-    seen_.clear();
-    for (const Ch& c : cells) {
-      const int opposite = c->index(v);
-      for (int i = 0; i < 4; ++i) {
-        if (i != opposite) {
-          Vh x = c->vertex((i + 1) & 3), y = c->vertex((i + 2) & 3);
-          if (x == v) x = c->vertex((i + 3) & 3);
-          if (y == v) y = c->vertex((i + 3) & 3);
-          const std::pair<const void*, const void*> key =
-              &*x < &*y ? std::make_pair<const void*, const void*>(&*x, &*y)
-                        : std::make_pair<const void*, const void*>(&*y, &*x);
-          if (std::find(seen_.begin(), seen_.end(), key) != seen_.end()) continue;
-          seen_.push_back(key);
-        }
-        consider(Dt::Facet(c, i));
-      }
+  uint32_t store(const FacetEval& e) {
+    if (free_.empty()) {
+      evals_.push_back(e);
+      return uint32_t(evals_.size() - 1);
     }
+    const uint32_t id = free_.back();
+    free_.pop_back();
+    evals_[id] = e;
+    return id;
+  }
+
+  // Evaluates facets (from either side, each once) and queues the bad ones. The dual edges are
+  // computed in parallel and go to the oracle as one batch; the triangulation is only read
+  // meanwhile (circumcentres are cached first, so even the caches are not written).
+  void evaluate(const std::vector<Dt::Facet>& facets) {
+    const size_t n = facets.size();
+    for (const Dt::Facet& f : facets) {
+      if (!dt_.is_infinite(f.first)) dt_.dual(f.first);
+      const Ch m = f.first->neighbor(f.second);
+      if (!dt_.is_infinite(m)) dt_.dual(m);
+    }
+    canon_.resize(n);
+    ends_.resize(2 * n);
+    flags_.resize(n);
+    auto segment = [&](size_t k) {
+      canon_[k] = canonical(facets[k]);
+      bool far = false;
+      const bool ok = dual_segment(canon_[k], ends_[2 * k], ends_[2 * k + 1], &far);
+      flags_[k] = uint8_t(ok) | uint8_t(far << 1);
+    };
+    if (n < 256) {
+      for (size_t k = 0; k < n; ++k)
+        segment(k);
+    } else {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t k = r.begin(); k != r.end(); ++k)
+          segment(k);
+      });
+    }
+    // Only the facets whose dual edge meets the domain's ball go to the oracle.
+    size_t kept = 0;
+    for (size_t k = 0; k < n; ++k)
+      if (flags_[k] & 1) {
+        ends_[2 * kept] = ends_[2 * k];
+        ends_[2 * kept + 1] = ends_[2 * k + 1];
+        ++kept;
+      }
+    ends_.resize(2 * kept);
+    domain_.intersect_all(ends_, crosses_, hits_);
+    for (size_t k = 0, s = 0; k < n; ++k) {
+      const Dt::Facet& f = canon_[k];
+      const Dt::Facet m = dt_.mirror_facet(f);
+      release(f.first, f.second);
+      release(m.first, m.second);
+      if (!(flags_[k] & 1)) continue;
+      const size_t at = s++;
+      if (!crosses_[at]) continue;
+      if ((flags_[k] & 2) && !empty_ball(f, hits_[at])) continue;
+      const FacetEval e = restricted(f, ends_[2 * at], ends_[2 * at + 1], hits_[at]);
+      const uint32_t id = store(e);
+      f.first->facet_eval[f.second] = id;
+      const double b = badness(e);
+      if (b > 1)
+        queue_.push(Entry{b,
+                          {f.first->vertex((f.second + 1) & 3), f.first->vertex((f.second + 2) & 3),
+                           f.first->vertex((f.second + 3) & 3)},
+                          id});
+    }
+  }
+
+  // Inserts p, located from `near`: the cells in conflict go (their facets' evaluations and
+  // those of the facets across the hole's boundary are released, since those facets' dual
+  // edges change) and the new cells are marked and collected for evaluate_created().
+  // Returns false if p was a vertex already (then nothing changes).
+  bool insert(const Vec3& p, Ch near) {
+    const Point q = pt(p);
+    Dt::Locate_type lt;
+    int li, lj;
+    const Ch c = dt_.locate(q, lt, li, lj, near != Ch() ? near : hint_);
+    if (lt == Dt::VERTEX) return false;
+    boundary_.clear();
+    conflicts_.clear();
+    dt_.find_conflicts(q, c, std::back_inserter(boundary_), std::back_inserter(conflicts_));
+    outside_.clear();
+    for (const Dt::Facet& f : boundary_) {
+      const Ch out = f.first->neighbor(f.second);
+      const int j = out->index(f.first);
+      release(out, j);
+      outside_.emplace_back(out, j);
+    }
+    for (const Ch& k : conflicts_) {
+      for (int i = 0; i < 4; ++i)
+        release(k, i);
+      k->mark = 0;
+    }
+    const Vh v = dt_.insert_in_hole(q, conflicts_.begin(), conflicts_.end(), boundary_.front().first,
+                                    boundary_.front().second);
+    for (const auto& [out, j] : outside_) {
+      const Ch created = out->neighbor(j);
+      created->mark = stamp_;
+      created_.push_back(created);
+    }
+    hint_ = v->cell();
     return true;
+  }
+
+  void begin_batch() {
+    stamp_ += 2;
+    created_.clear();
+  }
+
+  // Evaluates the facets of the cells the batch created and that are still there, each once.
+  void evaluate_created() {
+    const uint32_t live = stamp_ + 1;
+    cells_.clear();
+    for (const Ch& c : created_)
+      if (c->mark == stamp_) {
+        c->mark = live;
+        cells_.push_back(c);
+      }
+    facets_.clear();
+    for (const Ch& c : cells_)
+      for (int i = 0; i < 4; ++i) {
+        const Ch m = c->neighbor(i);
+        if (m->mark == live && &*m < &*c) continue; // between two new cells: reached from m
+        facets_.emplace_back(c, i);
+      }
+    for (const Ch& c : cells_)
+      c->mark = 0;
+    created_.clear();
+    evaluate(facets_);
   }
 
   RefinementResult run(const ProgressFn& progress) {
     RefinementResult r;
     for (const Vec3& p : domain_.initial_points())
       dt_.insert(pt(p));
-    for (auto f = dt_.finite_facets_begin(); f != dt_.finite_facets_end(); ++f)
-      consider(*f);
+    if (dt_.dimension() < 3)
+      throw std::runtime_error("the surface's initial points are coplanar (" +
+                               std::to_string(dt_.number_of_vertices()) +
+                               " points); the surface may be degenerate");
+    {
+      std::vector<Dt::Facet> all(dt_.finite_facets_begin(), dt_.finite_facets_end());
+      evaluate(all);
+    }
     size_t since_report = 0;
+    // Bad facets are refined worst first, in batches: the worst facets in the queue are
+    // refined one after the other (a facet a previous insertion changed is skipped, as its
+    // evaluation is gone), then the new cells' facets are evaluated together, in parallel.
+    // Within a batch the order is the sequential one except that the batch's own new facets
+    // wait for its end; the batch is small against the queue, so the order barely changes.
     auto refine_queue = [&](size_t& counter) {
       while (!queue_.empty()) {
-        const Entry e = queue_.top();
-        queue_.pop();
-        Ch c;
-        int i, j, k;
-        if (!dt_.is_facet(e.v[0], e.v[1], e.v[2], c, i, j, k)) continue; // no longer a facet
-        const Dt::Facet f(c, 6 - i - j - k);
-        const FacetEval ev = evaluate(f);
-        if (!ev.restricted || badness(ev) <= 1) continue;
-        if (dt_.number_of_vertices() >= criteria_.max_points) {
-          r.converged = false;
-          return;
+        begin_batch();
+        const size_t batch = std::clamp<size_t>(queue_.size() / 16, 1, 128);
+        for (size_t inserted = 0; inserted < batch && !queue_.empty();) {
+          const Entry e = queue_.top();
+          queue_.pop();
+          Ch c;
+          int i, j, k;
+          if (!dt_.is_facet(e.v[0], e.v[1], e.v[2], c, i, j, k)) continue; // no longer a facet
+          const Dt::Facet f = canonical(Dt::Facet(c, 6 - i - j - k));
+          if (f.first->facet_eval[f.second] != e.eval) continue; // changed since it was queued
+          if (dt_.number_of_vertices() >= criteria_.max_points) {
+            r.converged = false;
+            evaluate_created();
+            return;
+          }
+          // The centre is on the facet's dual edge, in conflict with its cells: locating it
+          // from its (finite, canonical) cell is a short walk.
+          if (insert(evals_[e.eval].centre, f.first)) {
+            ++counter;
+            ++inserted;
+          }
+          if (progress && ++since_report == 1000) {
+            since_report = 0;
+            progress(std::min(0.95, double(dt_.number_of_vertices()) / double(criteria_.max_points)));
+          }
         }
-        // The centre is on the facet's dual edge, in conflict with its cells: locating it from
-        // one of them is a short walk, where the last insertion may be across the surface.
-        if (insert(ev.centre, dt_.is_infinite(c) ? dt_.mirror_facet(f).first : c)) ++counter;
-        if (progress && ++since_report == 1000) {
-          since_report = 0;
-          progress(std::min(0.95, double(dt_.number_of_vertices()) / double(criteria_.max_points)));
-        }
+        evaluate_created();
       }
     };
     refine_queue(r.steps);
@@ -295,7 +404,8 @@ public:
           if (count(e) != 2) largest.emplace_back(e, n);
         }
       std::sort(largest.begin(), largest.end(), [&](const auto& x, const auto& y) {
-        return x.first != y.first ? x.first < y.first : facets[x.second].second.radius > facets[y.second].second.radius;
+        return x.first != y.first ? x.first < y.first
+                                  : facets[x.second].second.radius > facets[y.second].second.radius;
       });
       std::vector<size_t> chosen;
       for (size_t n = 0; n < largest.size(); ++n)
@@ -303,8 +413,9 @@ public:
       std::sort(chosen.begin(), chosen.end());
       chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
       std::sort(chosen.begin(), chosen.end(), [&](size_t x, size_t y) {
-        return facets[x].second.radius != facets[y].second.radius ? facets[x].second.radius > facets[y].second.radius
-                                                                  : x < y;
+        return facets[x].second.radius != facets[y].second.radius
+                   ? facets[x].second.radius > facets[y].second.radius
+                   : x < y;
       });
       std::vector<std::array<Vh, 3>> triples;
       for (size_t n : chosen) {
@@ -313,12 +424,14 @@ public:
                            f.first->vertex((f.second + 3) & 3)});
       }
       size_t added = 0;
+      begin_batch();
       for (size_t m = 0; m < chosen.size(); ++m) {
         Ch c;
         int i, j, k;
         if (!dt_.is_facet(triples[m][0], triples[m][1], triples[m][2], c, i, j, k)) continue;
-        if (insert(facets[chosen[m]].second.centre)) ++added;
+        if (insert(facets[chosen[m]].second.centre, c)) ++added;
       }
+      evaluate_created();
       if (!added) {
         facets_current = true;
         break;
@@ -328,33 +441,21 @@ public:
     }
 
     // The output: restricted facets, oriented so the normal points to the outer side.
-    std::unordered_map<const void*, uint32_t> index;
     r.min_angle = 180;
     if (!facets_current) facets = restricted_facets();
-    // Both ends of the dual edge may lie on the same side of the facet's plane, so orient by
-    // the direction in which the edge leaves the inside, not by either end (one batch).
-    std::vector<Vec3> starts;
-    starts.reserve(facets.size());
-    for (const auto& fe : facets)
-      starts.push_back(fe.second.dual_a);
-    std::vector<uint8_t> starts_inside;
-    domain_.inside_all(starts, starts_inside);
-    for (size_t n = 0; n < facets.size(); ++n) {
-      const auto& [f, e] = facets[n];
+    for (auto v = dt_.finite_vertices_begin(); v != dt_.finite_vertices_end(); ++v)
+      v->info() = UINT32_MAX;
+    for (const auto& [f, e] : facets) {
       uint32_t ids[3];
       for (int k = 0; k < 3; ++k) {
         const Vh v = f.first->vertex((f.second + 1 + k) & 3);
-        auto it = index.find(&*v);
-        if (it == index.end()) {
-          it = index.emplace(&*v, uint32_t(r.mesh.vertex_count())).first;
+        if (v->info() == UINT32_MAX) {
+          v->info() = uint32_t(r.mesh.vertex_count());
           const Vec3 p = v3(v->point());
           r.mesh.positions.insert(r.mesh.positions.end(), p.begin(), p.end());
         }
-        ids[k] = it->second;
+        ids[k] = v->info();
       }
-      const Vec3 a = r.mesh.vertex(ids[0]), b = r.mesh.vertex(ids[1]), c = r.mesh.vertex(ids[2]);
-      const Vec3 outward = starts_inside[n] ? sub(e.dual_b, e.dual_a) : sub(e.dual_a, e.dual_b);
-      if (dot(cross(sub(b, a), sub(c, a)), outward) < 0) std::swap(ids[1], ids[2]);
       r.mesh.triangles.insert(r.mesh.triangles.end(), {ids[0], ids[1], ids[2]});
       r.min_angle = std::min(r.min_angle, e.min_angle);
       r.max_radius = std::max(r.max_radius, e.radius);
@@ -365,38 +466,56 @@ public:
       else
         r.min_angle_enforced = std::min(r.min_angle_enforced, e.min_angle);
     }
-    // The per-facet inside test decides each facet alone and can err where the surface
-    // oracle's inside test grazes an edge; propagation makes the winding agree everywhere and
-    // the signed volume makes it outward.
-    orient_consistently(r.mesh);
+    orient_outward(r.mesh, facets);
     r.points = dt_.number_of_vertices();
     if (progress) progress(1.0);
     return r;
   }
 
-  // Every restricted facet: the dual edges first, then one batch through the oracle (the
-  // mesh domain's runs in parallel).
-  std::vector<std::pair<Dt::Facet, FacetEval>> restricted_facets() const {
-    std::vector<Dt::Facet> candidates;
-    std::vector<Vec3> ends;
-    std::vector<uint8_t> far_ends;
-    for (auto it = dt_.finite_facets_begin(); it != dt_.finite_facets_end(); ++it) {
-      const Dt::Facet f = canonical(*it);
-      Vec3 a, b;
-      bool far = false;
-      if (!dual_segment(f, a, b, &far)) continue;
-      candidates.push_back(f);
-      far_ends.push_back(far);
-      ends.push_back(a);
-      ends.push_back(b);
+  // Makes the winding agree across the manifold edges, then turns each component outward by a
+  // vote of up to 15 of its facets: a facet is outward when its normal points the way its dual
+  // edge leaves the inside (both ends of the edge may lie on one side of the facet's plane, so
+  // not by either end). One inside test per facet would do, but costs a ray cast per facet
+  // and can err where the test grazes an edge; a signed volume would turn the inner wall of a
+  // hollow solid the wrong way.
+  void orient_outward(SurfaceMesh& mesh, const std::vector<std::pair<Dt::Facet, FacetEval>>& facets) const {
+    const std::vector<uint32_t> component = orient_components(mesh);
+    uint32_t components = 0;
+    for (uint32_t c : component)
+      components = std::max(components, c + 1);
+    std::vector<std::vector<uint32_t>> members(components);
+    for (uint32_t f = 0; f < component.size(); ++f)
+      members[component[f]].push_back(f);
+    std::vector<uint32_t> voters;
+    std::vector<Vec3> starts;
+    for (const auto& m : members) {
+      const size_t votes = std::min<size_t>(15, m.size());
+      for (size_t k = 0; k < votes; ++k) {
+        voters.push_back(m[k * m.size() / votes]);
+        starts.push_back(facets[voters.back()].second.dual_a);
+      }
     }
-    std::vector<uint8_t> crosses;
-    std::vector<Vec3> hits;
-    domain_.intersect_all(ends, crosses, hits);
+    std::vector<uint8_t> inside;
+    domain_.inside_all(starts, inside);
+    std::vector<int> balance(components, 0);
+    for (size_t k = 0; k < voters.size(); ++k) {
+      const uint32_t f = voters[k];
+      const FacetEval& e = facets[f].second;
+      const Vec3 outward = inside[k] ? sub(e.dual_b, e.dual_a) : sub(e.dual_a, e.dual_b);
+      const Vec3 a = mesh.vertex(mesh.triangles[3 * f]), b = mesh.vertex(mesh.triangles[3 * f + 1]),
+                 c = mesh.vertex(mesh.triangles[3 * f + 2]);
+      balance[component[f]] += dot(cross(sub(b, a), sub(c, a)), outward) < 0 ? -1 : 1;
+    }
+    for (uint32_t f = 0; f < component.size(); ++f)
+      if (balance[component[f]] < 0) std::swap(mesh.triangles[3 * f + 1], mesh.triangles[3 * f + 2]);
+  }
+
+  // Every restricted facet with its evaluation: the slots of the cells on their canonical sides.
+  std::vector<std::pair<Dt::Facet, FacetEval>> restricted_facets() const {
     std::vector<std::pair<Dt::Facet, FacetEval>> out;
-    for (size_t k = 0; k < candidates.size(); ++k)
-      if (crosses[k] && (!far_ends[k] || empty_ball(candidates[k], hits[k])))
-        out.emplace_back(candidates[k], restricted(candidates[k], ends[2 * k], ends[2 * k + 1], hits[k]));
+    for (auto c = dt_.finite_cells_begin(); c != dt_.finite_cells_end(); ++c)
+      for (int i = 0; i < 4; ++i)
+        if (c->facet_eval[i] != kNoFacetEval) out.emplace_back(Dt::Facet(c, i), evals_[c->facet_eval[i]]);
     return out;
   }
 
@@ -406,7 +525,14 @@ private:
   Dt dt_;
   Ch hint_;
   std::priority_queue<Entry> queue_;
-  std::vector<std::pair<const void*, const void*>> seen_; // facets through the new vertex
+  std::vector<FacetEval> evals_; // referenced by the cells' facet_eval slots
+  std::vector<uint32_t> free_;   // released entries of evals_
+  uint32_t stamp_ = 1;           // the batch's mark (odd; +1 marks its live cells)
+  std::vector<Ch> created_, cells_, conflicts_;
+  std::vector<Dt::Facet> boundary_, facets_, canon_;
+  std::vector<std::pair<Ch, int>> outside_;
+  std::vector<Vec3> ends_, hits_;
+  std::vector<uint8_t> flags_, crosses_;
 };
 
 } // namespace
