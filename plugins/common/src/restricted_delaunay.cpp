@@ -36,7 +36,8 @@ Point pt(const Vec3& v) {
 }
 
 struct FacetEval {
-  bool restricted = false;
+  Ch cell; // the facet, from its canonical side
+  int index = 0;
   Vec3 centre{};           // surface Delaunay ball centre
   double radius = 0;       // its radius
   double min_angle = 0;    // degrees
@@ -137,7 +138,8 @@ public:
     FacetEval e;
     const Ch c = f.first;
     const int i = f.second;
-    e.restricted = true;
+    e.cell = c;
+    e.index = i;
     e.centre = hit;
     const Vec3 p0 = v3(c->vertex((i + 1) & 3)->point()), p1 = v3(c->vertex((i + 2) & 3)->point()),
                p2 = v3(c->vertex((i + 3) & 3)->point());
@@ -146,7 +148,7 @@ public:
     e.min_angle = *std::min_element(ang.begin(), ang.end());
     const Point cc = CGAL::circumcenter(pt(p0), pt(p1), pt(p2));
     e.distance = norm(sub(hit, v3(cc)));
-    e.size = std::min(criteria_.size, domain_.sizing(hit));
+    e.size = criteria_.size; // the sizing field is applied by the caller (it may not be thread-safe)
     e.dual_a = a;
     e.dual_b = b;
     return e;
@@ -165,22 +167,26 @@ public:
     return b;
   }
 
+  // A bad facet: its evaluation, current while the evaluation's generation is unchanged (a
+  // release bumps it), so a queued facet is checked without touching the triangulation.
   struct Entry {
     double priority;
-    Vh v[3];
-    uint32_t eval; // the evaluation it was queued with: current while the facet's slot holds it
+    uint32_t eval, generation;
     bool operator<(const Entry& o) const { return priority < o.priority; }
   };
 
   void release(Ch c, int i) {
     uint32_t& slot = c->facet_eval[i];
-    if (slot != kNoFacetEval) free_.push_back(slot);
+    if (slot == kNoFacetEval) return;
+    ++generation_[slot];
+    free_.push_back(slot);
     slot = kNoFacetEval;
   }
 
   uint32_t store(const FacetEval& e) {
     if (free_.empty()) {
       evals_.push_back(e);
+      generation_.push_back(0);
       return uint32_t(evals_.size() - 1);
     }
     const uint32_t id = free_.back();
@@ -227,24 +233,40 @@ public:
       }
     ends_.resize(2 * kept);
     domain_.intersect_all(ends_, crosses_, hits_);
-    for (size_t k = 0, s = 0; k < n; ++k) {
+    // Shapes in parallel too; then, in order, the rare checks that walk the triangulation, the
+    // sizing field (its evaluator may not be thread-safe), the slots and the queue.
+    at_.resize(n);
+    for (size_t k = 0, next = 0; k < n; ++k)
+      at_[k] = (flags_[k] & 1) ? uint32_t(next++) : UINT32_MAX;
+    shapes_.resize(n);
+    auto shape = [&](size_t k) {
+      const uint32_t at = at_[k];
+      if (at != UINT32_MAX && crosses_[at])
+        shapes_[k] = restricted(canon_[k], ends_[2 * at], ends_[2 * at + 1], hits_[at]);
+    };
+    if (n < 256) {
+      for (size_t k = 0; k < n; ++k)
+        shape(k);
+    } else {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t k = r.begin(); k != r.end(); ++k)
+          shape(k);
+      });
+    }
+    for (size_t k = 0; k < n; ++k) {
       const Dt::Facet& f = canon_[k];
       const Dt::Facet m = dt_.mirror_facet(f);
       release(f.first, f.second);
       release(m.first, m.second);
-      if (!(flags_[k] & 1)) continue;
-      const size_t at = s++;
-      if (!crosses_[at]) continue;
+      const uint32_t at = at_[k];
+      if (at == UINT32_MAX || !crosses_[at]) continue;
       if ((flags_[k] & 2) && !empty_ball(f, hits_[at])) continue;
-      const FacetEval e = restricted(f, ends_[2 * at], ends_[2 * at + 1], hits_[at]);
+      FacetEval& e = shapes_[k];
+      e.size = std::min(e.size, domain_.sizing(e.centre));
       const uint32_t id = store(e);
       f.first->facet_eval[f.second] = id;
       const double b = badness(e);
-      if (b > 1)
-        queue_.push(Entry{b,
-                          {f.first->vertex((f.second + 1) & 3), f.first->vertex((f.second + 2) & 3),
-                           f.first->vertex((f.second + 3) & 3)},
-                          id});
+      if (b > 1) queue_.push(Entry{b, id, generation_[id]});
     }
   }
 
@@ -315,49 +337,42 @@ public:
     RefinementResult r;
     for (const Vec3& p : domain_.initial_points())
       dt_.insert(pt(p));
-    if (dt_.dimension() < 3)
-      throw std::runtime_error("the surface's initial points are coplanar (" +
-                               std::to_string(dt_.number_of_vertices()) +
-                               " points); the surface may be degenerate");
+    // No 3D triangulation (no initial points: no surface was found; or all in one plane):
+    // nothing is restricted, and the caller reports the empty result.
+    if (dt_.dimension() < 3) {
+      r.points = dt_.number_of_vertices();
+      r.converged = false;
+      return r;
+    }
     {
       std::vector<Dt::Facet> all(dt_.finite_facets_begin(), dt_.finite_facets_end());
       evaluate(all);
     }
     size_t since_report = 0;
-    // Bad facets are refined worst first, in batches: the worst facets in the queue are
-    // refined one after the other (a facet a previous insertion changed is skipped, as its
-    // evaluation is gone), then the new cells' facets are evaluated together, in parallel.
-    // Within a batch the order is the sequential one except that the batch's own new facets
-    // wait for its end; the batch is small against the queue, so the order barely changes.
+    // Bad facets are refined worst first, strictly: after each insertion the new cells' facets
+    // are evaluated and queued before the next pop. Batches of the worst 16-128 facets, their
+    // new facets evaluated together in parallel, were no faster on 2 cores (within the
+    // machine's 20-30% noise) and left non-manifold edges for the manifold phase where the
+    // strict order left none (elephant, knot1 at size 0.005), so the manifold phase alone
+    // inserts in batches.
     auto refine_queue = [&](size_t& counter) {
       while (!queue_.empty()) {
-        begin_batch();
-        const size_t batch = std::clamp<size_t>(queue_.size() / 16, 1, 128);
-        for (size_t inserted = 0; inserted < batch && !queue_.empty();) {
-          const Entry e = queue_.top();
-          queue_.pop();
-          Ch c;
-          int i, j, k;
-          if (!dt_.is_facet(e.v[0], e.v[1], e.v[2], c, i, j, k)) continue; // no longer a facet
-          const Dt::Facet f = canonical(Dt::Facet(c, 6 - i - j - k));
-          if (f.first->facet_eval[f.second] != e.eval) continue; // changed since it was queued
-          if (dt_.number_of_vertices() >= criteria_.max_points) {
-            r.converged = false;
-            evaluate_created();
-            return;
-          }
-          // The centre is on the facet's dual edge, in conflict with its cells: locating it
-          // from its (finite, canonical) cell is a short walk.
-          if (insert(evals_[e.eval].centre, f.first)) {
-            ++counter;
-            ++inserted;
-          }
-          if (progress && ++since_report == 1000) {
-            since_report = 0;
-            progress(std::min(0.95, double(dt_.number_of_vertices()) / double(criteria_.max_points)));
-          }
+        const Entry e = queue_.top();
+        queue_.pop();
+        if (generation_[e.eval] != e.generation) continue; // changed since it was queued
+        if (dt_.number_of_vertices() >= criteria_.max_points) {
+          r.converged = false;
+          return;
         }
+        // The centre is on the facet's dual edge, in conflict with its cells: locating it from
+        // its (finite, canonical) cell is a short walk.
+        begin_batch();
+        if (insert(evals_[e.eval].centre, evals_[e.eval].cell)) ++counter;
         evaluate_created();
+        if (progress && ++since_report == 1000) {
+          since_report = 0;
+          progress(std::min(0.95, double(dt_.number_of_vertices()) / double(criteria_.max_points)));
+        }
       }
     };
     refine_queue(r.steps);
@@ -525,9 +540,12 @@ private:
   Dt dt_;
   Ch hint_;
   std::priority_queue<Entry> queue_;
-  std::vector<FacetEval> evals_; // referenced by the cells' facet_eval slots
-  std::vector<uint32_t> free_;   // released entries of evals_
-  uint32_t stamp_ = 1;           // the batch's mark (odd; +1 marks its live cells)
+  std::vector<FacetEval> evals_;     // referenced by the cells' facet_eval slots
+  std::vector<uint32_t> generation_; // per entry of evals_, bumped when it is released
+  std::vector<uint32_t> free_;       // released entries of evals_
+  std::vector<uint32_t> at_;
+  std::vector<FacetEval> shapes_;
+  uint32_t stamp_ = 1; // the batch's mark (odd; +1 marks its live cells)
   std::vector<Ch> created_, cells_, conflicts_;
   std::vector<Dt::Facet> boundary_, facets_, canon_;
   std::vector<std::pair<Ch, int>> outside_;
