@@ -143,18 +143,24 @@ SurfaceOracle::SurfaceOracle(RTCDevice device, const MeshData& mesh)
   rtcAttachGeometry(scene_, geom);
   rtcReleaseGeometry(geom);
   rtcCommitScene(scene_);
+}
 
-  vertex_index_ = std::make_unique<VertexIndex>();
-  std::vector<char> used(mesh.vertex_count(), 0);
-  for (uint32_t v : triangles_)
-    used[v] = 1;
-  for (size_t i = 0; i < used.size(); ++i)
-    if (used[i])
-      vertex_index_->cloud.points.insert(vertex_index_->cloud.points.end(), &positions_[3 * i],
-                                         &positions_[3 * i] + 3);
-  vertex_index_->tree =
-      std::make_unique<VertexTree>(3, vertex_index_->cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  vertex_index_->tree->buildIndex();
+// Built on the first closest-point query: ray queries (most users) never need it.
+const SurfaceOracle::VertexIndex& SurfaceOracle::vertex_index() const {
+  std::call_once(vertex_index_once_, [&] {
+    vertex_index_ = std::make_unique<VertexIndex>();
+    std::vector<char> used(positions_.size() / 3, 0);
+    for (uint32_t v : triangles_)
+      used[v] = 1;
+    for (size_t i = 0; i < used.size(); ++i)
+      if (used[i])
+        vertex_index_->cloud.points.insert(vertex_index_->cloud.points.end(), &positions_[3 * i],
+                                           &positions_[3 * i] + 3);
+    vertex_index_->tree =
+        std::make_unique<VertexTree>(3, vertex_index_->cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    vertex_index_->tree->buildIndex();
+  });
+  return *vertex_index_;
 }
 
 SurfaceOracle::~SurfaceOracle() {
@@ -216,7 +222,7 @@ delone_closest SurfaceOracle::closest_point(const double p[3]) const {
   query.x = float(p[0]), query.y = float(p[1]), query.z = float(p[2]);
   uint32_t nearest = 0;
   double nearest2 = 0;
-  vertex_index_->tree->knnSearch(p, 1, &nearest, &nearest2);
+  vertex_index().tree->knnSearch(p, 1, &nearest, &nearest2);
   // The nearest vertex lies on the surface: its distance bounds the answer (padded for float).
   query.radius = static_cast<float>(std::sqrt(nearest2) * (1 + 1e-5)) + 1e-30f;
   query.time = 0;

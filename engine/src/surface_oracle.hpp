@@ -9,6 +9,7 @@
 #include <embree3/rtcore.h>
 
 #include <memory>
+#include <mutex>
 
 namespace delone {
 
@@ -39,7 +40,9 @@ private:
   // A kd-tree over the surface's vertices: the nearest one bounds the closest-point distance
   // from above, so Embree's point query starts with a tight radius instead of infinity.
   struct VertexIndex;
-  std::unique_ptr<VertexIndex> vertex_index_;
+  const VertexIndex& vertex_index() const;
+  mutable std::once_flag vertex_index_once_;
+  mutable std::unique_ptr<VertexIndex> vertex_index_;
 };
 
 } // namespace delone

@@ -127,12 +127,14 @@ std::unique_ptr<SurfaceDomain> make_mesh_domain(const Host& host, delone_mesh me
                           "sizing attribute '" + size_attribute + "' is " + std::to_string(sizes[i]) +
                               " at vertex " + std::to_string(i) + "; sizes must be positive and finite");
   }
-  const Topology t = compute_topology(m);
-  if (!t.closed())
+  // The full topology only for the message: counting boundary edges is a third of its time.
+  if (boundary_edge_count(m) != 0) {
+    const Topology t = compute_topology(m);
     throw PluginError(DELONE_ERROR_BAD_INPUT,
                       "surface.mesh with domain 'mesh' needs a closed mesh: the input has " +
                           std::to_string(t.boundary_edges) + " boundary edges in " +
                           std::to_string(t.boundary_loops) + " loops");
+  }
   return std::make_unique<MeshDomain>(host, mesh, std::move(m), per_component, std::move(sizes),
                                       std::move(sizing));
 }
