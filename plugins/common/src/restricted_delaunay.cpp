@@ -127,10 +127,17 @@ public:
   // Voronoi edge; a segment between two far, inexact circumcentres can stray off it, and its
   // crossing is then no surface Delaunay ball (knot1 at size 0.005 proposed centres that were
   // vertices already).
+  // The centre lies in the Voronoi cell of the facet's vertex a when no Delaunay neighbour of a
+  // is nearer (the cell is bounded by the bisectors with a's neighbours alone), which is
+  // cheaper to check than a nearest-vertex walk.
   bool empty_ball(const Dt::Facet& f, const Vec3& centre) const {
-    const double r = norm(sub(centre, v3(f.first->vertex((f.second + 1) & 3)->point())));
-    const Vh nearest = dt_.nearest_vertex(pt(centre), f.first);
-    return !(norm(sub(v3(nearest->point()), centre)) < r * (1 - 1e-9));
+    const Vh a = f.first->vertex((f.second + 1) & 3);
+    const double r = norm(sub(centre, v3(a->point())));
+    adjacent_.clear();
+    dt_.finite_adjacent_vertices(a, std::back_inserter(adjacent_));
+    for (const Vh& v : adjacent_)
+      if (norm(sub(v3(v->point()), centre)) < r * (1 - 1e-9)) return false;
+    return true;
   }
 
   // A restricted facet's surface Delaunay ball (centre `hit` on its dual edge a-b) and shape.
@@ -144,8 +151,14 @@ public:
     const Vec3 p0 = v3(c->vertex((i + 1) & 3)->point()), p1 = v3(c->vertex((i + 2) & 3)->point()),
                p2 = v3(c->vertex((i + 3) & 3)->point());
     e.radius = norm(sub(hit, p0));
-    const auto ang = triangle_angles(p0, p1, p2);
-    e.min_angle = *std::min_element(ang.begin(), ang.end());
+    // The smallest angle is the one opposite the shortest edge.
+    auto sq = [](const Vec3& d) { return dot(d, d); };
+    const double l0 = sq(sub(p2, p1)), l1 = sq(sub(p0, p2)), l2 = sq(sub(p1, p0));
+    const Vec3& apex = l0 <= l1 && l0 <= l2 ? p0 : (l1 <= l2 ? p1 : p2);
+    const Vec3& u = &apex == &p0 ? p1 : p0;
+    const Vec3& w = &apex == &p2 ? p1 : p2;
+    const Vec3 du = sub(u, apex), dw = sub(w, apex);
+    e.min_angle = std::atan2(norm(cross(du, dw)), dot(du, dw)) * (180.0 / M_PI);
     const Point cc = CGAL::circumcenter(pt(p0), pt(p1), pt(p2));
     e.distance = norm(sub(hit, v3(cc)));
     e.size = criteria_.size; // the sizing field is applied by the caller (it may not be thread-safe)
@@ -274,12 +287,22 @@ public:
   // those of the facets across the hole's boundary are released, since those facets' dual
   // edges change) and the new cells are marked and collected for evaluate_created().
   // Returns false if p was a vertex already (then nothing changes).
-  bool insert(const Vec3& p, Ch near) {
+  // `facet`: p lies on this facet's dual edge, so it is in conflict with one of the facet's two
+  // cells (the balls through the facet's vertices centred on its dual edge between the two
+  // circumcentres lie in the union of the two cells' circumballs): no point location needed.
+  bool insert(const Vec3& p, const Dt::Facet& facet) {
     const Point q = pt(p);
-    Dt::Locate_type lt;
-    int li, lj;
-    const Ch c = dt_.locate(q, lt, li, lj, near != Ch() ? near : hint_);
-    if (lt == Dt::VERTEX) return false;
+    Ch c = facet.first;
+    if (dt_.side_of_sphere(c, q, true) != CGAL::ON_BOUNDED_SIDE) {
+      c = c->neighbor(facet.second);
+      if (dt_.side_of_sphere(c, q, true) != CGAL::ON_BOUNDED_SIDE) {
+        // Rounding put p outside both: locate it (a vertex already, or elsewhere).
+        Dt::Locate_type lt;
+        int li, lj;
+        c = dt_.locate(q, lt, li, lj, facet.first);
+        if (lt == Dt::VERTEX) return false;
+      }
+    }
     boundary_.clear();
     conflicts_.clear();
     dt_.find_conflicts(q, c, std::back_inserter(boundary_), std::back_inserter(conflicts_));
@@ -295,14 +318,13 @@ public:
         release(k, i);
       k->mark = 0;
     }
-    const Vh v = dt_.insert_in_hole(q, conflicts_.begin(), conflicts_.end(), boundary_.front().first,
-                                    boundary_.front().second);
+    dt_.insert_in_hole(q, conflicts_.begin(), conflicts_.end(), boundary_.front().first,
+                       boundary_.front().second);
     for (const auto& [out, j] : outside_) {
       const Ch created = out->neighbor(j);
       created->mark = stamp_;
       created_.push_back(created);
     }
-    hint_ = v->cell();
     return true;
   }
 
@@ -364,10 +386,9 @@ public:
           r.converged = false;
           return;
         }
-        // The centre is on the facet's dual edge, in conflict with its cells: locating it from
-        // its (finite, canonical) cell is a short walk.
         begin_batch();
-        if (insert(evals_[e.eval].centre, evals_[e.eval].cell)) ++counter;
+        const FacetEval& ev = evals_[e.eval];
+        if (insert(ev.centre, Dt::Facet(ev.cell, ev.index))) ++counter;
         evaluate_created();
         if (progress && ++since_report == 1000) {
           since_report = 0;
@@ -444,7 +465,7 @@ public:
         Ch c;
         int i, j, k;
         if (!dt_.is_facet(triples[m][0], triples[m][1], triples[m][2], c, i, j, k)) continue;
-        if (insert(facets[chosen[m]].second.centre, c)) ++added;
+        if (insert(facets[chosen[m]].second.centre, Dt::Facet(c, 6 - i - j - k))) ++added;
       }
       evaluate_created();
       if (!added) {
@@ -538,13 +559,13 @@ private:
   const SurfaceDomain& domain_;
   const RefinementCriteria& criteria_;
   Dt dt_;
-  Ch hint_;
   std::priority_queue<Entry> queue_;
   std::vector<FacetEval> evals_;     // referenced by the cells' facet_eval slots
   std::vector<uint32_t> generation_; // per entry of evals_, bumped when it is released
   std::vector<uint32_t> free_;       // released entries of evals_
   std::vector<uint32_t> at_;
   std::vector<FacetEval> shapes_;
+  mutable std::vector<Vh> adjacent_;
   uint32_t stamp_ = 1; // the batch's mark (odd; +1 marks its live cells)
   std::vector<Ch> created_, cells_, conflicts_;
   std::vector<Dt::Facet> boundary_, facets_, canon_;
