@@ -4,7 +4,7 @@
 # distance (= size / 10) relative to the bounding-box diagonal. Time (the median of REPEATS
 # runs of each tool, run in turn, as this machine's timings vary by 20-30% between runs), size,
 # minimum angle and the two-sided Hausdorff distance (measure.hausdorff) of each output to the
-# input, and the speed-up of Delone over each CGAL mode.
+# input (and the mean distances either way: the maximum is set by single spots), and the speed-up of Delone over each CGAL mode.
 # Usage: bash bench/surface_bench.sh [BUILD_DIR] [RELATIVE_SIZES] [MESHES] [REPEATS]
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -16,8 +16,8 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 cli="$build/bin/delone"
 median() { /usr/bin/python3 -c "import statistics,sys; print(round(statistics.median(map(float, sys.argv[1:])), 3))" "$@"; }
-echo "| model | relative size | tool | seconds (median of $repeats) | speed-up of Delone | vertices | min angle | manifold | genus | Hausdorff |"
-echo "|---|---|---|---|---|---|---|---|---|---|"
+echo "| model | relative size | tool | seconds (median of $repeats) | speed-up of Delone | vertices | min angle | manifold | genus | Hausdorff | mean output to input | mean input to output |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 for name in $meshes; do
   mesh="$build/testdata/data/meshes/$name.off"
   diag=$("$cli" info --json "$mesh" | /usr/bin/python3 -c "import json,sys,math; b=json.load(sys.stdin)['bbox']; print(math.dist(b['min'], b['max']))")
@@ -25,7 +25,7 @@ for name in $meshes; do
     "$cli" run measure.quality -i "$1" --report "$tmp/q.json" >/dev/null 2>&1
     "$cli" run measure.hausdorff -i "$1" -i "$mesh" --set samples=200000 --report "$tmp/h.json" >/dev/null
     /usr/bin/python3 -c "import json; q=json.load(open('$tmp/q.json')); h=json.load(open('$tmp/h.json'))
-print(' | '.join(map(str, [q['quality']['vertices'], round(q['quality']['min_angle'], 2), q['topology']['manifold'], q['topology'].get('genus', '-'), '%.4g' % h['hausdorff']['max']])))"
+H=h['hausdorff']; print(' | '.join(map(str, [q['quality']['vertices'], round(q['quality']['min_angle'], 2), q['topology']['manifold'], q['topology'].get('genus', '-'), '%.4g' % H['max'], '%.4g' % H['a_to_b']['mean'], '%.4g' % H['b_to_a']['mean']])))"
   }
   for rel in $sizes; do
     size=$(/usr/bin/python3 -c "print($rel * $diag)")
