@@ -32,7 +32,8 @@ struct Meshed {
   nlohmann::json report, topology;
 };
 
-Meshed run_surface(const nlohmann::json& params, std::vector<const Mesh*> inputs = {}, double angle_floor = 30) {
+Meshed run_surface(const nlohmann::json& params, std::vector<const Mesh*> inputs = {},
+                   double angle_floor = 30) {
   Meshed m;
   RunResult r = engine().run("surface.mesh", params.dump(), inputs);
   EXPECT_EQ(r.status, DELONE_OK) << r.message;
@@ -87,31 +88,68 @@ TEST(Expression, TorusExpressionIsMeshedOnTheTorus) {
   EXPECT_EQ(m.topology["components"], 1);
   // Every vertex is an oracle hit, bisected to 1e-12 of the ball: on the surface.
   EXPECT_LE(worst_vertex_error(m.mesh), 1e-9);
-  EXPECT_LE(m.report["max_distance_to_surface"].get<double>(), 2.5 * m.report["distance_bound"].get<double>());
+  EXPECT_LE(m.report["max_distance_to_surface"].get<double>(),
+            2.5 * m.report["distance_bound"].get<double>());
   EXPECT_EQ(m.report["surface"], "expression '(sqrt(x^2 + y^2) - 1)^2 + z^2 - 0.16'");
 }
 
+// A hollow ball (inside: 0.5 < |x| < 1): its outer wall faces away from the centre and its
+// inner wall towards it, out of the solid into the cavity, on every triangle (a signed
+// volume per component would turn the inner wall the wrong way).
+TEST(Expression, HollowBallWallsFaceOutOfTheSolid) {
+  const Meshed m = run_surface({{"domain", "implicit"},
+                                {"expression", "(sqrt(x^2 + y^2 + z^2) - 1) * (sqrt(x^2 + y^2 + z^2) - 0.5)"},
+                                {"bounding_radius", 1.5},
+                                {"size", 0.03}});
+  EXPECT_EQ(m.topology["components"], 2);
+  const std::vector<double> p = m.mesh.positions();
+  const std::vector<uint32_t> t = m.mesh.triangles();
+  size_t outer = 0, inner = 0, wrong = 0;
+  for (size_t f = 0; f < t.size(); f += 3) {
+    double a[3], b[3], c[3], centroid[3];
+    for (int k = 0; k < 3; ++k) {
+      a[k] = p[3 * t[f] + k], b[k] = p[3 * t[f + 1] + k], c[k] = p[3 * t[f + 2] + k];
+      centroid[k] = (a[k] + b[k] + c[k]) / 3;
+    }
+    const double n[3] = {(b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]),
+                         (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]),
+                         (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])};
+    const double radial = n[0] * centroid[0] + n[1] * centroid[1] + n[2] * centroid[2];
+    const bool is_outer = std::hypot(centroid[0], centroid[1], centroid[2]) > 0.75;
+    (is_outer ? outer : inner) += 1;
+    if (is_outer != (radial > 0)) ++wrong;
+  }
+  EXPECT_GT(outer, 100u);
+  EXPECT_GT(inner, 100u);
+  EXPECT_EQ(wrong, 0u);
+}
 TEST(Expression, ErrorsNameTheExpression) {
   RunResult r = engine().run("surface.mesh", R"({"domain": "implicit", "expression": "x^2 + (y"})", {});
   EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(r.message, "parameter 'expression' of 'surface.mesh': Missing parenthesis in 'x^2 + (y'");
   r = engine().run("surface.mesh", R"({"domain": "implicit", "expression": "x^2 + w"})", {});
-  EXPECT_EQ(r.message,
-            "parameter 'expression' of 'surface.mesh': Unexpected token \"w\" found at position 6. in 'x^2 + w'");
+  EXPECT_EQ(
+      r.message,
+      "parameter 'expression' of 'surface.mesh': Unexpected token \"w\" found at position 6. in 'x^2 + w'");
   r = engine().run("surface.mesh", R"({"domain": "implicit", "expression": "x^2 + y^2 + z^2 + 1"})", {});
   EXPECT_EQ(r.status, DELONE_ERROR_OPERATION_FAILED);
-  EXPECT_EQ(r.message, "surface.mesh found no surface: the expression 'x^2 + y^2 + z^2 + 1' does not change sign "
-                       "in its bounding ball (centre [0.0,0.0,0.0], radius 2.0)");
+  EXPECT_EQ(r.message,
+            "surface.mesh found no surface: the expression 'x^2 + y^2 + z^2 + 1' does not change sign "
+            "in its bounding ball (centre [0.0,0.0,0.0], radius 2.0)");
   r = engine().run("surface.mesh", R"({"domain": "implicit", "size_expression": "0.1 +"})", {});
-  EXPECT_EQ(r.message, "parameter 'size_expression' of 'surface.mesh': Unexpected end of expression at position 6 in "
-                       "'0.1 +'");
+  EXPECT_EQ(r.message,
+            "parameter 'size_expression' of 'surface.mesh': Unexpected end of expression at position 6 in "
+            "'0.1 +'");
 }
 
 // --- sizing fields -----------------------------------------------------------------------
 
 // Balls above z = 0 at most 0.04, below only the global bound: the upper half is much denser.
 TEST(Sizing, ExpressionFieldRefinesWhereItIsSmall) {
-  const Meshed m = run_surface({{"domain", "implicit"}, {"surface", "sphere"}, {"size", 0.2}, {"distance", 0.05},
+  const Meshed m = run_surface({{"domain", "implicit"},
+                                {"surface", "sphere"},
+                                {"size", 0.2},
+                                {"distance", 0.05},
                                 {"size_expression", "z > 0 ? 0.04 : 10"}});
   EXPECT_LE(m.report["max_ball_radius_over_local_size"].get<double>(), 1.0);
   const std::vector<double> p = m.mesh.positions();
@@ -147,13 +185,15 @@ TEST(Sizing, MeshAttributeFieldRefinesWhereItIsSmall) {
 
   RunResult r = engine().run("surface.mesh", R"({"size_attribute": "_MISSING"})", {&input});
   EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
-  EXPECT_EQ(r.message, "parameter 'size_attribute' of 'surface.mesh': the input has no per-vertex float attribute "
-                       "'_MISSING' with one component");
+  EXPECT_EQ(r.message,
+            "parameter 'size_attribute' of 'surface.mesh': the input has no per-vertex float attribute "
+            "'_MISSING' with one component");
   size[7] = -1;
   input.set_attribute("_SIZE", DELONE_DOMAIN_VERTEX, 1, size);
   r = engine().run("surface.mesh", R"({"size_attribute": "_SIZE"})", {&input});
   EXPECT_EQ(r.status, DELONE_ERROR_BAD_INPUT);
-  EXPECT_EQ(r.message, "sizing attribute '_SIZE' is -1.000000 at vertex 7; sizes must be positive and finite");
+  EXPECT_EQ(r.message,
+            "sizing attribute '_SIZE' is -1.000000 at vertex 7; sizes must be positive and finite");
 }
 
 // --- 3D images ---------------------------------------------------------------------------
@@ -220,13 +260,15 @@ TEST(Image, BadImagesAreRefusedWithTheReason) {
   std::filesystem::remove(path);
   r = engine().run("surface.mesh", R"({"domain": "image", "image": "/nonexistent/volume.vdb"})", {});
   EXPECT_EQ(r.status, DELONE_ERROR_BAD_INPUT);
-  EXPECT_EQ(r.message,
-            "cannot read the 3D image '/nonexistent/volume.vdb': IoError: could not open file /nonexistent/volume.vdb");
+  EXPECT_EQ(r.message, "cannot read the 3D image '/nonexistent/volume.vdb': IoError: could not open file "
+                       "/nonexistent/volume.vdb");
   r = engine().run("surface.mesh", R"({"domain": "image", "image": "volume.png"})", {});
   EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
-  EXPECT_EQ(r.message, "parameter 'image' of 'surface.mesh': 'volume.png' is not a .nrrd, .nhdr or .vdb file");
+  EXPECT_EQ(r.message,
+            "parameter 'image' of 'surface.mesh': 'volume.png' is not a .nrrd, .nhdr or .vdb file");
   r = engine().run("surface.mesh", R"({"domain": "image"})", {});
-  EXPECT_EQ(r.message, "surface.mesh with domain 'image' needs the parameter 'image' (a .nrrd, .nhdr or .vdb file)");
+  EXPECT_EQ(r.message,
+            "surface.mesh with domain 'image' needs the parameter 'image' (a .nrrd, .nhdr or .vdb file)");
 }
 
 // A narrow-band level set of the torus, as Blender and Houdini write them (interior tiles
@@ -254,7 +296,8 @@ TEST(Image, OpenVdbLevelSetOfATorus) {
   EXPECT_EQ(m.report["surface"], "OpenVDB grid 'torus' of " + path);
   EXPECT_LE(worst_vertex_error(m.mesh), 0.25 * h);
   EXPECT_LE(hausdorff_to_torus(m.mesh), 2.5 * m.report["distance_bound"].get<double>() + 0.25 * h);
-  RunResult r = engine().run("surface.mesh", nlohmann::json{{"domain", "image"}, {"image", path}, {"grid", "density"}}.dump(), {});
+  RunResult r = engine().run(
+      "surface.mesh", nlohmann::json{{"domain", "image"}, {"image", path}, {"grid", "density"}}.dump(), {});
   EXPECT_EQ(r.message, "cannot read the 3D image '" + path + "': it has no grid named 'density'");
   std::filesystem::remove(path);
 }
@@ -263,7 +306,8 @@ TEST(Image, OpenVdbLevelSetOfATorus) {
 
 Mesh torus_points(size_t count, double outliers, bool with_normals) {
   const test::Shape t = test::torus(1.0, 0.4, 96, 48);
-  const test::PointSample s = test::sample_points(t.positions, t.triangles, t.normals, count, 0.0, outliers, 7);
+  const test::PointSample s =
+      test::sample_points(t.positions, t.triangles, t.normals, count, 0.0, outliers, 7);
   Mesh m;
   m.set_positions(s.xyz);
   if (with_normals) m.set_attribute("NORMAL", DELONE_DOMAIN_VERTEX, 3, s.normals);
