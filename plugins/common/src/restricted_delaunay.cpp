@@ -35,6 +35,20 @@ Point pt(const Vec3& v) {
   return Point(v[0], v[1], v[2]);
 }
 
+// body(k) for k < n, in parallel when there are enough (a single insertion's few dozen facets
+// are not worth the tasks).
+template <class Body> void for_each_index(size_t n, const Body& body) {
+  if (n < 256) {
+    for (size_t k = 0; k < n; ++k)
+      body(k);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t k = r.begin(); k != r.end(); ++k)
+      body(k);
+  });
+}
+
 struct FacetEval {
   Ch cell; // the facet, from its canonical side
   int index = 0;
@@ -227,15 +241,7 @@ public:
       const bool ok = dual_segment(canon_[k], ends_[2 * k], ends_[2 * k + 1], &far);
       flags_[k] = uint8_t(ok) | uint8_t(far << 1);
     };
-    if (n < 256) {
-      for (size_t k = 0; k < n; ++k)
-        segment(k);
-    } else {
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t k = r.begin(); k != r.end(); ++k)
-          segment(k);
-      });
-    }
+    for_each_index(n, segment);
     // Only the facets whose dual edge meets the domain's ball go to the oracle.
     size_t kept = 0;
     for (size_t k = 0; k < n; ++k)
@@ -257,15 +263,7 @@ public:
       if (at != UINT32_MAX && crosses_[at])
         shapes_[k] = restricted(canon_[k], ends_[2 * at], ends_[2 * at + 1], hits_[at]);
     };
-    if (n < 256) {
-      for (size_t k = 0; k < n; ++k)
-        shape(k);
-    } else {
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t k = r.begin(); k != r.end(); ++k)
-          shape(k);
-      });
-    }
+    for_each_index(n, shape);
     for (size_t k = 0; k < n; ++k) {
       const Dt::Facet& f = canon_[k];
       const Dt::Facet m = dt_.mirror_facet(f);
