@@ -1,7 +1,6 @@
 #include <delone_common/consistent_orientation.hpp>
 #include <delone_common/mesh_topology.hpp>
 #include <delone_common/restricted_delaunay.hpp>
-#include <delone_common/triangle_quality.hpp>
 
 #include "refinement_cell.hpp"
 
@@ -14,7 +13,6 @@
 #include <array>
 #include <cmath>
 #include <queue>
-#include <stdexcept>
 
 namespace delone {
 namespace {
@@ -281,13 +279,13 @@ public:
     }
   }
 
-  // Inserts p, located from `near`: the cells in conflict go (their facets' evaluations and
-  // those of the facets across the hole's boundary are released, since those facets' dual
-  // edges change) and the new cells are marked and collected for evaluate_created().
-  // Returns false if p was a vertex already (then nothing changes).
-  // `facet`: p lies on this facet's dual edge, so it is in conflict with one of the facet's two
-  // cells (the balls through the facet's vertices centred on its dual edge between the two
-  // circumcentres lie in the union of the two cells' circumballs): no point location needed.
+  // Inserts p, the ball centre of `facet`: the cells in conflict go (their facets' evaluations
+  // and those of the facets across the hole's boundary are released, since those facets' dual
+  // edges change) and the new cells are marked and collected for evaluate_created(). Returns
+  // false if p was a vertex already (then nothing changes). p lies on the facet's dual edge,
+  // so it is in conflict with one of the facet's two cells (the balls through the facet's
+  // vertices centred on its dual edge between the two circumcentres lie in the union of the
+  // two cells' circumballs): no point location is needed.
   bool insert(const Vec3& p, const Dt::Facet& facet) {
     const Point q = pt(p);
     Ch c = facet.first;
