@@ -50,12 +50,11 @@ template <class Body> void for_each_index(size_t n, const Body& body) {
 struct FacetEval {
   Ch cell; // the facet, from its canonical side
   int index = 0;
-  Vec3 centre{};           // surface Delaunay ball centre
-  double radius = 0;       // its radius
-  double min_angle = 0;    // degrees
-  double distance = 0;     // centre to the facet's circumcentre
-  double size = 0;         // the size bound at the centre
-  Vec3 dual_a{}, dual_b{}; // the dual edge's ends (orientation is decided only for the output)
+  Vec3 centre{};        // surface Delaunay ball centre
+  double radius = 0;    // its radius
+  double min_angle = 0; // degrees
+  double distance = 0;  // centre to the facet's circumcentre
+  double size = 0;      // the size bound at the centre
 };
 
 class Refiner {
@@ -152,8 +151,8 @@ public:
     return true;
   }
 
-  // A restricted facet's surface Delaunay ball (centre `hit` on its dual edge a-b) and shape.
-  FacetEval restricted(const Dt::Facet& f, const Vec3& a, const Vec3& b, const Vec3& hit) const {
+  // A restricted facet's surface Delaunay ball (centre `hit` on its dual edge) and shape.
+  FacetEval restricted(const Dt::Facet& f, const Vec3& hit) const {
     FacetEval e;
     const Ch c = f.first;
     const int i = f.second;
@@ -174,8 +173,6 @@ public:
     const Point cc = CGAL::circumcenter(pt(p0), pt(p1), pt(p2));
     e.distance = norm(sub(hit, v3(cc)));
     e.size = criteria_.size; // the sizing field is applied by the caller (it may not be thread-safe)
-    e.dual_a = a;
-    e.dual_b = b;
     return e;
   }
 
@@ -258,8 +255,7 @@ public:
     shapes_.resize(n);
     auto shape = [&](size_t k) {
       const uint32_t at = at_[k];
-      if (at != UINT32_MAX && crosses_[at])
-        shapes_[k] = restricted(canon_[k], ends_[2 * at], ends_[2 * at + 1], hits_[at]);
+      if (at != UINT32_MAX && crosses_[at]) shapes_[k] = restricted(canon_[k], hits_[at]);
     };
     for_each_index(n, shape);
     for (size_t k = 0; k < n; ++k) {
@@ -401,8 +397,8 @@ public:
     // feature below the sampling's resolution, or an oracle that answers inconsistently);
     // stop and report not converged rather than run away.
     const size_t before_manifold = dt_.number_of_vertices();
-    std::vector<std::pair<Dt::Facet, FacetEval>> facets;
-    bool facets_current = false; // the last round inserted nothing: its facets are the output's
+    std::vector<uint32_t> facets; // evaluations of the restricted facets
+    bool facets_current = false;  // the last round inserted nothing: its facets are the output's
     for (int round = 0; criteria_.manifold && r.converged && round < 50; ++round) {
       if (r.manifold_steps > before_manifold) {
         r.converged = false;
@@ -418,9 +414,9 @@ public:
       };
       std::vector<Edge> edges;
       edges.reserve(3 * facets.size());
-      for (const auto& fe : facets)
+      for (const uint32_t id : facets)
         for (int k = 0; k < 3; ++k)
-          edges.push_back(edge(fe.first, k));
+          edges.push_back(edge(facet(id), k));
       std::sort(edges.begin(), edges.end());
       auto count = [&](const Edge& e) {
         const auto range = std::equal_range(edges.begin(), edges.end(), e);
@@ -432,12 +428,12 @@ public:
       std::vector<std::pair<Edge, size_t>> largest; // bad edge -> facet index
       for (size_t n = 0; n < facets.size(); ++n)
         for (int k = 0; k < 3; ++k) {
-          const Edge e = edge(facets[n].first, k);
+          const Edge e = edge(facet(facets[n]), k);
           if (count(e) != 2) largest.emplace_back(e, n);
         }
       std::sort(largest.begin(), largest.end(), [&](const auto& x, const auto& y) {
         return x.first != y.first ? x.first < y.first
-                                  : facets[x.second].second.radius > facets[y.second].second.radius;
+                                  : evals_[facets[x.second]].radius > evals_[facets[y.second]].radius;
       });
       std::vector<size_t> chosen;
       for (size_t n = 0; n < largest.size(); ++n)
@@ -445,15 +441,17 @@ public:
       std::sort(chosen.begin(), chosen.end());
       chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
       std::sort(chosen.begin(), chosen.end(), [&](size_t x, size_t y) {
-        return facets[x].second.radius != facets[y].second.radius
-                   ? facets[x].second.radius > facets[y].second.radius
-                   : x < y;
+        const double rx = evals_[facets[x]].radius, ry = evals_[facets[y]].radius;
+        return rx != ry ? rx > ry : x < y;
       });
+      // Copied before inserting: insertions release evaluations.
       std::vector<std::array<Vh, 3>> triples;
+      std::vector<Vec3> centres;
       for (size_t n : chosen) {
-        const Dt::Facet& f = facets[n].first;
+        const Dt::Facet f = facet(facets[n]);
         triples.push_back({f.first->vertex((f.second + 1) & 3), f.first->vertex((f.second + 2) & 3),
                            f.first->vertex((f.second + 3) & 3)});
+        centres.push_back(evals_[facets[n]].centre);
       }
       size_t added = 0;
       begin_batch();
@@ -461,7 +459,7 @@ public:
         Ch c;
         int i, j, k;
         if (!dt_.is_facet(triples[m][0], triples[m][1], triples[m][2], c, i, j, k)) continue;
-        if (insert(facets[chosen[m]].second.centre, Dt::Facet(c, 6 - i - j - k))) ++added;
+        if (insert(centres[m], Dt::Facet(c, 6 - i - j - k))) ++added;
       }
       evaluate_created();
       if (!added) {
@@ -477,7 +475,9 @@ public:
     if (!facets_current) facets = restricted_facets();
     for (auto v = dt_.finite_vertices_begin(); v != dt_.finite_vertices_end(); ++v)
       v->info() = UINT32_MAX;
-    for (const auto& [f, e] : facets) {
+    for (const uint32_t id : facets) {
+      const FacetEval& e = evals_[id];
+      const Dt::Facet f = facet(id);
       uint32_t ids[3];
       for (int k = 0; k < 3; ++k) {
         const Vh v = f.first->vertex((f.second + 1 + k) & 3);
@@ -510,7 +510,7 @@ public:
   // not by either end). One inside test per facet would do, but costs a ray cast per facet
   // and can err where the test grazes an edge; a signed volume would turn the inner wall of a
   // hollow solid the wrong way.
-  void orient_outward(SurfaceMesh& mesh, const std::vector<std::pair<Dt::Facet, FacetEval>>& facets) const {
+  void orient_outward(SurfaceMesh& mesh, const std::vector<uint32_t>& facets) const {
     const std::vector<uint32_t> component = orient_components(mesh);
     uint32_t components = 0;
     for (uint32_t c : component)
@@ -519,12 +519,16 @@ public:
     for (uint32_t f = 0; f < component.size(); ++f)
       members[component[f]].push_back(f);
     std::vector<uint32_t> voters;
-    std::vector<Vec3> starts;
+    std::vector<Vec3> starts, directions;
     for (const auto& m : members) {
       const size_t votes = std::min<size_t>(15, m.size());
       for (size_t k = 0; k < votes; ++k) {
+        // The dual edge as it was evaluated (from the canonical side, as stored).
+        Vec3 a, b;
+        if (!dual_segment(facet(facets[m[k * m.size() / votes]]), a, b)) continue;
         voters.push_back(m[k * m.size() / votes]);
-        starts.push_back(facets[voters.back()].second.dual_a);
+        starts.push_back(a);
+        directions.push_back(sub(b, a));
       }
     }
     std::vector<uint8_t> inside;
@@ -532,8 +536,7 @@ public:
     std::vector<int> balance(components, 0);
     for (size_t k = 0; k < voters.size(); ++k) {
       const uint32_t f = voters[k];
-      const FacetEval& e = facets[f].second;
-      const Vec3 outward = inside[k] ? sub(e.dual_b, e.dual_a) : sub(e.dual_a, e.dual_b);
+      const Vec3 outward = inside[k] ? directions[k] : scale(-1, directions[k]);
       const Vec3 a = mesh.vertex(mesh.triangles[3 * f]), b = mesh.vertex(mesh.triangles[3 * f + 1]),
                  c = mesh.vertex(mesh.triangles[3 * f + 2]);
       balance[component[f]] += dot(cross(sub(b, a), sub(c, a)), outward) < 0 ? -1 : 1;
@@ -542,14 +545,16 @@ public:
       if (balance[component[f]] < 0) std::swap(mesh.triangles[3 * f + 1], mesh.triangles[3 * f + 2]);
   }
 
-  // Every restricted facet with its evaluation: the slots of the cells on their canonical sides.
-  std::vector<std::pair<Dt::Facet, FacetEval>> restricted_facets() const {
-    std::vector<std::pair<Dt::Facet, FacetEval>> out;
+  // The evaluations of every restricted facet: the slots of the cells on their canonical sides.
+  std::vector<uint32_t> restricted_facets() const {
+    std::vector<uint32_t> out;
     for (auto c = dt_.finite_cells_begin(); c != dt_.finite_cells_end(); ++c)
       for (int i = 0; i < 4; ++i)
-        if (c->facet_eval[i] != kNoFacetEval) out.emplace_back(Dt::Facet(c, i), evals_[c->facet_eval[i]]);
+        if (c->facet_eval[i] != kNoFacetEval) out.push_back(c->facet_eval[i]);
     return out;
   }
+
+  Dt::Facet facet(uint32_t eval) const { return Dt::Facet(evals_[eval].cell, evals_[eval].index); }
 
 private:
   const SurfaceDomain& domain_;
