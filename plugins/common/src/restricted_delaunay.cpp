@@ -35,8 +35,9 @@ Point pt(const Vec3& v) {
 
 // body(k) for k < n, in parallel when there are enough (a single insertion's few dozen facets
 // are not worth the tasks).
+constexpr size_t kParallelFacets = 256;
 template <class Body> void for_each_index(size_t n, const Body& body) {
-  if (n < 256) {
+  if (n < kParallelFacets) {
     for (size_t k = 0; k < n; ++k)
       body(k);
     return;
@@ -73,6 +74,14 @@ public:
     if (!c_inf && !m_inf) {
       a = v3(dt_.dual(c));
       b = v3(dt_.dual(m.first));
+      // Both ends inside the domain's ball (most facets): nothing to clip, and neither end is
+      // far (an end inside the ball is within 2 R of the facet's plane).
+      const double R2 = domain_.radius() * domain_.radius();
+      if (dot(sub(a, domain_.centre()), sub(a, domain_.centre())) <= R2 &&
+          dot(sub(b, domain_.centre()), sub(b, domain_.centre())) <= R2) {
+        if (far) *far = false;
+        return true;
+      }
     } else {
       // A hull facet: its dual is a ray from the finite cell's circumcentre, away from the
       // cell; clip it at the domain's ball.
@@ -219,14 +228,16 @@ public:
 
   // Evaluates facets (from either side, each once) and queues the bad ones. The dual edges are
   // computed in parallel and go to the oracle as one batch; the triangulation is only read
-  // meanwhile (circumcentres are cached first, so even the caches are not written).
+  // meanwhile (when in parallel, circumcentres are cached first, so even the caches are not
+  // written).
   void evaluate(const std::vector<Dt::Facet>& facets) {
     const size_t n = facets.size();
-    for (const Dt::Facet& f : facets) {
-      if (!dt_.is_infinite(f.first)) dt_.dual(f.first);
-      const Ch m = f.first->neighbor(f.second);
-      if (!dt_.is_infinite(m)) dt_.dual(m);
-    }
+    if (n >= kParallelFacets)
+      for (const Dt::Facet& f : facets) {
+        if (!dt_.is_infinite(f.first)) dt_.dual(f.first);
+        const Ch m = f.first->neighbor(f.second);
+        if (!dt_.is_infinite(m)) dt_.dual(m);
+      }
     canon_.resize(n);
     ends_.resize(2 * n);
     flags_.resize(n);
