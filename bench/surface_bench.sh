@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # surface.mesh against CGAL's Mesh_3 (Polyhedral_mesh_domain_3, facet criteria only, manifold
 # criterion, no optimisers), sequential and parallel, at equal criteria: angle 30, size and
-# distance (= size / 10) relative to the bounding-box diagonal. Time (the median of REPEATS
-# runs of each tool, run in turn, as this machine's timings vary by 20-30% between runs), size,
+# distance (= size / 10) relative to the bounding-box diagonal. Time (the median and the fastest
+# of REPEATS runs of each tool, run in turn, as this machine's timings vary by 20-30% between
+# runs), size,
 # minimum angle and the two-sided Hausdorff distance (measure.hausdorff) of each output to the
 # input (and the mean distances either way: the maximum is set by single spots), and the speed-up of Delone over each CGAL mode.
 # Usage: bash bench/surface_bench.sh [BUILD_DIR] [RELATIVE_SIZES] [MESHES] [REPEATS]
@@ -16,8 +17,9 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 cli="$build/bin/delone"
 median() { /usr/bin/python3 -c "import statistics,sys; print(round(statistics.median(map(float, sys.argv[1:])), 3))" "$@"; }
-echo "| model | relative size | tool | seconds (median of $repeats) | speed-up of Delone | vertices | min angle | manifold | genus | Hausdorff | mean output to input | mean input to output |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+fastest() { /usr/bin/python3 -c "import sys; print(round(min(map(float, sys.argv[1:])), 3))" "$@"; }
+echo "| model | relative size | tool | seconds (median of $repeats) | speed-up of Delone | fastest run | speed-up, fastest runs | vertices | min angle | manifold | genus | Hausdorff | mean output to input | mean input to output |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 for name in $meshes; do
   mesh="$build/testdata/data/meshes/$name.off"
   diag=$("$cli" info --json "$mesh" | /usr/bin/python3 -c "import json,sys,math; b=json.load(sys.stdin)['bbox']; print(math.dist(b['min'], b['max']))")
@@ -41,8 +43,10 @@ H=h['hausdorff']; print(' | '.join(map(str, [q['quality']['vertices'], round(q['
       tp+=("$(/usr/bin/python3 -c "import json,sys; print(json.loads(sys.argv[1])['seconds'])" "$out")")
     done
     d=$(median "${td[@]}") s=$(median "${ts[@]}") p=$(median "${tp[@]}")
-    echo "| $name | $rel | Delone | $d | | $(measure "$tmp/delone.off") |"
-    echo "| $name | $rel | CGAL Mesh_3 sequential | $s | $(/usr/bin/python3 -c "print(round($s / $d, 2))")x | $(measure "$tmp/cgal_sequential.off") |"
-    echo "| $name | $rel | CGAL Mesh_3 parallel | $p | $(/usr/bin/python3 -c "print(round($p / $d, 2))")x | $(measure "$tmp/cgal_parallel.off") |"
+    d1=$(fastest "${td[@]}") s1=$(fastest "${ts[@]}") p1=$(fastest "${tp[@]}")
+    ratio() { /usr/bin/python3 -c "print(round($1 / $2, 2))"; }
+    echo "| $name | $rel | Delone | $d | | $d1 | | $(measure "$tmp/delone.off") |"
+    echo "| $name | $rel | CGAL Mesh_3 sequential | $s | $(ratio "$s" "$d")x | $s1 | $(ratio "$s1" "$d1")x | $(measure "$tmp/cgal_sequential.off") |"
+    echo "| $name | $rel | CGAL Mesh_3 parallel | $p | $(ratio "$p" "$d")x | $p1 | $(ratio "$p1" "$d1")x | $(measure "$tmp/cgal_parallel.off") |"
   done
 done

@@ -146,17 +146,15 @@ public:
   // Whether no vertex is nearer to the ball centre than the facet's own: true on the exact
   // Voronoi edge; a segment between two far, inexact circumcentres can stray off it, and its
   // crossing is then no surface Delaunay ball (knot1 at size 0.005 proposed centres that were
-  // vertices already).
-  // The centre lies in the Voronoi cell of the facet's vertex a when no Delaunay neighbour of a
-  // is nearer (the cell is bounded by the bisectors with a's neighbours alone), which is
-  // cheaper to check than a nearest-vertex walk.
+  // vertices already). The balls through the facet's vertices centred on its dual line form a
+  // pencil; on either side of the facet's plane, the first vertex such a ball takes in as its
+  // centre moves to that side is the opposite vertex of the facet's cell there (its
+  // circumball is empty), so these two vertices decide.
   bool empty_ball(const Dt::Facet& f, const Vec3& centre) const {
-    const Vh a = f.first->vertex((f.second + 1) & 3);
-    const double r = norm(sub(centre, v3(a->point())));
-    adjacent_.clear();
-    dt_.finite_adjacent_vertices(a, std::back_inserter(adjacent_));
-    for (const Vh& v : adjacent_)
-      if (norm(sub(v3(v->point()), centre)) < r * (1 - 1e-9)) return false;
+    const double r = norm(sub(centre, v3(f.first->vertex((f.second + 1) & 3)->point())));
+    const Dt::Facet m = dt_.mirror_facet(f);
+    for (const Vh& v : {f.first->vertex(f.second), m.first->vertex(m.second)})
+      if (!dt_.is_infinite(v) && norm(sub(v3(v->point()), centre)) < r * (1 - 1e-9)) return false;
     return true;
   }
 
@@ -577,7 +575,6 @@ private:
   std::vector<uint32_t> free_;       // released entries of evals_
   std::vector<uint32_t> at_;
   std::vector<FacetEval> shapes_;
-  mutable std::vector<Vh> adjacent_;
   uint32_t stamp_ = 1; // the batch's mark (odd; +1 marks its live cells)
   std::vector<Ch> created_, cells_, conflicts_;
   std::vector<Dt::Facet> boundary_, facets_, canon_;
