@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 using namespace delone;
@@ -101,7 +103,8 @@ TEST_P(MeshDomain, RealMeshesKeepTheirTopologyAndStayClose) {
   EXPECT_LE(hd["max"].get<double>(), m.report["size_bound"].get<double>());
   // The report's own distance to the input is measure.hausdorff's (same sampling size, other
   // samples: within 25 percent).
-  EXPECT_NEAR(m.report["hausdorff"]["max"].get<double>(), hd["max"].get<double>(), 0.25 * hd["max"].get<double>());
+  EXPECT_NEAR(m.report["hausdorff"]["max"].get<double>(), hd["max"].get<double>(),
+              0.25 * hd["max"].get<double>());
 }
 
 // fandisk has sharp creases; without protection they are sampled, not followed, so the
@@ -140,6 +143,26 @@ INSTANTIATE_TEST_SUITE_P(Cgal, MeshDomainFine,
                            std::string n = info.param.first;
                            return n.substr(0, n.find('.'));
                          });
+
+// A mesh with fewer vertices than the initial sample needs: a tetrahedron's four vertices
+// make one Delaunay cell whose dual rays all miss it ("found no restricted facet" until the
+// initial points took the triangles' centroids too). Every output vertex lies on the
+// tetrahedron (on one of its four planes, inside the unit corner).
+TEST(MeshDomain, FewVertexMeshesAreMeshed) {
+  Mesh tet;
+  tet.set_positions({0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1});
+  tet.set_triangles({0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3});
+  const Meshed m = mesh_surface(R"({"size": 0.05})", {&tet});
+  expect_closed_manifold(m, 0);
+  EXPECT_GT(m.quality["quality"]["vertices"].get<int>(), 100);
+  const std::vector<double> p = m.mesh.positions();
+  for (size_t i = 0; i < p.size(); i += 3) {
+    const double x = p[i], y = p[i + 1], z = p[i + 2];
+    const double plane = std::min({std::abs(x), std::abs(y), std::abs(z), std::abs(x + y + z - 1)});
+    EXPECT_LE(plane, 1e-9) << x << " " << y << " " << z;
+    EXPECT_TRUE(x >= -1e-9 && y >= -1e-9 && z >= -1e-9 && x + y + z <= 1 + 1e-9);
+  }
+}
 
 TEST(MeshDomainErrors, OpenMeshesAndMissingInputsAreRefused) {
   const Mesh grid = test::to_mesh(test::grid(4));

@@ -24,18 +24,26 @@ public:
              hi[i % 3] = std::max(hi[i % 3], mesh_.positions[i]);
     centre_ = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
     radius_ = 0.5 * norm(sub(Vec3{hi[0], hi[1], hi[2]}, Vec3{lo[0], lo[1], lo[2]})) * 1.05;
-    // Initial points: vertices of every connected component.
+    // Initial points on every connected component: its vertices, and on components with
+    // fewer vertices than that, its triangles' centroids too (a tetrahedron's four vertices
+    // alone make one Delaunay cell whose dual rays can all miss it).
     const std::vector<uint32_t> label = face_components(mesh_);
     std::vector<std::vector<uint32_t>> by_component;
     for (size_t f = 0; f < label.size(); ++f) {
       if (label[f] >= by_component.size()) by_component.resize(label[f] + 1);
-      by_component[label[f]].push_back(mesh_.triangles[3 * f]);
+      by_component[label[f]].push_back(uint32_t(f));
     }
     std::mt19937 rng(1);
-    for (auto& verts : by_component) {
-      std::shuffle(verts.begin(), verts.end(), rng);
-      for (size_t i = 0; i < std::min(per_component, verts.size()); ++i)
-        initial_.push_back(mesh_.vertex(verts[i]));
+    for (auto& faces : by_component) {
+      std::shuffle(faces.begin(), faces.end(), rng);
+      const size_t from_vertices = std::min(per_component, faces.size());
+      for (size_t i = 0; i < from_vertices; ++i)
+        initial_.push_back(mesh_.vertex(mesh_.triangles[3 * faces[i]]));
+      for (size_t i = 0; i < std::min(per_component - from_vertices, faces.size()); ++i) {
+        const uint32_t* t = &mesh_.triangles[3 * faces[i]];
+        initial_.push_back(
+            scale(1.0 / 3, add(add(mesh_.vertex(t[0]), mesh_.vertex(t[1])), mesh_.vertex(t[2]))));
+      }
     }
   }
   ~MeshDomain() override { services->oracle_release(oracle_); }
