@@ -2,6 +2,8 @@
 // refinement keeps per cell, so that nothing is looked up in a hash map on the hot path.
 #pragma once
 
+#include "refinement_arena.hpp"
+
 #include <CGAL/Delaunay_triangulation_cell_base_3.h>
 
 #include <array>

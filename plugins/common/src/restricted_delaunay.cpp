@@ -568,6 +568,7 @@ public:
 private:
   const SurfaceDomain& domain_;
   const RefinementCriteria& criteria_;
+  RefinementArena arena_; // before dt_: its cells live in the arena, which must outlive them
   Dt dt_;
   std::priority_queue<Entry> queue_;
   std::vector<FacetEval> evals_;     // referenced by the cells' facet_eval slots
