@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 using namespace delone;
 
@@ -176,6 +177,34 @@ TEST(MeshDomainErrors, OpenMeshesAndMissingInputsAreRefused) {
   EXPECT_EQ(r.message, "surface.mesh with domain 'mesh' needs a closed triangle mesh as input");
   r = engine().run("surface.mesh", R"({"domain": "implicit", "angle": 35})", {});
   EXPECT_EQ(r.message, "parameter 'angle' of 'surface.mesh': 35 is above the maximum 30");
+}
+
+// Progress through every stage, monotone, ending at 1; a cancel during the refinement stops
+// the run with no output.
+TEST(MeshDomain, ProgressCoversEveryStageAndCancelStops) {
+  const Mesh input = Mesh::read(test::mesh_path("elephant.off"));
+  std::vector<std::string> stages;
+  double last = 0;
+  bool monotone = true;
+  RunResult r = engine().run("surface.mesh", R"({"size": 0.01, "hausdorff_samples": 20000})", {&input},
+                             [&](double f, const char* stage) {
+                               if (stages.empty() || stages.back() != stage) stages.push_back(stage);
+                               monotone = monotone && f >= last - 1e-12;
+                               last = f;
+                               return false;
+                             });
+  ASSERT_EQ(r.status, DELONE_OK) << r.message;
+  EXPECT_TRUE(monotone);
+  EXPECT_EQ(last, 1.0);
+  EXPECT_EQ(stages, (std::vector<std::string>{"initialise", "refine", "hausdorff", "done"}));
+  size_t calls = 0;
+  RunResult cancelled =
+      engine().run("surface.mesh", R"({"size": 0.01})", {&input}, [&](double, const char* stage) {
+        ++calls;
+        return std::string(stage) == "refine" && calls > 2;
+      });
+  EXPECT_EQ(cancelled.status, DELONE_ERROR_CANCELLED);
+  EXPECT_FALSE(cancelled.has_output);
 }
 
 } // namespace

@@ -118,6 +118,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     double level_cap = std::numeric_limits<double>::infinity();
     SurfaceMesh input; // a mesh domain's input, read once
     const std::string size_expression = p["size_expression"];
+    host.progress(0, "initialise");
     {
       StageTimer t(host, "initialise");
       if (!size_expression.empty()) {
