@@ -200,8 +200,11 @@ public:
   // release bumps it), so a queued facet is checked without touching the triangulation.
   struct Entry {
     double priority;
+    double tie; // equal priorities (symmetric configurations) are ordered by the ball centre
     uint32_t eval, generation;
-    bool operator<(const Entry& o) const { return priority < o.priority; }
+    bool operator<(const Entry& o) const {
+      return priority != o.priority ? priority < o.priority : tie < o.tie;
+    }
   };
 
   void release(Ch c, int i) {
@@ -280,7 +283,8 @@ public:
       const uint32_t id = store(e);
       f.first->facet_eval[f.second] = id;
       const double b = badness(e);
-      if (b > 1) queue_.push(Entry{b, id, generation_[id]});
+      if (b > 1)
+        queue_.push(Entry{b, e.centre[0] + 1e-3 * e.centre[1] + 1e-6 * e.centre[2], id, generation_[id]});
     }
   }
 
@@ -347,7 +351,9 @@ public:
     for (const Ch& c : cells_)
       for (int i = 0; i < 4; ++i) {
         const Ch m = c->neighbor(i);
-        if (m->mark == live && &*m < &*c) continue; // between two new cells: reached from m
+        // Between two new cells: reached from its canonical side only (a choice by the points,
+        // not by addresses, so the queue's order and the output do not follow memory layout).
+        if (m->mark == live && canonical(Dt::Facet(c, i)).first != c) continue;
         facets_.emplace_back(c, i);
       }
     for (const Ch& c : cells_)
