@@ -1,6 +1,7 @@
 // remesh.enet through the public ABI: the guarantees the report claims, checked independently
 // (measure.quality for topology and angles, measure.hausdorff for the distance), on analytic
 // shapes and on real meshes from libcgal-demo; determinism, targets, progress and bad input.
+#include "progress_recorder.hpp"
 #include "shape_mesh.hpp"
 #include "test_engine.hpp"
 #include "test_paths.hpp"
@@ -11,7 +12,6 @@
 #include <algorithm>
 #include <fstream>
 #include <iterator>
-#include <set>
 
 using namespace delone;
 
@@ -213,20 +213,13 @@ TEST(RemeshEnet, SameSeedSameBytesOtherSeedOtherNet) {
 
 TEST(RemeshEnet, ProgressCoversEveryStageAndCancelStops) {
   const Mesh input = Mesh::read(test::mesh_path("elephant.off"));
-  std::set<std::string> stages;
-  double last = 0;
-  bool monotone = true;
+  test::ProgressRecorder progress;
   RunResult r = engine().run("remesh.enet", R"({"vertices": 1000, "hausdorff_samples": 1000})", {&input},
-                             [&](double f, const char* stage) {
-                               stages.insert(stage);
-                               monotone = monotone && f >= last - 1e-12;
-                               last = f;
-                               return false;
-                             });
+                             progress.callback());
   ASSERT_EQ(r.status, DELONE_OK) << r.message;
-  EXPECT_TRUE(monotone);
+  EXPECT_TRUE(progress.monotone);
   for (const char* s : {"curvature", "sampling", "farthest point", "dual", "packing", "hausdorff"})
-    EXPECT_TRUE(stages.count(s)) << s;
+    EXPECT_TRUE(progress.saw(s)) << s;
   RunResult cancelled =
       engine().run("remesh.enet", R"({"vertices": 1000})", {&input},
                    [&](double, const char* stage) { return std::string(stage) == "farthest point"; });

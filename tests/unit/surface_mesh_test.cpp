@@ -1,6 +1,7 @@
 // surface.mesh: restricted Delaunay refinement on implicit surfaces with known topology and
 // on real closed meshes; the guarantees of paper 000 Theorem 7.2 and Exercise 7.12 checked
 // independently with measure.quality and measure.hausdorff.
+#include "progress_recorder.hpp"
 #include "shape_mesh.hpp"
 #include "test_engine.hpp"
 #include "test_paths.hpp"
@@ -183,20 +184,13 @@ TEST(MeshDomainErrors, OpenMeshesAndMissingInputsAreRefused) {
 // the run with no output.
 TEST(MeshDomain, ProgressCoversEveryStageAndCancelStops) {
   const Mesh input = Mesh::read(test::mesh_path("elephant.off"));
-  std::vector<std::string> stages;
-  double last = 0;
-  bool monotone = true;
+  test::ProgressRecorder progress;
   RunResult r = engine().run("surface.mesh", R"({"size": 0.01, "hausdorff_samples": 20000})", {&input},
-                             [&](double f, const char* stage) {
-                               if (stages.empty() || stages.back() != stage) stages.push_back(stage);
-                               monotone = monotone && f >= last - 1e-12;
-                               last = f;
-                               return false;
-                             });
+                             progress.callback());
   ASSERT_EQ(r.status, DELONE_OK) << r.message;
-  EXPECT_TRUE(monotone);
-  EXPECT_EQ(last, 1.0);
-  EXPECT_EQ(stages, (std::vector<std::string>{"initialise", "refine", "hausdorff", "done"}));
+  EXPECT_TRUE(progress.monotone);
+  EXPECT_EQ(progress.last, 1.0);
+  EXPECT_EQ(progress.stages, (std::vector<std::string>{"initialise", "refine", "hausdorff", "done"}));
   size_t calls = 0;
   RunResult cancelled =
       engine().run("surface.mesh", R"({"size": 0.01})", {&input}, [&](double, const char* stage) {
