@@ -28,7 +28,8 @@ endforeach()
 add_library(delone_test_not_a_plugin MODULE plugins/not_a_plugin.c)
 set_target_properties(delone_test_not_a_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DELONE_TEST_PLUGIN_DIR}/not_a_plugin)
 
-add_library(delone_test_support STATIC support/analytic_shapes.cpp support/test_paths.cpp support/noisy_samples.cpp)
+add_library(delone_test_support STATIC support/analytic_shapes.cpp support/test_paths.cpp support/noisy_samples.cpp
+  support/crease_angles.cpp)
 delone_strict(delone_test_support)
 target_include_directories(delone_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(delone_test_support PUBLIC delone_headers GTest::gtest)

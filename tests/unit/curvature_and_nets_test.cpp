@@ -219,7 +219,7 @@ TEST(EnetRemesher, TorusNetIsAManifoldDualOfGenusOneWithItsGuarantees) {
   remesh::EnetOptions o;
   o.metric = MetricKind::Euclidean;
   o.vertices = 600;
-  o.adapt = 0, o.smoothing = 0, o.flip_angle = 0, o.relax_angle = 0; // the pure net and its dual
+  o.adapt = 0, o.smoothing = 0, o.flip_angle = 0, o.min_angle = 0; // the pure net and its dual
   const auto no_stage = [](const char*, double) {};
   double eps = 0;
   remesh::FineSurface fine = remesh::mesh_fine_surface(input, o, no_stage, &eps);

@@ -1,6 +1,7 @@
 // remesh.enet through the public ABI: the guarantees the report claims, checked independently
 // (measure.quality for topology and angles, measure.hausdorff for the distance), on analytic
 // shapes and on real meshes from libcgal-demo; determinism, targets, progress and bad input.
+#include "crease_angles.hpp"
 #include "progress_recorder.hpp"
 #include "shape_mesh.hpp"
 #include "test_engine.hpp"
@@ -64,6 +65,28 @@ void expect_hausdorff_confirmed(const Remeshed& r, const Mesh& input) {
   EXPECT_NEAR(again, reported, 0.25 * reported);
 }
 
+// No triangle has an angle under 20 degrees, except where the input's creases meet at a
+// smaller angle: there the triangle's smallest angle sits at that input vertex and is no
+// smaller than the creases' angle (less half a degree).
+void expect_angles_at_least_20_but_at_input_corners(const Remeshed& r, const Mesh& input) {
+  EXPECT_EQ(r.report["angle_repair"]["remaining"], 0);
+  const auto& p = r.mesh.positions();
+  const auto& t = r.mesh.triangles();
+  size_t exempt = 0;
+  for (size_t f = 0; f < t.size(); f += 3) {
+    std::array<test::Vec3, 3> c;
+    for (int j = 0; j < 3; ++j)
+      c[size_t(j)] = {p[3 * t[f + size_t(j)]], p[3 * t[f + size_t(j)] + 1], p[3 * t[f + size_t(j)] + 2]};
+    const auto angles = test::triangle_angles(c[0], c[1], c[2]);
+    const size_t j = size_t(std::min_element(angles.begin(), angles.end()) - angles.begin());
+    if (angles[j] >= 20) continue;
+    ++exempt;
+    EXPECT_LE(test::smallest_crease_angle_at(input, c[j], 75), angles[j] + 0.5)
+        << "triangle " << f / 3 << " has a " << angles[j] << " degree angle";
+  }
+  EXPECT_EQ(exempt, r.report["angle_repair"]["corner_exempt"].get<size_t>());
+}
+
 } // namespace
 
 struct RealCase {
@@ -87,6 +110,7 @@ TEST_P(RealMeshes, CurvatureNetKeepsTopologyHitsTheCountAndReportsTheTruth) {
   EXPECT_LT(r.report["hausdorff"]["relative"].get<double>(), c.max_relative_hausdorff);
   EXPECT_GT(r.report["packing_radius"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(r.report["min_angle"].get<double>(), r.quality["quality"]["min_angle"].get<double>());
+  expect_angles_at_least_20_but_at_input_corners(r, input);
   // _EPSILON: every vertex's cell radius, at most the covering radius.
   const std::vector<float> eps = r.mesh.attribute<float>("_EPSILON", DELONE_DOMAIN_VERTEX);
   ASSERT_EQ(eps.size(), r.mesh.vertex_count());
@@ -120,7 +144,7 @@ TEST_P(Analytic, HausdorffWithinHalfTheSquaredRootCurvatureRadius) {
   const Mesh input = test::to_mesh(c.shape);
   // The pure greedy net and its dual (no error-driven sites, Lloyd steps, flips or moves).
   const Remeshed r = remesh(
-      input, {{"vertices", 1500}, {"adapt", false}, {"smoothing", 0}, {"flip_angle", 0}, {"relax_angle", 0}});
+      input, {{"vertices", 1500}, {"adapt", false}, {"smoothing", 0}, {"flip_angle", 0}, {"min_angle", 0}});
   ASSERT_TRUE(r.mesh.get());
   expect_same_topology(r, input);
   EXPECT_EQ(r.quality["topology"]["genus"], c.genus);
@@ -218,7 +242,7 @@ TEST(RemeshEnet, ProgressCoversEveryStageAndCancelStops) {
                              progress.callback());
   ASSERT_EQ(r.status, DELONE_OK) << r.message;
   EXPECT_TRUE(progress.monotone);
-  for (const char* s : {"curvature", "sampling", "farthest point", "dual", "packing", "hausdorff"})
+  for (const char* s : {"curvature", "sampling", "farthest point", "dual", "angles", "packing", "hausdorff"})
     EXPECT_TRUE(progress.saw(s)) << s;
   RunResult cancelled =
       engine().run("remesh.enet", R"({"vertices": 1000})", {&input},
@@ -273,20 +297,19 @@ TEST(RemeshEnet, SubdivisionCageIsRemeshedOnItsLimitSurface) {
   }
 }
 
-TEST(RemeshEnet, RelaxingSmallAnglesKeepsTheHausdorffDistance) {
-  // Moving the vertices of triangles under 20 degrees opens those angles without moving the
-  // worst approximation error (moves may not take a cell's error above a fifth of the worst).
+TEST(RemeshEnet, SmallAnglesAreRepairedWithoutMovingTheHausdorffDistance) {
+  // The error-driven sites leave triangles under 20 degrees; the repair (flips, moves onto
+  // fine vertices, needle collapses) removes them all while the worst error stays put
+  // (every touched cell's error stays within its own or 0.9 of the worst cell's).
   const Mesh input = Mesh::read(test::mesh_path("armadillo.off"));
-  const Remeshed plain = remesh(input, {{"vertices", 5000}, {"relax_angle", 0}});
-  const Remeshed relaxed = remesh(input, {{"vertices", 5000}});
-  ASSERT_TRUE(plain.mesh.get() && relaxed.mesh.get());
-  auto under_20 = [](const Remeshed& r) {
-    const auto h = r.quality["quality"]["min_angle_histogram"]["counts"];
-    return h[0].get<int>() + h[1].get<int>();
-  };
-  EXPECT_GT(relaxed.report["relaxed_vertices"].get<int>(), 0);
-  EXPECT_LT(under_20(relaxed), 0.8 * under_20(plain));
-  EXPECT_LE(relaxed.report["hausdorff"]["max"].get<double>(),
+  const Remeshed plain = remesh(input, {{"vertices", 5000}, {"min_angle", 0}});
+  const Remeshed repaired = remesh(input, {{"vertices", 5000}});
+  ASSERT_TRUE(plain.mesh.get() && repaired.mesh.get());
+  EXPECT_LT(plain.quality["quality"]["min_angle"].get<double>(), 20.0);
+  EXPECT_GE(repaired.quality["quality"]["min_angle"].get<double>(), 20.0);
+  EXPECT_EQ(repaired.report["angle_repair"]["remaining"], 0);
+  EXPECT_LE(repaired.report["hausdorff"]["max"].get<double>(),
             1.05 * plain.report["hausdorff"]["max"].get<double>());
-  expect_same_topology(relaxed, input);
+  EXPECT_NEAR(double(repaired.mesh.vertex_count()), 5000.0, 50.0);
+  expect_same_topology(repaired, input);
 }

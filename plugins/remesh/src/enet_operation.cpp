@@ -55,10 +55,10 @@ constexpr const char* kSchema = R"json({
       "title": "Error share", "description": "With adapt: the share of the vertex count placed by error."},
     "smoothing": {"type": "integer", "default": 1, "minimum": 0, "maximum": 50,
       "title": "Lloyd steps", "description": "Steps moving each greedy site to its cell's centroid in the metric (rounder cells, larger angles; the covering and packing radii reported are those after them). 0: the greedy net as is."},
-    "relax_angle": {"type": "number", "default": 20, "minimum": 0, "maximum": 40,
-      "title": "Relax angle (degrees)", "description": "Vertices of triangles with a smaller angle move to the fine vertex nearest their neighbours' centroid (within their own and neighbouring cells) when that opens the angles around them; 0: no moves."},
     "flip_angle": {"type": "number", "default": 10, "minimum": 0, "maximum": 60,
       "title": "Flip angle (degrees)", "description": "Edges between faces within this angle of coplanar are flipped where that raises the smallest angle (the dual's connectivity, improved like a Delaunay triangulation); 0: the dual as is."},
+    "min_angle": {"type": "number", "default": 20, "minimum": 0, "maximum": 35,
+      "title": "Minimum angle (degrees)", "description": "Triangles with a smaller angle are repaired last by local operations on fine-sampling vertices: flips, vertex moves, and collapses of needles' short edges (at most half a percent of the vertices), each only where it raises the smallest angle, turns no triangle over and keeps every touched cell's error within a fifth of the worst cell's; the report counts what is left. 0: none."},
     "hausdorff_samples": {"type": "integer", "default": 200000, "minimum": 0, "maximum": 100000000,
       "title": "Hausdorff samples", "description": "Area-uniform samples per mesh for the reported Hausdorff distance (0: not measured)."}
   }
@@ -95,7 +95,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     o.adapt = p["adapt"].get<bool>() ? 1 : 0;
     o.error_share = p["error_share"];
     o.flip_angle = p["flip_angle"];
-    o.relax_angle = p["relax_angle"];
+    o.min_angle = p["min_angle"];
     o.smoothing = p["smoothing"];
     const std::string subdivision = p["subdivision"];
     const size_t hausdorff_samples = p["hausdorff_samples"];
@@ -140,7 +140,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
           {"dual", {0.6, 0.62}},         {"repair", {0.62, 0.66}}, {"smoothing", {0.66, 0.7}},
           {"adapt", {0.7, 0.8}},         {"packing", {0.8, 0.85}}, {"graph", {0.2, 0.2}},
           {"limit surface", {0.0, 0.1}}, {"features", {0.1, 0.1}}, {"flips", {0.85, 0.85}},
-          {"relax", {0.85, 0.85}}};
+          {"angles", {0.85, 0.85}}};
       double base = 0.85, span = 0;
       for (const auto& [n, s] : spans)
         if (std::string(n) == name) base = s.first, span = s.second - s.first;
@@ -208,7 +208,13 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
           {"non_manifold", r.non_manifold_repaired},
           {"manifold", r.repaired}}},
         {"flips", r.flips},
-        {"relaxed_vertices", r.relaxed},
+        {"angle_repair",
+         {{"flips", r.angle_repair.flips},
+          {"moves", r.angle_repair.moves},
+          {"collapses", r.angle_repair.collapses},
+          {"splits", r.angle_repair.splits},
+          {"remaining", r.angle_repair.remaining},
+          {"corner_exempt", r.angle_repair.corner_exempt}}},
         {"fine_sampling",
          {{"vertices", r.fine.mesh.vertex_count()},
           {"initial_vertices", r.fine.input_vertices},

@@ -391,118 +391,6 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
   r.mesh.triangles = std::move(dual.triangles);
 }
 
-// Moves the vertices of triangles with an angle under `min_angle` towards the centroid of
-// their neighbours, onto the fine vertex nearest to it among their own and their neighbours'
-// cells, when that raises the smallest angle around them, turns no triangle over and does
-// not take the cell's fine vertices farther from the fan than a fifth of the worst cell's
-// error. Returns the number of moves; r.sites follows them.
-size_t relax_small_angles(EnetResult& r, double min_angle, int rounds) {
-  const size_t movable = r.seed_sites + r.greedy_sites;
-  SurfaceMesh& out = r.mesh;
-  const SurfaceMesh& m = r.fine.mesh;
-  const size_t ns = out.vertex_count(), nf = m.vertex_count();
-  // Fine vertices by cell, and triangles by output vertex.
-  std::vector<uint32_t> cell_offset(ns + 1, 0), cell_vertices(nf);
-  for (size_t v = 0; v < nf; ++v)
-    if (r.owner[v] < ns) ++cell_offset[r.owner[v] + 1];
-  for (size_t s = 0; s < ns; ++s)
-    cell_offset[s + 1] += cell_offset[s];
-  {
-    std::vector<uint32_t> fill(cell_offset.begin(), cell_offset.end() - 1);
-    for (uint32_t v = 0; v < nf; ++v)
-      if (r.owner[v] < ns) cell_vertices[fill[r.owner[v]]++] = v;
-  }
-  std::vector<std::vector<uint32_t>> fan(ns);
-  for (uint32_t t = 0; t < out.triangle_count(); ++t)
-    for (int j = 0; j < 3; ++j)
-      fan[out.triangles[3 * t + j]].push_back(t);
-  auto tri_min = [&](uint32_t t) {
-    const auto v = out.triangle(t);
-    const auto a = triangle_angles(out.vertex(v[0]), out.vertex(v[1]), out.vertex(v[2]));
-    return std::min({a[0], a[1], a[2]});
-  };
-  auto normal = [&](uint32_t t) {
-    const auto v = out.triangle(t);
-    return cross(sub(out.vertex(v[1]), out.vertex(v[0])), sub(out.vertex(v[2]), out.vertex(v[0])));
-  };
-  // A cell's error may grow up to a fifth of the worst one (a half already lets the worst
-  // triangles of the Hausdorff distance grow).
-  const std::vector<double> errors = local_errors(m, out, r.owner);
-  const double tolerance = 0.2 * (errors.empty() ? 0.0 : *std::max_element(errors.begin(), errors.end()));
-  size_t moves = 0;
-  for (int round = 0; round < rounds; ++round) {
-    std::vector<uint8_t> candidate(ns, 0);
-    for (uint32_t t = 0; t < out.triangle_count(); ++t)
-      if (tri_min(t) < min_angle)
-        for (int j = 0; j < 3; ++j)
-          candidate[out.triangles[3 * t + j]] = 1;
-    size_t round_moves = 0;
-    for (uint32_t s = 0; s < ns; ++s) {
-      // Curve sites and the sites placed for the error (after the greedy ones) stay.
-      if (!candidate[s] || s >= movable || r.graph.vertex_constrained[r.sites[s]] || fan[s].empty()) continue;
-      std::vector<uint32_t> ring;
-      for (uint32_t t : fan[s])
-        for (int j = 0; j < 3; ++j)
-          if (out.triangles[3 * t + j] != s) ring.push_back(out.triangles[3 * t + j]);
-      std::sort(ring.begin(), ring.end());
-      ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
-      Vec3 c{0, 0, 0};
-      for (uint32_t q : ring)
-        c = add(c, out.vertex(q));
-      c = scale(1.0 / double(ring.size()), c);
-      uint32_t best = r.sites[s];
-      double best_d = norm(sub(m.vertex(best), c));
-      for (uint32_t q : ring) // the fine vertices of its own and its neighbours' cells
-        for (uint32_t cell : {s, q})
-          for (uint32_t i = cell_offset[cell]; i < cell_offset[cell + 1]; ++i) {
-            const double d = norm(sub(m.vertex(cell_vertices[i]), c));
-            if (d < best_d && !r.graph.vertex_constrained[cell_vertices[i]])
-              best_d = d, best = cell_vertices[i];
-          }
-      if (best == r.sites[s]) continue;
-      // The approximation error of the cell's fine vertices against the fan, before and after.
-      auto cell_error = [&] {
-        double e = 0;
-        for (uint32_t i = cell_offset[s]; i < cell_offset[s + 1]; ++i) {
-          const Vec3 p = m.vertex(cell_vertices[i]);
-          double d = std::numeric_limits<double>::infinity();
-          for (uint32_t t : fan[s]) {
-            const auto v = out.triangle(t);
-            d = std::min(d, point_triangle_distance(p, out.vertex(v[0]), out.vertex(v[1]), out.vertex(v[2])));
-          }
-          e = std::max(e, d);
-        }
-        return e;
-      };
-      double before = 180;
-      std::vector<Vec3> normals_before;
-      for (uint32_t t : fan[s]) {
-        before = std::min(before, tri_min(t));
-        normals_before.push_back(normal(t));
-      }
-      const double error_before = cell_error();
-      const Vec3 old = out.vertex(s), moved = m.vertex(best);
-      std::copy(moved.begin(), moved.end(), out.positions.begin() + 3 * s);
-      double after = 180;
-      bool turned = false;
-      for (size_t k = 0; k < fan[s].size(); ++k) {
-        after = std::min(after, tri_min(fan[s][k]));
-        const Vec3 nb = normals_before[k], na = normal(fan[s][k]);
-        turned = turned || dot(nb, na) <= 0.5 * norm(nb) * norm(na);
-      }
-      if (after > before + 1e-9 && !turned && cell_error() <= std::max(error_before, tolerance)) {
-        r.sites[s] = best;
-        ++round_moves;
-      } else {
-        std::copy(old.begin(), old.end(), out.positions.begin() + 3 * s);
-      }
-    }
-    moves += round_moves;
-    if (round_moves == 0) break;
-  }
-  return moves;
-}
-
 } // namespace
 
 EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_epsilon,
@@ -513,16 +401,10 @@ EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_e
   net_and_dual(r, o, stage);
   // Moves first, then the flips: in the other order, or with flips on both sides, the worst
   // triangles of the Hausdorff distance grew (armadillo x16 at 20k: +25 percent).
-  if (o.relax_angle > 0) {
-    stage("relax", 0);
-    r.relaxed = relax_small_angles(r, o.relax_angle, 4);
-    if (r.relaxed > 0) { // the cells of the moved sites, for the radii reported
-      FarthestPointSampler cells(r.graph);
-      cells.reset(r.sites);
-      r.owner = cells.owner();
-      r.distance = cells.distance();
-    }
-  }
+  std::vector<uint8_t> fixed(r.sites.size(), 0); // corners stay
+  for (uint32_t c : r.fine.corners)
+    if (auto it = std::find(r.sites.begin(), r.sites.end(), c); it != r.sites.end())
+      fixed[size_t(it - r.sites.begin())] = 1;
   if (o.flip_angle > 0) {
     stage("flips", 0);
     std::vector<uint8_t> keep(r.sites.size()); // edges between two curve sites stay
@@ -531,6 +413,18 @@ EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_e
     FlipOptions fo;
     fo.max_normal_angle = o.flip_angle;
     r.flips = improve_by_flips(r.mesh, keep, fo);
+  }
+  if (o.min_angle > 0) {
+    stage("angles", 0);
+    AngleRepairOptions ao;
+    ao.min_angle = o.min_angle;
+    r.angle_repair = repair_small_angles(r.mesh, r.sites, r.owner, r.fine.mesh, r.graph, fixed, ao);
+  }
+  if (r.angle_repair.moves > 0 || r.angle_repair.collapses > 0) {
+    FarthestPointSampler cells(r.graph); // the cells of the moved sites, for the radii reported
+    cells.reset(r.sites);
+    r.owner = cells.owner();
+    r.distance = cells.distance();
   }
   const SurfaceMesh& m = r.fine.mesh;
   const size_t n = m.vertex_count();

@@ -3,6 +3,8 @@
 // engine: parameters, progress, the report, the Hausdorff measurement.
 #pragma once
 
+#include "angle_repair.hpp"
+
 #include <delone_common/farthest_point_sampling.hpp>
 #include <delone_common/limit_surface.hpp>
 #include <delone_common/mesh_topology.hpp>
@@ -33,8 +35,8 @@ struct EnetOptions {
   size_t adapt = 0;          // error-driven insertion rounds (times 8) after the greedy net
   double error_share = 0.05; // with adapt: the share of the vertex count they place
   size_t smoothing = 1;      // Lloyd steps on the greedy sites
-  double relax_angle = 20;   // vertices of triangles with a smaller angle are moved (0: none)
   double flip_angle = 10;    // angle-improving flips between faces this close to coplanar (0: none)
+  double min_angle = 20;     // triangles with a smaller angle are repaired by local operations (0: none)
 };
 
 // The fine sampling: a refinement of the input (or of a limit surface) with its metric.
@@ -61,7 +63,8 @@ struct EnetResult {
   double packing_radius = 0;    // min distance between two sites
   size_t greedy_sites = 0, seed_sites = 0, repair_sites = 0, repair_rounds = 0, error_sites = 0;
   size_t orphans_repaired = 0, non_disk_repaired = 0, non_manifold_repaired = 0;
-  size_t flips = 0, relaxed = 0;
+  size_t flips = 0;
+  AngleRepairStats angle_repair;
   bool repaired = false; // the dual became a 2-manifold within the rounds
   double metric_area = 0;
 };
