@@ -5,6 +5,7 @@ add_library(delone_plugin_common STATIC
   src/triangle_quality.cpp
   src/surface_sampling.cpp
   src/point_neighbors.cpp
+  src/morton_order.cpp
   src/normal_estimation.cpp
   src/voronoi_poles.cpp
   src/normal_orientation.cpp

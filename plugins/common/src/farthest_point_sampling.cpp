@@ -3,6 +3,8 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <functional>
 #include <limits>
@@ -23,7 +25,7 @@ MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<Metric
     for (int j = 0; j < 3; ++j)
       half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
                          mesh.triangles[3 * t + (j + 2) % 3]};
-  std::sort(half.begin(), half.end());
+  tbb::parallel_sort(half.begin(), half.end());
   std::vector<std::pair<uint64_t, uint8_t>> edges; // key, bit 0: constrained, bit 1: boundary
   edges.reserve(2 * half.size());
   for (size_t i = 0; i < half.size();) {
@@ -34,7 +36,15 @@ MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<Metric
     edges.push_back({half[i].first, uint8_t((c ? 1 : 0) | (j - i == 1 ? 2 : 0))});
     i = j;
   }
-  std::sort(edges.begin(), edges.end());
+  // (edges are in key order: half was sorted)
+  std::vector<double> weight(edges.size());
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, edges.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i != r.end(); ++i) {
+          const uint32_t a = uint32_t(edges[i].first >> 32), b = uint32_t(edges[i].first & 0xffffffffu);
+          weight[i] = metric_length(metric[a], metric[b], sub(mesh.vertex(a), mesh.vertex(b)));
+        }
+      });
   MetricGraph g;
   g.offset.assign(n + 1, 0);
   for (const auto& [e, kind] : edges) {
@@ -49,11 +59,12 @@ MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<Metric
   g.edge_boundary.assign(g.offset[n], 0);
   g.vertex_constrained.assign(n, 0);
   std::vector<uint32_t> fill(g.offset.begin(), g.offset.end() - 1);
-  for (const auto& [e, kind] : edges) {
+  for (size_t i = 0; i < edges.size(); ++i) {
+    const auto [e, kind] = edges[i];
     const uint32_t a = uint32_t(e >> 32), b = uint32_t(e & 0xffffffffu);
     const uint8_t c = kind & 1, boundary = kind >> 1;
     if (c) g.vertex_constrained[a] = g.vertex_constrained[b] = 1;
-    const double w = metric_length(metric[a], metric[b], sub(mesh.vertex(a), mesh.vertex(b)));
+    const double w = weight[i];
     g.target[fill[a]] = b, g.weight[fill[a]] = w, g.edge_constrained[fill[a]] = c,
     g.edge_boundary[fill[a]++] = boundary;
     g.target[fill[b]] = a, g.weight[fill[b]] = w, g.edge_constrained[fill[b]] = c,

@@ -3,6 +3,8 @@
 #include <delone_common/union_find.hpp>
 #include <delone_common/vertex_normals.hpp>
 
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -17,7 +19,7 @@ FeatureEdges feature_edges(const SurfaceMesh& mesh, double feature_angle_degrees
     for (int j = 0; j < 3; ++j)
       half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
                          uint32_t(t)};
-  std::sort(half.begin(), half.end());
+  tbb::parallel_sort(half.begin(), half.end());
   const bool creases = feature_angle_degrees > 0 && feature_angle_degrees < 180;
   const double cos_limit = std::cos(feature_angle_degrees * M_PI / 180);
   for (size_t i = 0; i < half.size();) {

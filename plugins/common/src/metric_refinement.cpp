@@ -1,5 +1,10 @@
 #include <delone_common/metric_refinement.hpp>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 
 namespace delone {
@@ -15,31 +20,51 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
     const Vec3 e = sub(mesh.vertex(a), mesh.vertex(b));
     return dot(e, e);
   };
+  // The buffers live across passes: fresh ones per pass spent most of the refinement in
+  // page faults on large inputs.
+  std::vector<std::pair<uint64_t, uint32_t>> half;
+  std::vector<uint32_t> slot_edge, start, work, mid, out;
+  std::vector<uint64_t> keys, fixed_next;
+  std::vector<uint8_t> split, longest;
+  half.reserve(6 * mesh.triangle_count()); // refinements here about double the triangles
   for (int pass = 0; pass < 64; ++pass) {
     const size_t nt = mesh.triangle_count();
     // Edges of this pass, numbered through a sort: slot_edge[3 t + j] is the edge from corner j.
-    std::vector<std::pair<uint64_t, uint32_t>> half(3 * nt);
-    for (size_t t = 0; t < nt; ++t)
-      for (int j = 0; j < 3; ++j)
-        half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
-                           uint32_t(3 * t + j)};
-    std::sort(half.begin(), half.end());
-    std::vector<uint32_t> slot_edge(3 * nt);
-    std::vector<uint64_t> keys;
+    half.resize(3 * nt);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, nt, 4096), [&](const tbb::blocked_range<size_t>& range) {
+      for (size_t t = range.begin(); t != range.end(); ++t)
+        for (int j = 0; j < 3; ++j)
+          half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
+                             uint32_t(3 * t + j)};
+    });
+    tbb::parallel_sort(half.begin(), half.end());
+    slot_edge.resize(3 * nt);
+    keys.clear();
     for (size_t i = 0; i < half.size(); ++i) {
       if (i == 0 || half[i].first != half[i - 1].first) keys.push_back(half[i].first);
       slot_edge[half[i].second] = uint32_t(keys.size() - 1);
     }
     const size_t ne = keys.size();
-    std::vector<uint8_t> split(ne, 0);
-    size_t marked = 0;
-    for (size_t e = 0; e < ne; ++e)
-      if (length(uint32_t(keys[e] >> 32), uint32_t(keys[e] & 0xffffffffu)) > max_length)
-        split[e] = 1, ++marked;
-    if (marked == 0) break;
+    split.assign(ne, 0);
+    const double longest_edge = tbb::parallel_reduce(
+        tbb::blocked_range<size_t>(0, ne, 4096), 0.0,
+        [&](const tbb::blocked_range<size_t>& range, double m) {
+          for (size_t e = range.begin(); e != range.end(); ++e) {
+            const double l = length(uint32_t(keys[e] >> 32), uint32_t(keys[e] & 0xffffffffu));
+            split[e] = l > max_length;
+            m = std::max(m, l);
+          }
+          return m;
+        },
+        [](double a, double b) { return std::max(a, b); });
+    size_t marked = size_t(std::count(split.begin(), split.end(), uint8_t(1)));
+    if (marked == 0) {
+      r.longest = longest_edge;
+      return r;
+    }
     // Closure: a triangle with a split edge splits its longest edge too (terminates: the marks
     // only move to longer edges).
-    std::vector<uint8_t> longest(nt);
+    longest.resize(nt);
     for (size_t t = 0; t < nt; ++t) {
       double bl = -1;
       for (int j = 0; j < 3; ++j) {
@@ -47,12 +72,12 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
         if (l > bl) bl = l, longest[t] = uint8_t(j);
       }
     }
-    std::vector<uint32_t> start(ne + 1, 0); // edge e's slots: half[start[e] .. start[e + 1])
+    start.assign(ne + 1, 0); // edge e's slots: half[start[e] .. start[e + 1])
     for (size_t i = 0; i < half.size(); ++i)
       ++start[slot_edge[half[i].second] + 1];
     for (size_t e = 0; e < ne; ++e)
       start[e + 1] += start[e];
-    std::vector<uint32_t> work;
+    work.clear();
     for (size_t t = 0; t < nt; ++t)
       if (split[slot_edge[3 * t]] || split[slot_edge[3 * t + 1]] || split[slot_edge[3 * t + 2]])
         work.push_back(uint32_t(t));
@@ -70,8 +95,10 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
       break;
     }
     // Midpoints in edge order (sorted keys: deterministic).
-    std::vector<uint32_t> mid(ne, 0xffffffffu);
-    std::vector<uint64_t> fixed_next;
+    mesh.positions.reserve(mesh.positions.size() + 3 * marked);
+    metric.reserve(metric.size() + marked);
+    mid.assign(ne, 0xffffffffu);
+    fixed_next.clear();
     fixed_next.reserve(constrained.size() + marked);
     for (size_t e = 0; e < ne; ++e) {
       const bool c = std::binary_search(constrained.begin(), constrained.end(), keys[e]);
@@ -96,7 +123,7 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
     std::sort(fixed_next.begin(), fixed_next.end());
     constrained.swap(fixed_next);
     r.added_vertices += marked;
-    std::vector<uint32_t> out;
+    out.clear();
     out.reserve(mesh.triangles.size() * 2);
     auto emit = [&](uint32_t a, uint32_t b, uint32_t c) { out.insert(out.end(), {a, b, c}); };
     for (size_t t = 0; t < nt; ++t) {
@@ -128,6 +155,7 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
     r.passes = size_t(pass + 1);
     if (progress) progress(std::min(1.0, double(pass + 1) / 8));
   }
+  // Stopped by the vertex limit or the pass limit: the longest edge left.
   for (size_t t = 0; t < mesh.triangle_count(); ++t)
     for (int j = 0; j < 3; ++j)
       r.longest = std::max(r.longest, length(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]));

@@ -1,3 +1,4 @@
+#include <delone_common/morton_order.hpp>
 #include <delone_common/point_neighbors.hpp>
 
 #include <nanoflann.hpp>
@@ -48,28 +49,7 @@ NeighborGraph knn_graph(const PointIndex& index, const std::vector<double>& xyz,
   g.d2.resize(n * g.k);
   // Query in Morton (Z-curve) order: consecutive queries then visit the same tree nodes and
   // points, which is several times faster than the input's order for scattered samples.
-  std::vector<uint32_t> order(n);
-  {
-    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    for (size_t i = 0; i < xyz.size(); ++i)
-      lo[i % 3] = std::min(lo[i % 3], xyz[i]), hi[i % 3] = std::max(hi[i % 3], xyz[i]);
-    std::vector<uint64_t> key(n);
-    tbb::parallel_for(size_t(0), n, [&](size_t i) {
-      uint64_t code = 0;
-      for (int k = 0; k < 3; ++k) {
-        const double extent = hi[k] - lo[k];
-        const uint64_t q =
-            extent > 0 ? std::min<uint64_t>(uint64_t((xyz[3 * i + k] - lo[k]) / extent * 2097151.0), 2097151)
-                       : 0;
-        for (int b = 0; b < 21; ++b)
-          code |= ((q >> b) & 1ull) << (3 * b + k);
-      }
-      key[i] = code;
-    });
-    for (uint32_t i = 0; i < n; ++i)
-      order[i] = i;
-    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key[a] < key[b]; });
-  }
+  const std::vector<uint32_t> order = morton_order(xyz);
   const size_t grain = 4096;
   for (size_t begin = 0; begin < n; begin += 64 * grain) {
     const size_t end = std::min(n, begin + 64 * grain);
