@@ -4,7 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <malloc.h>
+
 #include <atomic>
+#include <climits>
 #include <csignal>
 #include <cstdio>
 
@@ -27,6 +30,12 @@ void on_signal(int sig) {
 
 int main(int argc, char** argv) {
   using namespace delone::cli;
+  // One large job per process: freed memory stays in the heap for the next stage's arrays
+  // instead of going back to the kernel (glibc maps blocks over 32 MB afresh each time, and
+  // faulting their pages in again was a fifth of a 1M-triangle remesh). Library hosts keep
+  // their own allocator settings; this is the CLI's choice only.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, INT_MAX);
   CLI::App app{"delone - mesh processing with certified guarantees (epsilon-nets, restricted Delaunay, "
                "Voronoi diagrams, normals)"};
   app.require_subcommand(1);

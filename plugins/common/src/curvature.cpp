@@ -1,4 +1,5 @@
 #include <delone_common/curvature.hpp>
+#include <delone_common/morton_order.hpp>
 
 #include <Eigen/Dense>
 #include <tbb/parallel_for.h>
@@ -51,19 +52,39 @@ CurvatureFrame fit_vertex(const SurfaceMesh& mesh, const std::vector<double>& no
     --degree;
   if (local.size() < size_t(unknowns(2)) + 1) return c;
   const int m = unknowns(degree);
-  Eigen::MatrixXd a(Eigen::Index(local.size()), m);
-  Eigen::VectorXd b(Eigen::Index(local.size()));
-  for (size_t r = 0; r < local.size(); ++r) {
+  // Normal equations in fixed-capacity storage (no allocation per vertex; the scaled local
+  // coordinates keep them well conditioned), QR on the full system where they are singular.
+  using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 15, 15>;
+  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 15, 1>;
+  Small ata = Small::Zero(m, m);
+  SmallVector atb = SmallVector::Zero(m), row(m);
+  auto monomials = [&](const std::array<double, 3>& l) {
     double px[5] = {1, 0, 0, 0, 0}, py[5] = {1, 0, 0, 0, 0};
     for (int d = 1; d <= degree; ++d)
-      px[d] = px[d - 1] * local[r][0], py[d] = py[d - 1] * local[r][1];
+      px[d] = px[d - 1] * l[0], py[d] = py[d - 1] * l[1];
     int col = 0;
     for (int d = 0; d <= degree; ++d)
       for (int j = 0; j <= d; ++j) // x^(d-j) y^j
-        a(Eigen::Index(r), col++) = px[d - j] * py[j];
-    b[Eigen::Index(r)] = local[r][2];
+        row[col++] = px[d - j] * py[j];
+  };
+  for (const auto& l : local) {
+    monomials(l);
+    ata.selfadjointView<Eigen::Lower>().rankUpdate(row);
+    atb += l[2] * row;
   }
-  const Eigen::VectorXd x = a.colPivHouseholderQr().solve(b);
+  const Eigen::LDLT<Small> ldlt(ata.selfadjointView<Eigen::Lower>());
+  SmallVector x = ldlt.solve(atb);
+  const double pivot = ldlt.vectorD().cwiseAbs().minCoeff(), largest = ldlt.vectorD().cwiseAbs().maxCoeff();
+  if (ldlt.info() != Eigen::Success || !(pivot > 1e-12 * largest) || !x.allFinite()) {
+    Eigen::MatrixXd a(Eigen::Index(local.size()), m);
+    Eigen::VectorXd b(Eigen::Index(local.size()));
+    for (size_t r = 0; r < local.size(); ++r) {
+      monomials(local[r]);
+      a.row(Eigen::Index(r)) = row.transpose();
+      b[Eigen::Index(r)] = local[r][2];
+    }
+    x = a.colPivHouseholderQr().solve(b);
+  }
   // Coefficients in scaled units: f(x) = h F(x / h), so f_x = F_x and f_xx = F_xx / h.
   c = shape_operator(t1, t2, nv, x[1], x[2], 2 * x[3] / h, x[4] / h, 2 * x[5] / h);
   if (options.max_curvature > 0) {
@@ -113,18 +134,20 @@ std::vector<CurvatureFrame> estimate_curvature(const SurfaceMesh& mesh, const st
   std::vector<CurvatureFrame> frames(n);
   if (n == 0) return frames;
   const PointIndex index(mesh.positions);
+  // Vertices fitted in Morton order: consecutive k-NN queries walk the same tree nodes.
+  const std::vector<uint32_t> order = morton_order(mesh.positions);
   const size_t k = std::min(std::max<size_t>(options.neighbors, 7), n);
   const size_t block = 1 << 15;
   for (size_t begin = 0; begin < n; begin += block) {
     const size_t end = std::min(n, begin + block);
-    tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 256),
-                      [&](const tbb::blocked_range<size_t>& range) {
-                        std::vector<uint32_t> idx(k);
-                        std::vector<double> d2(k);
-                        std::vector<std::array<double, 3>> local;
-                        for (size_t i = range.begin(); i != range.end(); ++i)
-                          frames[i] = fit_vertex(mesh, normals, index, options, i, k, idx, d2, local);
-                      });
+    tbb::parallel_for(
+        tbb::blocked_range<size_t>(begin, end, 256), [&](const tbb::blocked_range<size_t>& range) {
+          std::vector<uint32_t> idx(k);
+          std::vector<double> d2(k);
+          std::vector<std::array<double, 3>> local;
+          for (size_t o = range.begin(); o != range.end(); ++o)
+            frames[order[o]] = fit_vertex(mesh, normals, index, options, order[o], k, idx, d2, local);
+        });
     if (progress) progress(double(end) / double(n)); // between blocks: on this thread
   }
   return frames;

@@ -7,6 +7,9 @@
 #include <delone_common/plugin_host.hpp>
 #include <delone_common/triangle_quality.hpp>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -35,8 +38,8 @@ constexpr const char* kSchema = R"json({
       "title": "Maximum anisotropy", "description": "Largest stretch of a metric's unit disk; bounds the output's angles (1: isotropic)."},
     "seed": {"type": "integer", "default": 1, "minimum": 0, "maximum": 4294967295,
       "title": "Seed", "description": "Picks the first site; the same seed gives the same output."},
-    "resolution": {"type": "number", "default": 3, "minimum": 1, "maximum": 64,
-      "title": "Resolution", "description": "Fine sampling density: its edges are at most epsilon / resolution in the metric (the input is refined where needed)."},
+    "resolution": {"type": "number", "default": 0, "minimum": 0, "maximum": 64,
+      "title": "Resolution", "description": "Fine sampling density: its edges are at most epsilon / resolution in the metric (the input is refined where needed). 0: automatic, 3, or 2 where the input already has 10 or more vertices per target vertex (large scans: half the time, a few percent more error)."},
     "max_samples": {"type": "integer", "default": 4000000, "minimum": 1000, "maximum": 200000000,
       "title": "Sample limit", "description": "Most vertices of the fine sampling; refinement stops there (reported)."},
     "preserve_boundary": {"type": "boolean", "default": true,
@@ -125,10 +128,20 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
                             std::to_string(before.non_manifold_edges) + " non-manifold edges, " +
                             std::to_string(before.non_manifold_vertices) + " non-manifold vertices and " +
                             std::to_string(before.degenerate_faces) + " faces with a repeated vertex");
-    const QualitySummary input_quality = summarize_quality(input);
-    if (input_quality.degenerate > 0)
-      throw PluginError(DELONE_ERROR_BAD_INPUT, "remesh.enet: the input has " +
-                                                    std::to_string(input_quality.degenerate) +
+    // Zero-area triangles (the angles summarize_quality also measures took a third of this
+    // stage on 1M triangles).
+    const size_t degenerate = tbb::parallel_reduce(
+        tbb::blocked_range<size_t>(0, input.triangle_count(), 4096), size_t(0),
+        [&](const tbb::blocked_range<size_t>& range, size_t count) {
+          for (size_t t = range.begin(); t != range.end(); ++t) {
+            const auto v = input.triangle(t);
+            count += triangle_area(input.vertex(v[0]), input.vertex(v[1]), input.vertex(v[2])) == 0;
+          }
+          return count;
+        },
+        std::plus<>());
+    if (degenerate > 0)
+      throw PluginError(DELONE_ERROR_BAD_INPUT, "remesh.enet: the input has " + std::to_string(degenerate) +
                                                     " zero-area triangles; remove them first");
     const double scale = input.diagonal();
 
@@ -218,6 +231,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         {"fine_sampling",
          {{"vertices", r.fine.mesh.vertex_count()},
           {"initial_vertices", r.fine.input_vertices},
+          {"resolution", r.fine.resolution},
           {"triangles", r.fine.mesh.triangle_count()},
           {"added_vertices", r.fine.refinement.added_vertices},
           {"longest_edge", r.fine.refinement.longest},

@@ -120,7 +120,13 @@ void finish_fine_surface(FineSurface& fine, const SurfaceMesh& input,
   const double eps = o.epsilon > 0 ? o.epsilon : net_epsilon(mu, o.vertices);
   *estimated_epsilon = eps;
   stage("sampling", 0);
-  fine.refinement = refine_to_metric(fine.mesh, fine.metric, fine.constrained, eps / o.resolution,
+  // Automatic: 3, or 2 where the input alone offers 10 or more vertices per site (large scans:
+  // the refinement to 3 doubled the fine sampling there, and so the time, for 15 percent less
+  // error).
+  const double target = o.epsilon > 0 ? mu / (eps / 0.85) / (eps / 0.85) : double(o.vertices);
+  fine.resolution =
+      o.resolution > 0 ? o.resolution : (double(fine.mesh.vertex_count()) >= 10 * target ? 2 : 3);
+  fine.refinement = refine_to_metric(fine.mesh, fine.metric, fine.constrained, eps / fine.resolution,
                                      o.max_samples, [&](double f) { stage("sampling", f); });
   reorder_spatially(fine);
 }
@@ -163,7 +169,8 @@ FineSurface limit_fine_surface(const SurfaceMesh& cage, SubdivisionScheme scheme
   // A grid per ptex face giving the sampling about 3 resolution^2 samples per target vertex.
   const bool loop = scheme == SubdivisionScheme::Loop;
   const size_t ptex = loop ? cage.triangle_count() : 3 * cage.triangle_count();
-  const double wanted = 3 * o.resolution * o.resolution * double(std::max<size_t>(o.vertices, 100));
+  const double resolution = o.resolution > 0 ? o.resolution : 3;
+  const double wanted = 3 * resolution * resolution * double(std::max<size_t>(o.vertices, 100));
   const double per_face = wanted / double(std::max<size_t>(ptex, 1)) * (loop ? 2 : 1);
   const int grid = std::clamp(int(std::ceil(std::sqrt(per_face))), 2, 128);
   LimitSampling limit = sample_limit_surface(cage, scheme, grid);
@@ -172,7 +179,9 @@ FineSurface limit_fine_surface(const SurfaceMesh& cage, SubdivisionScheme scheme
   fine.input_vertices = fine.mesh.vertex_count();
   std::vector<CurvatureFrame> frames = std::move(limit.frames);
   const SurfaceMesh surface = fine.mesh;
-  finish_fine_surface(fine, surface, frames, o, stage, estimated_epsilon);
+  EnetOptions limit_options = o; // the grid above is made for its resolution
+  limit_options.resolution = resolution;
+  finish_fine_surface(fine, surface, frames, limit_options, stage, estimated_epsilon);
   return fine;
 }
 

@@ -26,7 +26,7 @@ struct EnetOptions {
   double max_anisotropy = 2;
   double feature_size_min = 0.002, feature_size_max = 0.1; // graded: F clamped, times diagonal
   uint64_t seed = 1;
-  double resolution = 3; // fine edges at most epsilon / resolution in the metric
+  double resolution = 0; // fine edges at most epsilon / resolution in the metric (0: automatic)
   size_t max_samples = 4000000;
   bool preserve_boundary = true;
   double feature_angle = 75; // degrees; 0 keeps no crease
@@ -46,6 +46,7 @@ struct FineSurface {
   std::vector<uint64_t> constrained; // boundary and crease edges kept
   std::vector<uint32_t> corners;
   size_t input_vertices = 0; // before refinement: the input's, or the limit sampling's
+  double resolution = 3;     // the one used
   MetricRefinement refinement;
 };
 
