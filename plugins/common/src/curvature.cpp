@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <numeric>
 
 namespace delone {
 namespace {
@@ -26,19 +28,19 @@ int unknowns(int degree) {
   return (degree + 1) * (degree + 2) / 2;
 }
 
+// The fit at vertex i over its neighbours idx[0, found) (i among them), the farthest of which
+// is at squared distance max_d2.
 CurvatureFrame fit_vertex(const SurfaceMesh& mesh, const std::vector<double>& normals,
-                          const PointIndex& index, const CurvatureOptions& options, size_t i, size_t k,
-                          std::vector<uint32_t>& idx, std::vector<double>& d2,
-                          std::vector<std::array<double, 3>>& local) {
+                          const CurvatureOptions& options, size_t i, const uint32_t* idx, size_t found,
+                          double max_d2, std::vector<std::array<double, 3>>& local) {
   const Vec3 p = mesh.vertex(i);
   const Vec3 nv = normalized({normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]});
   CurvatureFrame c;
-  if (norm(nv) == 0) return c; // isolated vertex: a flat frame
-  const size_t found = index.knn(p.data(), k, idx.data(), d2.data());
+  if (norm(nv) == 0 || found == 0) return c; // isolated vertex: a flat frame
   const Vec3 t1 = orthogonal(nv), t2 = cross(nv, t1);
   c.normal = nv, c.d1 = t1, c.d2 = t2;
   // Local coordinates, scaled by the neighbourhood radius for a well-conditioned system.
-  const double h = std::sqrt(std::max(d2[found - 1], 1e-300));
+  const double h = std::sqrt(std::max(max_d2, 1e-300));
   local.clear();
   for (size_t j = 0; j < found; ++j) {
     const uint32_t q = idx[j];
@@ -133,10 +135,55 @@ std::vector<CurvatureFrame> estimate_curvature(const SurfaceMesh& mesh, const st
   const size_t n = mesh.vertex_count();
   std::vector<CurvatureFrame> frames(n);
   if (n == 0) return frames;
-  const PointIndex index(mesh.positions);
-  // Vertices fitted in Morton order: consecutive k-NN queries walk the same tree nodes.
-  const std::vector<uint32_t> order = morton_order(mesh.positions);
   const size_t k = std::min(std::max<size_t>(options.neighbors, 7), n);
+  // Neighbourhoods: the k nearest vertices (a kd-tree), or the k nearest of the smallest edge
+  // ring around the vertex holding k (a mesh's own neighbourhood: no tree, and never the far
+  // side of a thin part; 3x faster on 1M triangles).
+  std::unique_ptr<PointIndex> index;
+  std::vector<uint32_t> start, adjacent;
+  if (options.neighborhood == CurvatureNeighborhood::Nearest) {
+    index = std::make_unique<PointIndex>(mesh.positions);
+  } else {
+    start.assign(n + 1, 0);
+    for (uint32_t v : mesh.triangles)
+      start[v + 1] += 2;
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    adjacent.resize(start[n]);
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (size_t t = 0; t < mesh.triangle_count(); ++t)
+      for (int j = 0; j < 3; ++j) {
+        const uint32_t v = mesh.triangles[3 * t + j];
+        adjacent[fill[v]++] = mesh.triangles[3 * t + (j + 1) % 3];
+        adjacent[fill[v]++] = mesh.triangles[3 * t + (j + 2) % 3];
+      }
+  }
+  auto rings = [&](uint32_t i, std::vector<uint32_t>& idx, std::vector<double>& d2) {
+    idx.assign(1, i);
+    for (size_t ring_start = 0, ring = 0; idx.size() < k && ring < 6 && ring_start < idx.size(); ++ring) {
+      const size_t ring_end = idx.size();
+      for (size_t r = ring_start; r < ring_end; ++r)
+        for (uint32_t e = start[idx[r]]; e < start[idx[r] + 1]; ++e)
+          if (std::find(idx.begin(), idx.end(), adjacent[e]) == idx.end()) idx.push_back(adjacent[e]);
+      ring_start = ring_end;
+    }
+    const Vec3 p = mesh.vertex(i);
+    std::vector<std::pair<double, uint32_t>> by_distance(idx.size());
+    for (size_t r = 0; r < idx.size(); ++r) {
+      const Vec3 e = sub(mesh.vertex(idx[r]), p);
+      by_distance[r] = {dot(e, e), idx[r]};
+    }
+    const size_t found = std::min(k, by_distance.size());
+    std::nth_element(by_distance.begin(), by_distance.begin() + long(found) - 1, by_distance.end());
+    idx.resize(found), d2.resize(found);
+    double farthest = 0;
+    for (size_t r = 0; r < found; ++r) {
+      idx[r] = by_distance[r].second, d2[r] = by_distance[r].first;
+      farthest = std::max(farthest, d2[r]);
+    }
+    return farthest;
+  };
+  // Vertices fitted in Morton order: consecutive neighbourhoods share memory (and tree nodes).
+  const std::vector<uint32_t> order = morton_order(mesh.positions);
   const size_t block = 1 << 15;
   for (size_t begin = 0; begin < n; begin += block) {
     const size_t end = std::min(n, begin + block);
@@ -145,8 +192,18 @@ std::vector<CurvatureFrame> estimate_curvature(const SurfaceMesh& mesh, const st
           std::vector<uint32_t> idx(k);
           std::vector<double> d2(k);
           std::vector<std::array<double, 3>> local;
-          for (size_t o = range.begin(); o != range.end(); ++o)
-            frames[order[o]] = fit_vertex(mesh, normals, index, options, order[o], k, idx, d2, local);
+          for (size_t o = range.begin(); o != range.end(); ++o) {
+            const uint32_t i = order[o];
+            if (index) {
+              idx.resize(k), d2.resize(k);
+              const size_t found = index->knn(mesh.vertex(i).data(), k, idx.data(), d2.data());
+              frames[i] =
+                  fit_vertex(mesh, normals, options, i, idx.data(), found, found ? d2[found - 1] : 0, local);
+            } else {
+              const double farthest = rings(i, idx, d2);
+              frames[i] = fit_vertex(mesh, normals, options, i, idx.data(), idx.size(), farthest, local);
+            }
+          }
         });
     if (progress) progress(double(end) / double(n)); // between blocks: on this thread
   }

@@ -26,6 +26,8 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
   std::vector<uint32_t> slot_edge, start, work, mid, out;
   std::vector<uint64_t> keys, fixed_next;
   std::vector<uint8_t> split, longest;
+  std::vector<double> edge_length;
+  std::vector<uint32_t> fresh;             // triangles made by this pass's splits
   half.reserve(6 * mesh.triangle_count()); // refinements here about double the triangles
   for (int pass = 0; pass < 64; ++pass) {
     const size_t nt = mesh.triangle_count();
@@ -46,20 +48,16 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
     }
     const size_t ne = keys.size();
     split.assign(ne, 0);
-    const double longest_edge = tbb::parallel_reduce(
-        tbb::blocked_range<size_t>(0, ne, 4096), 0.0,
-        [&](const tbb::blocked_range<size_t>& range, double m) {
-          for (size_t e = range.begin(); e != range.end(); ++e) {
-            const double l = length(uint32_t(keys[e] >> 32), uint32_t(keys[e] & 0xffffffffu));
-            split[e] = l > max_length;
-            m = std::max(m, l);
-          }
-          return m;
-        },
-        [](double a, double b) { return std::max(a, b); });
+    edge_length.resize(ne);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, ne, 4096), [&](const tbb::blocked_range<size_t>& range) {
+      for (size_t e = range.begin(); e != range.end(); ++e) {
+        edge_length[e] = length(uint32_t(keys[e] >> 32), uint32_t(keys[e] & 0xffffffffu));
+        split[e] = edge_length[e] > max_length;
+      }
+    });
     size_t marked = size_t(std::count(split.begin(), split.end(), uint8_t(1)));
     if (marked == 0) {
-      r.longest = longest_edge;
+      r.longest = *std::max_element(edge_length.begin(), edge_length.end());
       return r;
     }
     // Closure: a triangle with a split edge splits its longest edge too (terminates: the marks
@@ -123,8 +121,13 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
     std::sort(fixed_next.begin(), fixed_next.end());
     constrained.swap(fixed_next);
     r.added_vertices += marked;
+    // The edges that stay: all at most max_length.
+    double kept = 0;
+    for (size_t e = 0; e < ne; ++e)
+      if (!split[e]) kept = std::max(kept, edge_length[e]);
     out.clear();
     out.reserve(mesh.triangles.size() * 2);
+    fresh.clear();
     auto emit = [&](uint32_t a, uint32_t b, uint32_t c) { out.insert(out.end(), {a, b, c}); };
     for (size_t t = 0; t < nt; ++t) {
       const uint32_t* v = &mesh.triangles[3 * t];
@@ -133,6 +136,7 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
         emit(v[0], v[1], v[2]);
         continue;
       }
+      const uint32_t first = uint32_t(out.size() / 3);
       const int j = longest[t];
       const uint32_t v0 = v[j], v1 = v[(j + 1) % 3], v2 = v[(j + 2) % 3];
       const uint32_t m = mid[e[j]];
@@ -150,10 +154,28 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
       } else {
         emit(m, v1, v2);
       }
+      for (uint32_t f = first; f < out.size() / 3; ++f)
+        fresh.push_back(f);
     }
     mesh.triangles.swap(out);
     r.passes = size_t(pass + 1);
     if (progress) progress(std::min(1.0, double(pass + 1) / 8));
+    // Only the new triangles' edges can still be too long: when none is, no further pass
+    // (which would sort every edge again only to find nothing to split).
+    const double made = tbb::parallel_reduce(
+        tbb::blocked_range<size_t>(0, fresh.size(), 4096), 0.0,
+        [&](const tbb::blocked_range<size_t>& range, double m) {
+          for (size_t i = range.begin(); i != range.end(); ++i)
+            for (int j = 0; j < 3; ++j)
+              m = std::max(
+                  m, length(mesh.triangles[3 * fresh[i] + j], mesh.triangles[3 * fresh[i] + (j + 1) % 3]));
+          return m;
+        },
+        [](double a, double b) { return std::max(a, b); });
+    if (made <= max_length) {
+      r.longest = std::max(kept, made);
+      return r;
+    }
   }
   // Stopped by the vertex limit or the pass limit: the longest edge left.
   for (size_t t = 0; t < mesh.triangle_count(); ++t)

@@ -1,5 +1,8 @@
 #include <delone_common/vertex_normals.hpp>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -10,14 +13,59 @@ namespace delone {
 
 std::vector<Vec3> face_normals(const SurfaceMesh& mesh) {
   std::vector<Vec3> normal(mesh.triangle_count());
-  for (size_t f = 0; f < normal.size(); ++f) {
-    const auto t = mesh.triangle(f);
-    const Vec3 n =
-        cross(sub(mesh.vertex(t[1]), mesh.vertex(t[0])), sub(mesh.vertex(t[2]), mesh.vertex(t[0])));
-    const double l = norm(n);
-    normal[f] = l > 0 ? scale(1.0 / l, n) : Vec3{0, 0, 0};
-  }
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, normal.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t f = r.begin(); f != r.end(); ++f) {
+          const auto t = mesh.triangle(f);
+          const Vec3 n =
+              cross(sub(mesh.vertex(t[1]), mesh.vertex(t[0])), sub(mesh.vertex(t[2]), mesh.vertex(t[0])));
+          const double l = norm(n);
+          normal[f] = l > 0 ? scale(1.0 / l, n) : Vec3{0, 0, 0};
+        }
+      });
   return normal;
+}
+
+std::vector<double> unsplit_vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting) {
+  const size_t nv = mesh.vertex_count();
+  const std::vector<Vec3> face_normal = face_normals(mesh);
+  // Corners by vertex, then a gather per vertex (no write conflicts, same sums in any order
+  // of threads: the corners of a vertex are summed in face order).
+  std::vector<uint32_t> start(nv + 1, 0);
+  for (uint32_t v : mesh.triangles)
+    ++start[v + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<uint32_t> corners(mesh.triangles.size());
+  {
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (size_t i = 0; i < mesh.triangles.size(); ++i)
+      corners[fill[mesh.triangles[i]]++] = uint32_t(i);
+  }
+  std::vector<double> normals(3 * nv, 0.0);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nv, 2048), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t v = r.begin(); v != r.end(); ++v) {
+      Vec3 sum{0, 0, 0};
+      for (uint32_t i = start[v]; i < start[v + 1]; ++i) {
+        const uint32_t f = corners[i] / 3, c = corners[i] % 3;
+        const auto t = mesh.triangle(f);
+        double w = 1;
+        if (weighting == NormalWeighting::Area) {
+          w = 0.5 * norm(cross(sub(mesh.vertex(t[1]), mesh.vertex(t[0])),
+                               sub(mesh.vertex(t[2]), mesh.vertex(t[0]))));
+        } else if (weighting == NormalWeighting::Angle) {
+          const Vec3 a = sub(mesh.vertex(t[(c + 1) % 3]), mesh.vertex(t[c]));
+          const Vec3 b = sub(mesh.vertex(t[(c + 2) % 3]), mesh.vertex(t[c]));
+          w = std::atan2(norm(cross(a, b)), dot(a, b));
+        }
+        sum = add(sum, scale(w, face_normal[f]));
+      }
+      const double l = norm(sum);
+      if (l > 0)
+        for (int k = 0; k < 3; ++k)
+          normals[3 * v + size_t(k)] = sum[size_t(k)] / l;
+    }
+  });
+  return normals;
 }
 
 VertexNormals vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting,

@@ -31,6 +31,13 @@ double net_epsilon(double mu, size_t n) {
   return 0.85 * std::sqrt(mu / double(std::max<size_t>(n, 1)));
 }
 
+// An input that alone offers 10 or more vertices per site (a large scan remeshed coarsely):
+// its own vertices resolve the metric, so the fine sampling needs less refinement and the
+// jets can take their neighbours from the edge rings.
+bool dense_input(size_t input_vertices, double target) {
+  return double(input_vertices) >= 10 * target;
+}
+
 double surface_area(const SurfaceMesh& m) {
   double a = 0;
   for (size_t t = 0; t < m.triangle_count(); ++t) {
@@ -108,8 +115,9 @@ void finish_fine_surface(FineSurface& fine, const SurfaceMesh& input,
   if (o.metric == MetricKind::Graded)
     feature = lipschitz_feature_size(input, frames, o.feature_size_min * diag, o.feature_size_max * diag);
   fine.metric.resize(frames.size());
-  for (size_t i = 0; i < frames.size(); ++i)
+  tbb::parallel_for(size_t(0), frames.size(), [&](size_t i) {
     fine.metric[i] = metric_tensor(frames[i], mo, feature.empty() ? 1.0 : feature[i]);
+  });
 
   stage("features", 0);
   const FeatureEdges features = feature_edges(input, o.feature_angle, o.preserve_boundary);
@@ -139,11 +147,15 @@ FineSurface mesh_fine_surface(const SurfaceMesh& input, const EnetOptions& o, co
   fine.mesh = input;
   fine.input_vertices = input.vertex_count();
   stage("curvature", 0);
-  const std::vector<double> normals = vertex_normals(input, NormalWeighting::Angle, 0).normals;
+  const std::vector<double> normals = unsplit_vertex_normals(input, NormalWeighting::Angle);
   std::vector<CurvatureFrame> frames(input.vertex_count());
   if (o.metric != MetricKind::Euclidean) {
     CurvatureOptions co;
     co.neighbors = o.curvature_neighbors;
+    // On coarse inputs the nearest vertices in space fit better (elephant at 5k: 0.23 against
+    // 0.30 percent Hausdorff with rings); on dense ones rings are as good and 3x faster.
+    if (o.epsilon <= 0 && dense_input(input.vertex_count(), double(o.vertices)))
+      co.neighborhood = CurvatureNeighborhood::Rings;
     // A radius of curvature below two mean edge lengths is not resolved by the input (noise
     // or a crease, kept by the constraints instead), nor one below the output's spacing
     // sqrt(area / n) by the output: clamped to the larger of the two radii.

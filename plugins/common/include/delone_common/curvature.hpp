@@ -17,8 +17,11 @@ struct CurvatureFrame {
   double k1 = 0, k2 = 0;
 };
 
+enum class CurvatureNeighborhood { Nearest, Rings };
+
 struct CurvatureOptions {
-  size_t neighbors = 24;    // nearest vertices fitted, the vertex included
+  size_t neighbors = 24; // nearest vertices fitted, the vertex included
+  CurvatureNeighborhood neighborhood = CurvatureNeighborhood::Nearest; // in space, or of the edge rings
   int degree = 2;           // jet degree, 2..4 (lowered where a neighbourhood is too small)
   double max_curvature = 0; // |k| is clamped to this when > 0 (noise, creases)
 };

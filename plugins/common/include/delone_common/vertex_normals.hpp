@@ -26,4 +26,8 @@ struct VertexNormals {
 VertexNormals vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting,
                              double feature_angle_degrees);
 
+// The same without splitting (one normal per vertex, 3 per vertex; zero where no face has
+// area), computed in parallel without copying the mesh: for large inputs.
+std::vector<double> unsplit_vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting);
+
 } // namespace delone
