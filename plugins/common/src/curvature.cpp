@@ -2,6 +2,7 @@
 #include <delone_common/morton_order.hpp>
 
 #include <Eigen/Dense>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -157,23 +158,37 @@ std::vector<CurvatureFrame> estimate_curvature(const SurfaceMesh& mesh, const st
         adjacent[fill[v]++] = mesh.triangles[3 * t + (j + 2) % 3];
       }
   }
+  // Per thread: a visit stamp per vertex (no search of the ring gathered so far) and buffers.
+  struct RingScratch {
+    std::vector<uint32_t> stamp;
+    uint32_t generation = 0;
+    std::vector<std::pair<double, uint32_t>> by_distance;
+  };
+  tbb::enumerable_thread_specific<RingScratch> scratch;
   auto rings = [&](uint32_t i, std::vector<uint32_t>& idx, std::vector<double>& d2) {
+    RingScratch& rs = scratch.local();
+    if (rs.stamp.size() != n) rs.stamp.assign(n, 0), rs.generation = 0;
+    if (++rs.generation == 0) std::fill(rs.stamp.begin(), rs.stamp.end(), 0), rs.generation = 1;
     idx.assign(1, i);
+    rs.stamp[i] = rs.generation;
     for (size_t ring_start = 0, ring = 0; idx.size() < k && ring < 6 && ring_start < idx.size(); ++ring) {
       const size_t ring_end = idx.size();
       for (size_t r = ring_start; r < ring_end; ++r)
         for (uint32_t e = start[idx[r]]; e < start[idx[r] + 1]; ++e)
-          if (std::find(idx.begin(), idx.end(), adjacent[e]) == idx.end()) idx.push_back(adjacent[e]);
+          if (rs.stamp[adjacent[e]] != rs.generation)
+            rs.stamp[adjacent[e]] = rs.generation, idx.push_back(adjacent[e]);
       ring_start = ring_end;
     }
     const Vec3 p = mesh.vertex(i);
-    std::vector<std::pair<double, uint32_t>> by_distance(idx.size());
+    auto& by_distance = rs.by_distance;
+    by_distance.resize(idx.size());
     for (size_t r = 0; r < idx.size(); ++r) {
       const Vec3 e = sub(mesh.vertex(idx[r]), p);
       by_distance[r] = {dot(e, e), idx[r]};
     }
     const size_t found = std::min(k, by_distance.size());
-    std::nth_element(by_distance.begin(), by_distance.begin() + long(found) - 1, by_distance.end());
+    if (found < by_distance.size())
+      std::nth_element(by_distance.begin(), by_distance.begin() + long(found) - 1, by_distance.end());
     idx.resize(found), d2.resize(found);
     double farthest = 0;
     for (size_t r = 0; r < found; ++r) {

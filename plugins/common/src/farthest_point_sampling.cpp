@@ -86,8 +86,7 @@ void FarthestPointSampler::relax(uint32_t u, double d) {
     if (nd < dist_[w]) {
       dist_[w] = nd;
       owner_[w] = owner_[u];
-      queue_.push_back({nd, w});
-      std::push_heap(queue_.begin(), queue_.end(), std::greater<>());
+      queue_.push(nd, w);
     }
   }
 }
@@ -97,16 +96,13 @@ size_t FarthestPointSampler::insert(uint32_t v) {
   insertion_radius_.push_back(dist_[v]);
   sites_.push_back(v);
   size_t changed = 0;
-  auto greater = std::greater<>();
   queue_.clear();
   settled_.clear();
   dist_[v] = 0;
   owner_[v] = site;
-  queue_.push_back({0.0, v});
+  queue_.push(0.0, v);
   while (!queue_.empty()) {
-    std::pop_heap(queue_.begin(), queue_.end(), greater);
-    const auto [d, u] = queue_.back();
-    queue_.pop_back();
+    const auto [d, u] = queue_.pop();
     if (d > dist_[u] || owner_[u] != site) continue;
     ++changed;
     settled_.push_back(u);
@@ -142,18 +138,15 @@ void FarthestPointSampler::reset(const std::vector<uint32_t>& sites) {
   std::fill(owner_.begin(), owner_.end(), kNone);
   sites_ = sites;
   insertion_radius_.assign(sites.size(), kInf);
-  auto greater = std::greater<>();
   queue_.clear();
-  for (uint32_t s = 0; s < sites.size(); ++s) {
+  // Pushed last first: the first site comes out first among the zero keys.
+  for (uint32_t s = uint32_t(sites.size()); s-- > 0;) {
     dist_[sites[s]] = 0;
     owner_[sites[s]] = s;
-    queue_.push_back({0.0, sites[s]});
+    queue_.push(0.0, sites[s]);
   }
-  std::make_heap(queue_.begin(), queue_.end(), greater);
   while (!queue_.empty()) {
-    std::pop_heap(queue_.begin(), queue_.end(), greater);
-    const auto [d, u] = queue_.back();
-    queue_.pop_back();
+    const auto [d, u] = queue_.pop();
     if (d > dist_[u]) continue;
     relax(u, d);
   }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <delone_common/metric_refinement.hpp>
+#include <delone_common/radix_heap.hpp>
 
 #include <cstdint>
 #include <vector>
@@ -58,9 +59,9 @@ private:
   std::vector<uint32_t> owner_;
   std::vector<uint32_t> sites_;
   std::vector<double> insertion_radius_;
-  std::vector<std::pair<double, uint32_t>> queue_; // Dijkstra's min-heap, reused
-  std::vector<std::pair<double, uint32_t>> far_;   // lazy max-heap of (distance, vertex)
-  std::vector<uint32_t> settled_;                  // the last insertion's new cell
+  RadixHeap queue_;                              // Dijkstra's queue, reused
+  std::vector<std::pair<double, uint32_t>> far_; // lazy max-heap of (distance, vertex)
+  std::vector<uint32_t> settled_;                // the last insertion's new cell
 };
 
 // Distance from each site to the nearest other site (Dijkstra from the site, stopped at the
