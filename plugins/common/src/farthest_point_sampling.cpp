@@ -189,18 +189,15 @@ std::vector<double> nearest_site_distances(const MetricGraph& g, const std::vect
                       // One distance array per thread, reset sparsely after each site.
                       std::vector<double>& dist = scratch.local();
                       if (dist.size() != n) dist.assign(n, kInf);
-                      std::vector<std::pair<double, uint32_t>> queue;
-                      auto greater = std::greater<>();
+                      RadixHeap queue;
                       for (size_t s = r.begin(); s != r.end(); ++s) {
                         queue.clear();
                         std::vector<uint32_t> seen;
                         dist[sites[s]] = 0;
                         seen.push_back(sites[s]);
-                        queue.push_back({0.0, sites[s]});
+                        queue.push(0.0, sites[s]);
                         while (!queue.empty()) {
-                          std::pop_heap(queue.begin(), queue.end(), greater);
-                          const auto [d, u] = queue.back();
-                          queue.pop_back();
+                          const auto [d, u] = queue.pop();
                           if (d > dist[u]) continue;
                           if (site_of[u] >= 0 && size_t(site_of[u]) != s) {
                             result[s] = d;
@@ -213,8 +210,7 @@ std::vector<double> nearest_site_distances(const MetricGraph& g, const std::vect
                             if (nd < dist[w]) {
                               if (dist[w] == kInf) seen.push_back(w);
                               dist[w] = nd;
-                              queue.push_back({nd, w});
-                              std::push_heap(queue.begin(), queue.end(), greater);
+                              queue.push(nd, w);
                             }
                           }
                         }
