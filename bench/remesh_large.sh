@@ -3,11 +3,14 @@
 # 832k triangles; refined_elephant: 1.42M), through remesh.enet (curvature metric; time without
 # the report's own Hausdorff measurement, as the peers have none) and CGAL's isotropic
 # remeshing and Mesh_3 (sequential and parallel), each tuned to the count.
-# Usage: bash bench/remesh_large.sh [BUILD_DIR] [TARGET]
+# Each tool runs REPEATS times (default 3) at its tuned setting; the median is reported (this
+# machine's speed drifts by 20-30 percent over minutes), the fastest in brackets.
+# Usage: REPEATS=3 bash bench/remesh_large.sh [BUILD_DIR] [TARGET]
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$here/build}"
 n="${2:-20000}"
+repeats="${REPEATS:-3}"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 cli="$build/bin/delone"
@@ -25,13 +28,17 @@ for model in armadillo refined_elephant; do
   "$build/bin/delone_bench_split" "$build/testdata/data/meshes/$model.off" "$tmp/$model.off" 2 >/dev/null
   mesh="$tmp/$model.off"
   tris=$("$cli" info --json "$mesh" | $py -c "import json,sys; print(json.load(sys.stdin)['triangles'])")
-  "$cli" run remesh.enet -i "$mesh" -o "$tmp/d.off" --set vertices=$n --set hausdorff_samples=0 \
-    --report "$tmp/d.json" --progress none >/dev/null
-  t=$($py -c "import json; print(round(json.load(open('$tmp/d.json'))['timings']['total'], 2))")
+  times=()
+  for ((i = 0; i < repeats; i++)); do
+    "$cli" run remesh.enet -i "$mesh" -o "$tmp/d.off" --set vertices=$n --set hausdorff_samples=0 \
+      --report "$tmp/d.json" --progress none >/dev/null
+    times+=("$($py -c "import json; print(json.load(open('$tmp/d.json'))['timings']['total'])")")
+  done
+  t=$($py -c "import sys; t=sorted(map(float, sys.argv[1:])); print('%.2f (%.2f)' % (t[len(t)//2], t[0]))" "${times[@]}")
   echo "| $model x16 | $tris | Delone curvature | $t | $(measure "$tmp/d.off" "$mesh") |"
   for mode in isotropic mesh3 mesh3-parallel; do
-    out=$("$build/bin/delone_bench_remesh_cgal" "$mesh" $mode "$n" "$tmp/p.off")
-    t=$($py -c "import json,sys; print(json.loads(sys.argv[1])['seconds'])" "$out")
+    out=$("$build/bin/delone_bench_remesh_cgal" "$mesh" $mode "$n" "$tmp/p.off" "$repeats")
+    t=$($py -c "import json,sys; r=json.loads(sys.argv[1]); print('%.2f (%.2f)' % (r['seconds'], r['fastest']))" "$out")
     echo "| $model x16 | $tris | CGAL $mode | $t | $(measure "$tmp/p.off" "$mesh") |"
   done
 done

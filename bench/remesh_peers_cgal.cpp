@@ -21,10 +21,13 @@
 #include <CGAL/facets_in_complex_3_to_triangle_mesh.h>
 #include <CGAL/make_mesh_3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <vector>
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
@@ -72,8 +75,8 @@ template <class Tag> Run mesh3(const Polyhedron& poly, double size, const char* 
 }
 
 int main(int argc, char** argv) {
-  if (argc != 5) {
-    std::fprintf(stderr, "usage: %s MESH.off isotropic|mesh3|mesh3-parallel TARGET OUT.off\n", argv[0]);
+  if (argc != 5 && argc != 6) {
+    std::fprintf(stderr, "usage: %s MESH.off isotropic|mesh3|mesh3-parallel TARGET OUT.off [REPEATS]\n", argv[0]);
     return 2;
   }
   const std::string mode = argv[2];
@@ -102,8 +105,16 @@ int main(int argc, char** argv) {
     if (std::abs(double(r.vertices) - target) <= 0.02 * target) break;
     length *= std::sqrt(double(r.vertices) / target);
   }
-  r = once(length, argv[4]);
-  std::printf("{\"peer\": \"%s\", \"seconds\": %.3f, \"vertices\": %zu, \"parameter\": %.6g}\n", mode.c_str(),
-              r.seconds, r.vertices, length);
+  // The timed runs at the size found: the median of REPEATS (default 1), and the fastest.
+  const int repeats = argc == 6 ? std::max(1, std::atoi(argv[5])) : 1;
+  std::vector<double> seconds;
+  for (int i = 0; i < repeats; ++i) {
+    r = once(length, argv[4]);
+    seconds.push_back(r.seconds);
+  }
+  std::sort(seconds.begin(), seconds.end());
+  std::printf("{\"peer\": \"%s\", \"seconds\": %.3f, \"fastest\": %.3f, \"runs\": %d, \"vertices\": %zu, "
+              "\"parameter\": %.6g}\n",
+              mode.c_str(), seconds[seconds.size() / 2], seconds.front(), repeats, r.vertices, length);
   return 0;
 }
