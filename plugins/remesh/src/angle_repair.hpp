@@ -17,7 +17,7 @@ struct AngleRepairOptions {
   double min_angle = 20;        // degrees: triangles below it are worked on
   double max_normal_angle = 30; // degrees between a flip's two new triangles
   double error_share = 0.9;     // a cell's error may grow to this share of the worst cell's
-  double collapse_share = 0.03; // collapses may remove this share of the vertices; splits
+  double collapse_share = 0.25; // collapses may remove this share of the vertices; splits
                                 // of the worst-approximated cells' edges then restore the count
   int rounds = 12;
 };
