@@ -26,37 +26,53 @@ std::vector<Vec3> face_normals(const SurfaceMesh& mesh) {
   return normal;
 }
 
+namespace {
+
+// Corners (3 face + corner) of each vertex in face order: corners[start[v] .. start[v + 1]).
+struct VertexCorners {
+  std::vector<uint32_t> start, corners;
+};
+VertexCorners corners_by_vertex(const SurfaceMesh& mesh) {
+  const size_t nv = mesh.vertex_count();
+  VertexCorners c;
+  c.start.assign(nv + 1, 0);
+  for (uint32_t v : mesh.triangles)
+    ++c.start[v + 1];
+  std::partial_sum(c.start.begin(), c.start.end(), c.start.begin());
+  c.corners.resize(mesh.triangles.size());
+  std::vector<uint32_t> fill(c.start.begin(), c.start.end() - 1);
+  for (size_t i = 0; i < mesh.triangles.size(); ++i)
+    c.corners[fill[mesh.triangles[i]]++] = uint32_t(i);
+  return c;
+}
+
+// The weight of face f's normal at its corner c.
+double corner_weight(const SurfaceMesh& mesh, NormalWeighting weighting, size_t f, int c) {
+  const auto t = mesh.triangle(f);
+  if (weighting == NormalWeighting::Uniform) return 1.0;
+  if (weighting == NormalWeighting::Area)
+    return 0.5 *
+           norm(cross(sub(mesh.vertex(t[1]), mesh.vertex(t[0])), sub(mesh.vertex(t[2]), mesh.vertex(t[0]))));
+  const Vec3 u = sub(mesh.vertex(t[(c + 1) % 3]), mesh.vertex(t[c]));
+  const Vec3 v = sub(mesh.vertex(t[(c + 2) % 3]), mesh.vertex(t[c]));
+  return std::atan2(norm(cross(u, v)), dot(u, v));
+}
+
+} // namespace
+
 std::vector<double> unsplit_vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting) {
   const size_t nv = mesh.vertex_count();
   const std::vector<Vec3> face_normal = face_normals(mesh);
-  // Corners by vertex, then a gather per vertex (no write conflicts, same sums in any order
-  // of threads: the corners of a vertex are summed in face order).
-  std::vector<uint32_t> start(nv + 1, 0);
-  for (uint32_t v : mesh.triangles)
-    ++start[v + 1];
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<uint32_t> corners(mesh.triangles.size());
-  {
-    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-    for (size_t i = 0; i < mesh.triangles.size(); ++i)
-      corners[fill[mesh.triangles[i]]++] = uint32_t(i);
-  }
+  // A gather per vertex: no write conflicts, and the corners of a vertex are summed in face
+  // order whatever the threads.
+  const VertexCorners vc = corners_by_vertex(mesh);
   std::vector<double> normals(3 * nv, 0.0);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nv, 2048), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t v = r.begin(); v != r.end(); ++v) {
       Vec3 sum{0, 0, 0};
-      for (uint32_t i = start[v]; i < start[v + 1]; ++i) {
-        const uint32_t f = corners[i] / 3, c = corners[i] % 3;
-        const auto t = mesh.triangle(f);
-        double w = 1;
-        if (weighting == NormalWeighting::Area) {
-          w = 0.5 * norm(cross(sub(mesh.vertex(t[1]), mesh.vertex(t[0])),
-                               sub(mesh.vertex(t[2]), mesh.vertex(t[0]))));
-        } else if (weighting == NormalWeighting::Angle) {
-          const Vec3 a = sub(mesh.vertex(t[(c + 1) % 3]), mesh.vertex(t[c]));
-          const Vec3 b = sub(mesh.vertex(t[(c + 2) % 3]), mesh.vertex(t[c]));
-          w = std::atan2(norm(cross(a, b)), dot(a, b));
-        }
+      for (uint32_t i = vc.start[v]; i < vc.start[v + 1]; ++i) {
+        const uint32_t f = vc.corners[i] / 3, c = vc.corners[i] % 3;
+        const double w = corner_weight(mesh, weighting, f, int(c));
         sum = add(sum, scale(w, face_normal[f]));
       }
       const double l = norm(sum);
@@ -72,28 +88,8 @@ VertexNormals vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting,
                              double feature_angle_degrees) {
   const size_t nv = mesh.vertex_count();
   const std::vector<Vec3> face_normal = face_normals(mesh);
-  auto corner_weight = [&](size_t f, int c) {
-    const auto t = mesh.triangle(f);
-    if (weighting == NormalWeighting::Uniform) return 1.0;
-    if (weighting == NormalWeighting::Area)
-      return 0.5 * norm(cross(sub(mesh.vertex(t[1]), mesh.vertex(t[0])),
-                              sub(mesh.vertex(t[2]), mesh.vertex(t[0]))));
-    const Vec3 u = sub(mesh.vertex(t[(c + 1) % 3]), mesh.vertex(t[c]));
-    const Vec3 v = sub(mesh.vertex(t[(c + 2) % 3]), mesh.vertex(t[c]));
-    return std::atan2(norm(cross(u, v)), dot(u, v));
-  };
-
-  // Faces around each vertex.
-  std::vector<uint32_t> start(nv + 1, 0);
-  for (uint32_t v : mesh.triangles)
-    ++start[v + 1];
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<uint32_t> corners(mesh.triangles.size()); // face * 3 + corner
-  {
-    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-    for (size_t i = 0; i < mesh.triangles.size(); ++i)
-      corners[fill[mesh.triangles[i]]++] = uint32_t(i);
-  }
+  const VertexCorners vc = corners_by_vertex(mesh);
+  const std::vector<uint32_t>&start = vc.start, &corners = vc.corners;
 
   VertexNormals out;
   out.mesh = mesh;
@@ -146,7 +142,7 @@ VertexNormals vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting,
       }
       const uint32_t f = corners[i] / 3, c = corners[i] % 3;
       out.mesh.triangles[3 * f + c] = target;
-      const double w = corner_weight(f, int(c));
+      const double w = corner_weight(mesh, weighting, f, int(c));
       for (int k = 0; k < 3; ++k)
         out.normals[3 * target + k] += w * face_normal[f][k];
     }

@@ -486,16 +486,15 @@ private:
       edges.push_back({-norm(sub(position(q), position(s))), q});
     std::sort(edges.begin(), edges.end());
     for (const auto& [l, q] : edges) {
-      // The triangle with s -> q in its winding.
+      // The triangle with s -> q in its winding (the other side is split with it).
       for (uint32_t t : fan_[s]) {
         const auto v = corners(t);
-        for (int j = 0; j < 3; ++j)
-          if (v[size_t(j)] == s && v[size_t(j + 1) % 3] == q) {
-            if (split(t, j)) return true;
-            goto next_edge;
-          }
+        const int j = int(std::find(v.begin(), v.end(), s) - v.begin());
+        if (v[size_t(j + 1) % 3] == q) {
+          if (split(t, j)) return true;
+          break;
+        }
       }
-    next_edge:;
     }
     return false;
   }
