@@ -146,6 +146,26 @@ TEST_F(Oracle, ClosestPointsMatchBruteForce) {
   }
 }
 
+// Points on the mesh's own vertices and a float's resolution beside them (an output vertex
+// moved by next to nothing): the distance is found, not infinite (a zero search radius let Embree's float
+// bounds miss every triangle).
+TEST_F(Oracle, ClosestPointOfAVertexIsTheVertex) {
+  const MeshData m = read_mesh(test::mesh_path("armadillo.off"), {});
+  SurfaceOracle oracle(device, m);
+  const size_t n = m.positions.size() / 3;
+  std::vector<double> pts(m.positions);
+  for (size_t i = 0; i < n; i += 2)
+    pts[3 * i] += 1e-6 * double(i % 7); // below a float's resolution at these coordinates
+  std::vector<delone_closest> out(n);
+  oracle.closest(pts.data(), n, out.data());
+  size_t lost = 0;
+  for (size_t i = 0; i < n; ++i) {
+    lost += !std::isfinite(out[i].distance);
+    EXPECT_LE(out[i].distance, 1e-5) << i;
+  }
+  EXPECT_EQ(lost, 0u);
+}
+
 TEST_F(Oracle, InsideOutsideOfASphereAndATorus) {
   SurfaceOracle sphere(device, load(test::icosphere(1.0, 4)));
   std::mt19937_64 rng(3);
