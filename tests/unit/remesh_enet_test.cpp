@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iterator>
 
@@ -312,4 +313,46 @@ TEST(RemeshEnet, SmallAnglesAreRepairedWithoutMovingTheHausdorffDistance) {
             1.05 * plain.report["hausdorff"]["max"].get<double>());
   EXPECT_NEAR(double(repaired.mesh.vertex_count()), 5000.0, 50.0);
   expect_same_topology(repaired, input);
+}
+
+TEST(RemeshEnet, FittedVerticesLowerTheHausdorffDistanceOnTheSameConnectivity) {
+  // The fit moves vertices off the input along their normals where the error is largest, so
+  // the output lies on both sides of the curved input instead of inside its chords. Same net,
+  // same triangles; each vertex moved by at most half its shortest edge; the angle bound kept.
+  const Mesh input = Mesh::read(test::mesh_path("elephant.off"));
+  const Remeshed plain = remesh(input, {{"vertices", 5000}, {"fit", false}});
+  const Remeshed fitted = remesh(input, {{"vertices", 5000}});
+  ASSERT_TRUE(plain.mesh.get() && fitted.mesh.get());
+  ASSERT_EQ(plain.mesh.triangles(), fitted.mesh.triangles());
+  const double before = plain.report["hausdorff"]["max"], after = fitted.report["hausdorff"]["max"];
+  EXPECT_LE(after, 0.8 * before) << "from " << before << " to " << after;
+  EXPECT_LE(fitted.report["hausdorff"]["input_to_output"]["mean"].get<double>(),
+            plain.report["hausdorff"]["input_to_output"]["mean"].get<double>());
+  EXPECT_EQ(plain.report["vertex_fit"]["moved"], 0);
+  const size_t moved = fitted.report["vertex_fit"]["moved"];
+  EXPECT_GT(moved, 50u);
+  const auto& a = plain.mesh.positions();
+  const auto& b = fitted.mesh.positions();
+  const auto& t = plain.mesh.triangles();
+  std::vector<double> shortest(plain.mesh.vertex_count(), 1e300);
+  auto distance = [](const auto& p, uint32_t i, const auto& q, uint32_t j) {
+    const double dx = p[3 * i] - q[3 * j], dy = p[3 * i + 1] - q[3 * j + 1], dz = p[3 * i + 2] - q[3 * j + 2];
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+  };
+  for (size_t f = 0; f < t.size(); f += 3)
+    for (int j = 0; j < 3; ++j) {
+      const uint32_t u = t[f + size_t(j)], v = t[f + size_t(j + 1) % 3];
+      shortest[u] = std::min(shortest[u], distance(a, u, a, v));
+      shortest[v] = std::min(shortest[v], distance(a, u, a, v));
+    }
+  size_t changed = 0;
+  for (uint32_t v = 0; v < plain.mesh.vertex_count(); ++v) {
+    const double d = distance(a, v, b, v);
+    changed += d > 0;
+    EXPECT_LE(d, 0.5 * shortest[v] * (1 + 1e-9)) << "vertex " << v;
+  }
+  EXPECT_EQ(changed, moved);
+  EXPECT_GE(fitted.quality["quality"]["min_angle"].get<double>(), 20.0);
+  expect_same_topology(fitted, input);
+  expect_hausdorff_confirmed(fitted, input);
 }

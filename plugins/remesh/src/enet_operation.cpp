@@ -61,7 +61,9 @@ constexpr const char* kSchema = R"json({
     "flip_angle": {"type": "number", "default": 10, "minimum": 0, "maximum": 60,
       "title": "Flip angle (degrees)", "description": "Edges between faces within this angle of coplanar are flipped where that raises the smallest angle (the dual's connectivity, improved like a Delaunay triangulation); 0: the dual as is."},
     "min_angle": {"type": "number", "default": 20, "minimum": 0, "maximum": 35,
-      "title": "Minimum angle (degrees)", "description": "Triangles with a smaller angle are repaired last by local operations on fine-sampling vertices: flips, vertex moves, and collapses of needles' short edges (at most half a percent of the vertices), each only where it raises the smallest angle, turns no triangle over and keeps every touched cell's error within a fifth of the worst cell's; the report counts what is left. 0: none."},
+      "title": "Minimum angle (degrees)", "description": "Triangles with a smaller angle are repaired last by local operations on fine-sampling vertices: flips, vertex moves, collapses of needles' short edges (at most a quarter of the vertices, given back by splits in the worst-approximated cells) and edge splits, each only where it raises the smallest angle, turns no triangle over and keeps every touched cell's error within its own or 0.9 of the worst cell's; angles two kept curves make at an input corner are exempt; the report counts what is left. 0: none."},
+    "fit": {"type": "boolean", "default": true,
+      "title": "Fit vertices", "description": "Last, every vertex off the kept curves and boundaries moves along its normal (at most a fifth of its shortest edge) to the offset that minimises the largest distance of the fine vertices around it to the output, so the output lies on both sides of a curved input instead of inside its chords (about half the chordal error); no triangle is turned over or closed below min_angle. Off: every vertex is a point of the input surface."},
     "hausdorff_samples": {"type": "integer", "default": 200000, "minimum": 0, "maximum": 100000000,
       "title": "Hausdorff samples", "description": "Area-uniform samples per mesh for the reported Hausdorff distance (0: not measured)."}
   }
@@ -100,6 +102,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     o.flip_angle = p["flip_angle"];
     o.min_angle = p["min_angle"];
     o.smoothing = p["smoothing"];
+    o.fit = p["fit"];
     const std::string subdivision = p["subdivision"];
     const size_t hausdorff_samples = p["hausdorff_samples"];
 
@@ -153,7 +156,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
           {"dual", {0.6, 0.62}},         {"repair", {0.62, 0.66}}, {"smoothing", {0.66, 0.7}},
           {"adapt", {0.7, 0.8}},         {"packing", {0.8, 0.85}}, {"graph", {0.2, 0.2}},
           {"limit surface", {0.0, 0.1}}, {"features", {0.1, 0.1}}, {"flips", {0.85, 0.85}},
-          {"angles", {0.85, 0.85}}};
+          {"angles", {0.85, 0.85}},      {"fit", {0.85, 0.85}}};
       double base = 0.85, span = 0;
       for (const auto& [n, s] : spans)
         if (std::string(n) == name) base = s.first, span = s.second - s.first;
@@ -228,6 +231,12 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
           {"splits", r.angle_repair.splits},
           {"remaining", r.angle_repair.remaining},
           {"corner_exempt", r.angle_repair.corner_exempt}}},
+        {"vertex_fit",
+         {{"moved", r.fit.moved},
+          {"mean_offset", r.fit.mean_offset},
+          {"max_offset", r.fit.max_offset},
+          {"local_error_before", r.fit.error_before},
+          {"local_error_after", r.fit.error_after}}},
         {"fine_sampling",
          {{"vertices", r.fine.mesh.vertex_count()},
           {"initial_vertices", r.fine.input_vertices},

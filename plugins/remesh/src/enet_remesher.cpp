@@ -474,6 +474,15 @@ EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_e
     r.owner = cells.owner();
     r.distance = cells.distance();
   }
+  if (o.fit) {
+    stage("fit", 0);
+    std::vector<uint8_t> keep(r.sites.size(), 0); // corners, kept curves and boundaries stay
+    for (size_t s = 0; s < r.sites.size(); ++s)
+      keep[s] = r.graph.vertex_constrained[r.sites[s]];
+    VertexFitOptions fo;
+    fo.min_angle = o.min_angle;
+    r.fit = fit_vertices(r.mesh, r.owner, r.fine.mesh, r.graph, keep, fo);
+  }
   const SurfaceMesh& m = r.fine.mesh;
   const size_t n = m.vertex_count();
   constexpr double inf = std::numeric_limits<double>::infinity();

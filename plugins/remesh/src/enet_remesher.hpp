@@ -4,6 +4,7 @@
 #pragma once
 
 #include "angle_repair.hpp"
+#include "vertex_fit.hpp"
 
 #include <delone_common/farthest_point_sampling.hpp>
 #include <delone_common/limit_surface.hpp>
@@ -37,6 +38,7 @@ struct EnetOptions {
   size_t smoothing = 1;      // Lloyd steps on the greedy sites
   double flip_angle = 10;    // angle-improving flips between faces this close to coplanar (0: none)
   double min_angle = 20;     // triangles with a smaller angle are repaired by local operations (0: none)
+  bool fit = true;           // vertices moved off the input to balance the error on both sides
 };
 
 // The fine sampling: a refinement of the input (or of a limit surface) with its metric.
@@ -66,6 +68,7 @@ struct EnetResult {
   size_t orphans_repaired = 0, non_disk_repaired = 0, non_manifold_repaired = 0;
   size_t flips = 0;
   AngleRepairStats angle_repair;
+  VertexFitStats fit;
   bool repaired = false; // the dual became a 2-manifold within the rounds
   double metric_area = 0;
 };

@@ -1,0 +1,403 @@
+#include "vertex_fit.hpp"
+
+#include <delone_common/triangle_distance.hpp>
+#include <delone_common/triangle_quality.hpp>
+#include <delone_common/vertex_normals.hpp>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace delone::remesh {
+namespace {
+
+constexpr uint32_t none = 0xffffffffu;
+
+std::array<double, 3> barycentric(const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 v0 = sub(b, a), v1 = sub(c, a), v2 = sub(q, a);
+  const double d00 = dot(v0, v0), d01 = dot(v0, v1), d11 = dot(v1, v1);
+  const double d20 = dot(v2, v0), d21 = dot(v2, v1);
+  const double denom = d00 * d11 - d01 * d01;
+  if (!(denom > 0)) return {1, 0, 0};
+  const double v = std::clamp((d11 * d20 - d01 * d21) / denom, 0.0, 1.0);
+  const double w = std::clamp((d00 * d21 - d01 * d20) / denom, 0.0, 1.0 - v);
+  return {1 - v - w, v, w};
+}
+
+Vec3 unit(const Vec3& v) {
+  const double l = norm(v);
+  return l > 0 ? scale(1 / l, v) : Vec3{0, 0, 0};
+}
+
+double smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const auto x = triangle_angles(a, b, c);
+  return std::min({x[0], x[1], x[2]});
+}
+
+// Points of each output triangle whose distance to the input is measured the other way (the
+// output's side of the Hausdorff distance): its corners, centroid, edge midpoints and the points half-way
+// from the centroid to its corners.
+constexpr std::array<std::array<float, 3>, 10> samples = {{{1, 0, 0},
+                                                           {0, 1, 0},
+                                                           {0, 0, 1},
+                                                           {1.f / 3, 1.f / 3, 1.f / 3},
+                                                           {0.5f, 0.5f, 0},
+                                                           {0, 0.5f, 0.5f},
+                                                           {0.5f, 0, 0.5f},
+                                                           {2.f / 3, 1.f / 6, 1.f / 6},
+                                                           {1.f / 6, 2.f / 3, 1.f / 6},
+                                                           {1.f / 6, 1.f / 6, 2.f / 3}}};
+
+// Where a fine vertex meets the output: its nearest triangle (kept through the sweeps), and
+// there its signed distance, the direction it is measured in and the triangle's weights.
+struct Contact {
+  double distance = 0; // signed: positive on the side the triangle's normal points to
+  Vec3 direction{0, 0, 0};
+  std::array<float, 3> weight{0, 0, 0};
+};
+
+class VertexFit {
+public:
+  VertexFit(SurfaceMesh& out, const std::vector<uint32_t>& owner, const SurfaceMesh& fine,
+            const MetricGraph& graph, const std::vector<uint8_t>& fixed, const VertexFitOptions& o)
+      : out_(out), owner_(owner), fine_(fine), fixed_(fixed), o_(o), graph_(graph) {
+    const size_t ns = out_.vertex_count(), nt = out_.triangle_count();
+    fan_offset_.assign(ns + 1, 0);
+    for (uint32_t v : out_.triangles)
+      ++fan_offset_[v + 1];
+    for (size_t s = 0; s < ns; ++s)
+      fan_offset_[s + 1] += fan_offset_[s];
+    fan_.resize(fan_offset_[ns]);
+    std::vector<uint32_t> fill(fan_offset_.begin(), fan_offset_.end() - 1);
+    for (uint32_t t = 0; t < nt; ++t)
+      for (int j = 0; j < 3; ++j)
+        fan_[fill[out_.triangles[3 * t + j]]++] = t;
+    origin_ = out_.positions;
+    offset_.assign(ns, 0);
+    normal_.resize(ns);
+    reach_.assign(ns, 0);
+    for (size_t s = 0; s < ns; ++s) {
+      Vec3 n{0, 0, 0};
+      double shortest = std::numeric_limits<double>::infinity();
+      for (uint32_t e = fan_offset_[s]; e < fan_offset_[s + 1]; ++e) {
+        const auto c = out_.triangle(fan_[e]);
+        n = add(n,
+                cross(sub(out_.vertex(c[1]), out_.vertex(c[0])), sub(out_.vertex(c[2]), out_.vertex(c[0]))));
+        for (uint32_t q : c)
+          if (q != s) shortest = std::min(shortest, norm(sub(out_.vertex(q), out_.vertex(s))));
+      }
+      normal_[s] = unit(n);
+      if (std::isfinite(shortest)) reach_[s] = o_.max_offset * shortest;
+    }
+    triangle_error_.assign(nt, 0);
+    cell_offset_.assign(ns + 1, 0);
+    for (uint32_t s : owner_)
+      if (s < ns) ++cell_offset_[s + 1];
+    for (size_t s = 0; s < ns; ++s)
+      cell_offset_[s + 1] += cell_offset_[s];
+    cell_.resize(cell_offset_[ns]);
+    std::vector<uint32_t> at(cell_offset_.begin(), cell_offset_.end() - 1);
+    for (uint32_t v = 0; v < owner_.size(); ++v)
+      if (owner_[v] < ns) cell_[at[owner_[v]]++] = v;
+    fine_normal_ = unsplit_vertex_normals(fine_, NormalWeighting::Area);
+    sample_contact_.resize(samples.size() * nt);
+    sample_nearest_.assign(samples.size() * nt, none);
+  }
+
+  VertexFitStats run() {
+    VertexFitStats stats;
+    const size_t ns = out_.vertex_count(), nt = out_.triangle_count();
+    assign();
+    // Only the vertices whose triangles hold a large error (measured from the input's side
+    // first: before the fit, the output's side is no larger) take part: the Hausdorff distance
+    // is set there, and the sweeps then cost a fraction of the whole mesh.
+    const double worst = *std::max_element(triangle_error_.begin(), triangle_error_.end());
+    std::vector<uint32_t> active;
+    std::vector<uint8_t> touched(nt, 0);
+    for (uint32_t s = 0; s < ns; ++s) {
+      if (fixed_[s]) continue;
+      double e = 0;
+      for (uint32_t i = fan_offset_[s]; i < fan_offset_[s + 1]; ++i)
+        e = std::max(e, triangle_error_[fan_[i]]);
+      if (e < o_.active_share * worst) continue;
+      active.push_back(s);
+      for (uint32_t i = fan_offset_[s]; i < fan_offset_[s + 1]; ++i)
+        touched[fan_[i]] = 1;
+    }
+    std::vector<uint32_t> region;
+    for (uint32_t t = 0; t < nt; ++t)
+      if (touched[t]) region.push_back(t);
+    evaluate(region);
+    stats.error_before = *std::max_element(triangle_error_.begin(), triangle_error_.end());
+    std::vector<double> step(ns, 0);
+    tbb::enumerable_thread_specific<std::vector<std::pair<double, double>>> lines;
+    for (int sweep = 0; sweep < o_.sweeps && !active.empty(); ++sweep) {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, active.size(), 64),
+                        [&](const tbb::blocked_range<size_t>& r) {
+                          auto& l = lines.local();
+                          for (size_t i = r.begin(); i != r.end(); ++i)
+                            step[active[i]] = o_.damping * best_step(active[i], l);
+                        });
+      apply(step, region);
+      evaluate(region);
+    }
+    stats.error_after = *std::max_element(triangle_error_.begin(), triangle_error_.end());
+    double sum = 0;
+    for (double d : offset_)
+      if (d != 0) {
+        ++stats.moved;
+        sum += std::abs(d);
+        stats.max_offset = std::max(stats.max_offset, std::abs(d));
+      }
+    stats.mean_offset = stats.moved ? sum / double(stats.moved) : 0;
+    return stats;
+  }
+
+private:
+  Vec3 position(uint32_t s) const { return out_.vertex(s); }
+
+  // The nearest triangle of each fine vertex: among its site's, or, where the nearest point
+  // there is on the fan's rim or far off, among the neighbours' too (cells around thin parts).
+  void assign() {
+    const size_t n = fine_.vertex_count(), ns = out_.vertex_count();
+    triangle_.assign(n, none);
+    contact_.resize(n);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const tbb::blocked_range<size_t>& r) {
+      std::vector<uint32_t> ring;
+      for (size_t v = r.begin(); v != r.end(); ++v) {
+        const uint32_t s = owner_[v];
+        if (s >= ns || fan_offset_[s] == fan_offset_[s + 1]) continue;
+        const Vec3 p = fine_.vertex(v);
+        double best = std::numeric_limits<double>::infinity();
+        uint32_t best_t = none;
+        bool rim = false;
+        auto search = [&](uint32_t q) {
+          for (uint32_t e = fan_offset_[q]; e < fan_offset_[q + 1]; ++e) {
+            const auto c = out_.triangle(fan_[e]);
+            const Vec3 x = closest_point_on_triangle(p, position(c[0]), position(c[1]), position(c[2]));
+            const double d = norm(sub(p, x));
+            if (d < best) {
+              best = d, best_t = fan_[e];
+              if (q == s) {
+                const auto w = barycentric(x, position(c[0]), position(c[1]), position(c[2]));
+                const int j = c[0] == s ? 0 : c[1] == s ? 1 : 2;
+                rim = w[size_t(j)] <= 1e-9;
+              }
+            }
+          }
+        };
+        search(s);
+        if (rim || best > reach_[s]) {
+          ring.clear();
+          for (uint32_t e = fan_offset_[s]; e < fan_offset_[s + 1]; ++e)
+            for (uint32_t q : out_.triangle(fan_[e]))
+              if (q != s) ring.push_back(q);
+          std::sort(ring.begin(), ring.end());
+          ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+          for (uint32_t q : ring)
+            search(q);
+        }
+        triangle_[v] = best_t;
+        if (best_t != none) measure_contact(v, best_t);
+      }
+    });
+    // Fine vertices by triangle, for the sweeps.
+    const size_t nt = out_.triangle_count();
+    by_triangle_offset_.assign(nt + 1, 0);
+    for (uint32_t t : triangle_)
+      if (t != none) ++by_triangle_offset_[t + 1];
+    for (size_t t = 0; t < nt; ++t)
+      by_triangle_offset_[t + 1] += by_triangle_offset_[t];
+    by_triangle_.resize(by_triangle_offset_[nt]);
+    std::vector<uint32_t> fill(by_triangle_offset_.begin(), by_triangle_offset_.end() - 1);
+    for (uint32_t v = 0; v < n; ++v)
+      if (const uint32_t t = triangle_[v]; t != none) {
+        by_triangle_[fill[t]++] = v;
+        triangle_error_[t] = std::max(triangle_error_[t], std::abs(contact_[v].distance));
+      }
+  }
+
+  void measure_contact(uint32_t v, uint32_t t) {
+    const auto c = out_.triangle(t);
+    const Vec3 a = position(c[0]), b = position(c[1]), d = position(c[2]), p = fine_.vertex(v);
+    const Vec3 x = closest_point_on_triangle(p, a, b, d);
+    const Vec3 e = sub(p, x), nt = cross(sub(b, a), sub(d, a));
+    const double length = norm(e);
+    const double side = dot(e, nt) < 0 ? -1 : 1;
+    Contact& k = contact_[v];
+    k.distance = side * length;
+    k.direction = length > 1e-12 * (norm(sub(b, a)) + norm(sub(d, a))) ? scale(side / length, e) : unit(nt);
+    const auto bc = barycentric(x, a, b, d);
+    k.weight = {float(bc[0]), float(bc[1]), float(bc[2])};
+  }
+
+  // Contacts of the triangles listed, on the current positions, and their largest distance
+  // either way.
+  void evaluate(const std::vector<uint32_t>& list) {
+    tbb::parallel_for(
+        tbb::blocked_range<size_t>(0, list.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
+          for (size_t i = r.begin(); i != r.end(); ++i) {
+            const uint32_t t = list[i];
+            const auto c = out_.triangle(t);
+            const Vec3 a = position(c[0]), b = position(c[1]), d = position(c[2]);
+            double worst = 0;
+            for (size_t k = 0; k < samples.size(); ++k) {
+              const auto& w = samples[k];
+              const Vec3 x = add(add(scale(w[0], a), scale(w[1], b)), scale(w[2], d));
+              const size_t j = samples.size() * t + k;
+              worst = std::max(worst, std::abs(measure_sample(x, c, sample_contact_[j], sample_nearest_[j])));
+            }
+            for (uint32_t j = by_triangle_offset_[t]; j < by_triangle_offset_[t + 1]; ++j) {
+              measure_contact(by_triangle_[j], t);
+              worst = std::max(worst, std::abs(contact_[by_triangle_[j]].distance));
+            }
+            triangle_error_[t] = worst;
+          }
+        });
+  }
+
+  // The output point x of a triangle with corners c against the input: the distance to the
+  // tangent plane of the nearest fine vertex (dense enough that the plane's error is far below
+  // the distances fitted): among the corners' cells first, then by descent along the fine
+  // mesh's edges from the last one as the output moves.
+  double measure_sample(const Vec3& x, const std::array<uint32_t, 3>& c, Contact& k,
+                        uint32_t& nearest) const {
+    auto distance2 = [&](uint32_t v) {
+      const Vec3 e = sub(x, fine_.vertex(v));
+      return dot(e, e);
+    };
+    double best = std::numeric_limits<double>::infinity();
+    if (nearest == none) {
+      for (uint32_t q : c)
+        for (uint32_t i = cell_offset_[q]; i < cell_offset_[q + 1]; ++i)
+          if (const double d = distance2(cell_[i]); d < best) best = d, nearest = cell_[i];
+    } else {
+      best = distance2(nearest);
+      for (uint32_t from = none; from != nearest;) {
+        from = nearest;
+        for (uint32_t e = graph_.offset[from]; e < graph_.offset[from + 1]; ++e)
+          if (const double d = distance2(graph_.target[e]); d < best) best = d, nearest = graph_.target[e];
+      }
+    }
+    if (nearest == none) return k.distance = 0;
+    const Vec3 n = {fine_normal_[3 * nearest], fine_normal_[3 * nearest + 1], fine_normal_[3 * nearest + 2]};
+    k.direction = n;
+    k.distance = dot(sub(x, fine_.vertex(nearest)), n);
+    return k.distance;
+  }
+
+  // The offset change of s that minimises max |distance - a t| over the fine vertices on its
+  // triangles, where a t is how far the surface at each moves when s moves by t along its
+  // normal (its barycentric weight there): convex in t, solved exactly by minimax_step.
+  double best_step(uint32_t s, std::vector<std::pair<double, double>>& lines) const {
+    lines.clear();
+    for (uint32_t e = fan_offset_[s]; e < fan_offset_[s + 1]; ++e) {
+      const uint32_t t = fan_[e];
+      const auto c = out_.triangle(t);
+      const int j = c[0] == s ? 0 : c[1] == s ? 1 : 2;
+      for (uint32_t i = by_triangle_offset_[t]; i < by_triangle_offset_[t + 1]; ++i) {
+        const Contact& k = contact_[by_triangle_[i]];
+        lines.push_back({k.distance, double(k.weight[size_t(j)]) * dot(normal_[s], k.direction)});
+      }
+    }
+    for (uint32_t e = fan_offset_[s]; e < fan_offset_[s + 1]; ++e) {
+      const uint32_t t = fan_[e];
+      const auto c = out_.triangle(t);
+      const size_t j = c[0] == s ? 0 : c[1] == s ? 1 : 2;
+      for (size_t k = 0; k < samples.size(); ++k) {
+        const Contact& x = sample_contact_[samples.size() * t + k];
+        lines.push_back({x.distance, -double(samples[k][j]) * dot(normal_[s], x.direction)});
+      }
+    }
+    if (lines.empty() || reach_[s] <= 0) return 0;
+    return minimax_step(lines, -reach_[s] - offset_[s], reach_[s] - offset_[s]);
+  }
+
+  // min over t in [lo, hi] of max |d - a t| over lines (d, a): convex, so a bisection on the
+  // sign of the active line's slope (18 halvings: a few millionths of the range).
+  static double minimax_step(const std::vector<std::pair<double, double>>& lines, double lo, double hi) {
+    auto worst = [&](double t, double* slope) {
+      double best = -1, g = 0;
+      for (const auto& [d, a] : lines) {
+        const double x = d - a * t;
+        if (std::abs(x) > best) best = std::abs(x), g = x > 0 ? -a : a;
+      }
+      if (slope) *slope = g;
+      return best;
+    };
+    for (int it = 0; it < 18; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      double g = 0;
+      worst(mid, &g);
+      (g > 0 ? hi : lo) = mid;
+    }
+    const double t = 0.5 * (lo + hi);
+    return worst(t, nullptr) < worst(0, nullptr) ? t : 0;
+  }
+
+  void place(uint32_t s) {
+    for (int c = 0; c < 3; ++c)
+      out_.positions[3 * s + size_t(c)] = origin_[3 * s + size_t(c)] + offset_[s] * normal_[s][size_t(c)];
+  }
+
+  // Moves every vertex by its step; steps that together turn a triangle over or close one of
+  // its angles below the bound are taken back, until none does.
+  void apply(std::vector<double>& step, const std::vector<uint32_t>& region) {
+    const size_t nt = out_.triangle_count();
+    std::vector<double> before(nt);
+    std::vector<Vec3> facing(nt);
+    for (uint32_t t : region) {
+      const auto c = out_.triangle(t);
+      before[t] = smallest_angle(position(c[0]), position(c[1]), position(c[2]));
+      facing[t] = cross(sub(position(c[1]), position(c[0])), sub(position(c[2]), position(c[0])));
+    }
+    for (size_t s = 0; s < step.size(); ++s)
+      if (step[s] != 0) offset_[s] += step[s], place(uint32_t(s));
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (uint32_t t : region) {
+        const auto c = out_.triangle(t);
+        if (step[c[0]] == 0 && step[c[1]] == 0 && step[c[2]] == 0) continue;
+        const Vec3 a = position(c[0]), b = position(c[1]), d = position(c[2]);
+        const Vec3 n = cross(sub(b, a), sub(d, a));
+        const bool facing_ok = norm(n) > 0 && dot(n, facing[t]) > 0.5 * norm(n) * norm(facing[t]);
+        if (facing_ok && smallest_angle(a, b, d) >= std::min(o_.min_angle, before[t])) continue;
+        for (uint32_t q : c)
+          if (step[q] != 0) offset_[q] -= step[q], step[q] = 0, place(q);
+        changed = true;
+      }
+    }
+  }
+
+  SurfaceMesh& out_;
+  const std::vector<uint32_t>& owner_;
+  const SurfaceMesh& fine_;
+  const std::vector<uint8_t>& fixed_;
+  VertexFitOptions o_;
+  std::vector<uint32_t> fan_offset_, fan_;
+  std::vector<double> origin_, offset_, reach_;
+  std::vector<Vec3> normal_;
+  std::vector<double> triangle_error_;
+  std::vector<uint32_t> triangle_, by_triangle_offset_, by_triangle_;
+  std::vector<Contact> contact_, sample_contact_;
+  std::vector<uint32_t> sample_nearest_, cell_offset_, cell_;
+  const MetricGraph& graph_;
+  std::vector<double> fine_normal_;
+};
+
+} // namespace
+
+VertexFitStats fit_vertices(SurfaceMesh& out, const std::vector<uint32_t>& owner, const SurfaceMesh& fine,
+                            const MetricGraph& graph, const std::vector<uint8_t>& fixed,
+                            const VertexFitOptions& options) {
+  if (out.triangle_count() == 0 || options.sweeps <= 0) return {};
+  return VertexFit(out, owner, fine, graph, fixed, options).run();
+}
+
+} // namespace delone::remesh
