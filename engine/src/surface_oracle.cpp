@@ -226,7 +226,8 @@ delone_closest SurfaceOracle::closest_point(const double p[3]) const {
   // The nearest vertex lies on the surface: its distance bounds the answer (padded for float,
   // and never below a millionth of the diagonal: for a point on a vertex, a radius of nearly
   // zero lets Embree's float bounds miss every triangle).
-  query.radius = std::max(static_cast<float>(std::sqrt(nearest2) * (1 + 1e-5)), static_cast<float>(1e-6 * diagonal_));
+  query.radius =
+      std::max(static_cast<float>(std::sqrt(nearest2) * (1 + 1e-5)), static_cast<float>(1e-6 * diagonal_));
   query.time = 0;
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);
