@@ -21,6 +21,7 @@ add_library(delone_plugin_common STATIC
   src/hausdorff_distance.cpp
   src/triangle_distance.cpp
   src/edge_flips.cpp
+  src/edge_sort.cpp
   src/limit_surface.cpp)
 delone_strict(delone_plugin_common)
 target_include_directories(delone_plugin_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,11 +1,16 @@
 // plugins/common topology and quality on meshes with known invariants, without the engine.
 #include "analytic_shapes.hpp"
 
+#include <delone_common/edge_sort.hpp>
 #include <delone_common/mesh_topology.hpp>
+#include <delone_common/metric_refinement.hpp>
 #include <delone_common/surface_sampling.hpp>
 #include <delone_common/triangle_quality.hpp>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
 
 using namespace delone;
 
@@ -13,6 +18,25 @@ namespace {
 
 SurfaceMesh from(const test::Shape& s) {
   return SurfaceMesh{s.positions, s.triangles};
+}
+
+TEST(EdgeSort, SameOrderAsAComparisonSort) {
+  // A torus's half-edges (each edge twice) with payloads, shuffled, plus repeated pairs.
+  const SurfaceMesh m = from(test::torus(1, 0.4, 40, 20));
+  std::vector<std::pair<uint64_t, uint32_t>> pairs;
+  for (size_t t = 0; t < m.triangle_count(); ++t)
+    for (int j = 0; j < 3; ++j)
+      pairs.push_back({edge_key(m.triangles[3 * t + size_t(j)], m.triangles[3 * t + size_t(j + 1) % 3]),
+                       uint32_t((7919 * t + size_t(j)) % 1000)});
+  pairs.insert(pairs.end(), pairs.begin(), pairs.begin() + 100);
+  std::shuffle(pairs.begin(), pairs.end(), std::mt19937(3));
+  std::vector<std::pair<uint64_t, uint32_t>> expected = pairs;
+  std::sort(expected.begin(), expected.end());
+  sort_edge_pairs(pairs, m.vertex_count());
+  EXPECT_EQ(pairs, expected);
+  std::vector<std::pair<uint64_t, uint32_t>> none;
+  sort_edge_pairs(none, 0);
+  EXPECT_TRUE(none.empty());
 }
 
 TEST(Topology, EulerAndGenusOfSphereTorusAndDisk) {

@@ -1,9 +1,8 @@
+#include <delone_common/edge_sort.hpp>
 #include <delone_common/farthest_point_sampling.hpp>
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
-
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <functional>
@@ -25,7 +24,7 @@ MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<Metric
     for (int j = 0; j < 3; ++j)
       half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
                          mesh.triangles[3 * t + (j + 2) % 3]};
-  tbb::parallel_sort(half.begin(), half.end());
+  sort_edge_pairs(half, n);
   std::vector<std::pair<uint64_t, uint8_t>> edges; // key, bit 0: constrained, bit 1: boundary
   edges.reserve(2 * half.size());
   for (size_t i = 0; i < half.size();) {

@@ -1,9 +1,8 @@
+#include <delone_common/edge_sort.hpp>
 #include <delone_common/feature_edges.hpp>
 #include <delone_common/metric_refinement.hpp>
 #include <delone_common/union_find.hpp>
 #include <delone_common/vertex_normals.hpp>
-
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +18,7 @@ FeatureEdges feature_edges(const SurfaceMesh& mesh, double feature_angle_degrees
     for (int j = 0; j < 3; ++j)
       half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
                          uint32_t(t)};
-  tbb::parallel_sort(half.begin(), half.end());
+  sort_edge_pairs(half, mesh.vertex_count());
   const bool creases = feature_angle_degrees > 0 && feature_angle_degrees < 180;
   const double cos_limit = std::cos(feature_angle_degrees * M_PI / 180);
   for (size_t i = 0; i < half.size();) {

@@ -1,7 +1,6 @@
+#include <delone_common/edge_sort.hpp>
 #include <delone_common/mesh_topology.hpp>
 #include <delone_common/union_find.hpp>
-
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <array>
@@ -39,7 +38,7 @@ Topology compute_topology(const SurfaceMesh& mesh) {
       half.push_back({edge_key(tri[k], tri[(k + 1) % 3]), uint32_t(3 * f + k)});
     }
   }
-  tbb::parallel_sort(half.begin(), half.end());
+  sort_edge_pairs(half, nv);
   t.vertices = std::count(used.begin(), used.end(), 1);
   t.isolated_vertices = nv - t.vertices;
 
@@ -150,7 +149,7 @@ std::vector<uint32_t> face_components(const SurfaceMesh& mesh) {
     for (int k = 0; k < 3; ++k)
       edges.emplace_back(edge_key(mesh.triangles[3 * f + k], mesh.triangles[3 * f + (k + 1) % 3]),
                          uint32_t(f));
-  tbb::parallel_sort(edges.begin(), edges.end());
+  sort_edge_pairs(edges, mesh.vertex_count());
   for (size_t i = 1; i < edges.size(); ++i)
     if (edges[i].first == edges[i - 1].first) uf.unite(edges[i].second, edges[i - 1].second);
   std::vector<uint32_t> label(nf), id(nf, UINT32_MAX);

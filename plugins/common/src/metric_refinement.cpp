@@ -1,9 +1,9 @@
+#include <delone_common/edge_sort.hpp>
 #include <delone_common/metric_refinement.hpp>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 
@@ -39,7 +39,7 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
           half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
                              uint32_t(3 * t + j)};
     });
-    tbb::parallel_sort(half.begin(), half.end());
+    sort_edge_pairs(half, mesh.vertex_count());
     slot_edge.resize(3 * nt);
     keys.clear();
     for (size_t i = 0; i < half.size(); ++i) {
