@@ -102,5 +102,12 @@ grep -qF "was built for Delone ABI 2.3, but this engine implements ABI 1.0" "$wo
 DELONE_PLUGIN_PATH="/nonexistent:$test_plugins/misbehaving" "$cli" ops >"$work/ops.txt" 2>&1
 grep -q "test.echo" "$work/ops.txt" && grep -q "measure.quality" "$work/ops.txt" && ok || fail "DELONE_PLUGIN_PATH: $(cat "$work/ops.txt")"
 
+# The CLI re-executes itself with glibc's malloc.hugetlb tunable (huge pages for its heap):
+# the output bytes are the same with it turned off, and a tunable the user set is kept.
+"$cli" run remesh.enet -i "$fan" -o "$work/hp1.off" --set vertices=40 --progress none >/dev/null 2>&1
+DELONE_NO_HUGE_PAGES=1 "$cli" run remesh.enet -i "$fan" -o "$work/hp0.off" --set vertices=40 --progress none >/dev/null 2>&1
+[ -s "$work/hp1.off" ] && cmp -s "$work/hp1.off" "$work/hp0.off" && ok || fail "huge pages changed the output"
+GLIBC_TUNABLES=glibc.malloc.check=0 "$cli" ops >/dev/null 2>&1 && ok || fail "with the user's GLIBC_TUNABLES"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

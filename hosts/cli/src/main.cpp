@@ -10,6 +10,11 @@
 #include <climits>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include <unistd.h>
 
 namespace {
 
@@ -26,10 +31,31 @@ void on_signal(int sig) {
   if (delone_job job = running_job.load()) delone_job_cancel(job);
 }
 
+// The heap on transparent huge pages: on this kind of VM a fresh 4 KB page costs about 10 us
+// to fault in, and a 1M-triangle remesh touches hundreds of MB (with them: 3-10 percent
+// faster). glibc reads its malloc.hugetlb tunable only at start-up, so the process
+// re-executes itself once with it set; if that fails it runs on as it is.
+// DELONE_NO_HUGE_PAGES=1 turns this off.
+void use_huge_pages(char** argv) {
+  if (const char* off = std::getenv("DELONE_NO_HUGE_PAGES"); off && *off && std::strcmp(off, "0") != 0)
+    return;
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (tunables && std::strstr(tunables, "glibc.malloc.hugetlb")) return;
+  const std::string before = tunables ? tunables : "";
+  const std::string value = before.empty() ? "glibc.malloc.hugetlb=1" : before + ":glibc.malloc.hugetlb=1";
+  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
+  execv("/proc/self/exe", argv);
+  if (tunables)
+    setenv("GLIBC_TUNABLES", before.c_str(), 1); // not re-executed
+  else
+    unsetenv("GLIBC_TUNABLES");
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
   using namespace delone::cli;
+  use_huge_pages(argv);
   // One large job per process: freed memory stays in the heap for the next stage's arrays
   // instead of going back to the kernel (glibc maps blocks over 32 MB afresh each time, and
   // faulting their pages in again was a fifth of a 1M-triangle remesh). Library hosts keep
