@@ -2,7 +2,6 @@
 
 #include <delone_common/triangle_distance.hpp>
 #include <delone_common/triangle_quality.hpp>
-#include <delone_common/vertex_normals.hpp>
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -35,9 +34,20 @@ Vec3 unit(const Vec3& v) {
   return l > 0 ? scale(1 / l, v) : Vec3{0, 0, 0};
 }
 
+// In degrees: the angle opposite the shortest edge (one atan2 instead of three).
 double smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const auto x = triangle_angles(a, b, c);
-  return std::min({x[0], x[1], x[2]});
+  const Vec3 ab = sub(b, a), bc = sub(c, b), ca = sub(a, c);
+  const double lab = dot(ab, ab), lbc = dot(bc, bc), lca = dot(ca, ca);
+  // The corner opposite the shortest edge, with its two edges pointing away from it.
+  Vec3 u, v;
+  if (lab <= lbc && lab <= lca)
+    u = ca, v = bc; // opposite ab: corner c
+  else if (lbc <= lca)
+    u = ab, v = ca; // opposite bc: corner a
+  else
+    u = bc, v = ab; // opposite ca: corner b
+  const double s = norm(cross(u, v)), d = -dot(u, v);
+  return s > 0 ? std::atan2(s, d) * (180 / M_PI) : 0;
 }
 
 // Points of each output triangle whose distance to the input is measured the other way (the
@@ -105,7 +115,6 @@ public:
     std::vector<uint32_t> at(cell_offset_.begin(), cell_offset_.end() - 1);
     for (uint32_t v = 0; v < owner_.size(); ++v)
       if (owner_[v] < ns) cell_[at[owner_[v]]++] = v;
-    fine_normal_ = unsplit_vertex_normals(fine_, NormalWeighting::Area);
     sample_contact_.resize(samples.size() * nt);
     sample_nearest_.assign(samples.size() * nt, none);
   }
@@ -133,6 +142,7 @@ public:
     std::vector<uint32_t> region;
     for (uint32_t t = 0; t < nt; ++t)
       if (touched[t]) region.push_back(t);
+    region_normals(region);
     evaluate(region);
     stats.error_before = *std::max_element(triangle_error_.begin(), triangle_error_.end());
     std::vector<double> step(ns, 0);
@@ -223,6 +233,33 @@ private:
       }
   }
 
+  // Area-weighted normals of the fine vertices in the cells of the region's corners and their
+  // neighbours (where the output's points find their nearest fine vertex); zero elsewhere.
+  void region_normals(const std::vector<uint32_t>& region) {
+    const size_t n = fine_.vertex_count();
+    std::vector<uint8_t> wanted(n, 0), cell(out_.vertex_count(), 0);
+    for (uint32_t t : region)
+      for (uint32_t q : out_.triangle(t))
+        for (uint32_t e = fan_offset_[q]; e < fan_offset_[q + 1]; ++e)
+          for (uint32_t r : out_.triangle(fan_[e]))
+            cell[r] = 1;
+    for (uint32_t q = 0; q < out_.vertex_count(); ++q)
+      if (cell[q])
+        for (uint32_t i = cell_offset_[q]; i < cell_offset_[q + 1]; ++i)
+          wanted[cell_[i]] = 1;
+    fine_normal_.assign(n, Vec3{0, 0, 0});
+    for (size_t t = 0; t < fine_.triangle_count(); ++t) {
+      const auto c = fine_.triangle(t);
+      if (!wanted[c[0]] && !wanted[c[1]] && !wanted[c[2]]) continue;
+      const Vec3 a = fine_.vertex(c[0]);
+      const Vec3 area = cross(sub(fine_.vertex(c[1]), a), sub(fine_.vertex(c[2]), a));
+      for (uint32_t v : c)
+        if (wanted[v]) fine_normal_[v] = add(fine_normal_[v], area);
+    }
+    for (size_t v = 0; v < n; ++v)
+      if (wanted[v]) fine_normal_[v] = unit(fine_normal_[v]);
+  }
+
   void measure_contact(uint32_t v, uint32_t t) {
     const auto c = out_.triangle(t);
     const Vec3 a = position(c[0]), b = position(c[1]), d = position(c[2]), p = fine_.vertex(v);
@@ -286,9 +323,14 @@ private:
       }
     }
     if (nearest == none) return k.distance = 0;
-    const Vec3 n = {fine_normal_[3 * nearest], fine_normal_[3 * nearest + 1], fine_normal_[3 * nearest + 2]};
+    const Vec3 e = sub(x, fine_.vertex(nearest)), &n = fine_normal_[nearest];
+    if (n[0] == 0 && n[1] == 0 && n[2] == 0) { // outside the region's cells: the point distance
+      const double l = norm(e);
+      k.direction = l > 0 ? scale(1 / l, e) : Vec3{0, 0, 0};
+      return k.distance = l;
+    }
     k.direction = n;
-    k.distance = dot(sub(x, fine_.vertex(nearest)), n);
+    k.distance = dot(e, n);
     return k.distance;
   }
 
@@ -320,7 +362,7 @@ private:
   }
 
   // min over t in [lo, hi] of max |d - a t| over lines (d, a): convex, so a bisection on the
-  // sign of the active line's slope (18 halvings: a few millionths of the range).
+  // sign of the active line's slope (16 halvings: 1.5e-5 of the range).
   static double minimax_step(const std::vector<std::pair<double, double>>& lines, double lo, double hi) {
     auto worst = [&](double t, double* slope) {
       double best = -1, g = 0;
@@ -331,7 +373,7 @@ private:
       if (slope) *slope = g;
       return best;
     };
-    for (int it = 0; it < 18; ++it) {
+    for (int it = 0; it < 16; ++it) {
       const double mid = 0.5 * (lo + hi);
       double g = 0;
       worst(mid, &g);
@@ -388,7 +430,7 @@ private:
   std::vector<Contact> contact_, sample_contact_;
   std::vector<uint32_t> sample_nearest_, cell_offset_, cell_;
   const MetricGraph& graph_;
-  std::vector<double> fine_normal_;
+  std::vector<Vec3> fine_normal_;
 };
 
 } // namespace
