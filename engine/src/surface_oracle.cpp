@@ -57,6 +57,7 @@ struct ClosestQuery {
   const double* positions;
   const uint32_t* triangles;
   V3 p;
+  double pad; // SurfaceOracle::float_pad_
   double best2 = std::numeric_limits<double>::infinity();
   V3 point{0, 0, 0};
   uint32_t triangle = UINT32_MAX;
@@ -88,7 +89,7 @@ bool closest_callback(RTCPointQueryFunctionArguments* args) {
     q->point = c;
     q->triangle = args->primID;
     // Embree prunes in float: keep the radius a little larger than the exact distance.
-    args->query->radius = static_cast<float>(std::sqrt(d2) * (1 + 1e-5)) + 1e-30f;
+    args->query->radius = static_cast<float>(std::sqrt(d2) * (1 + 1e-5) + q->pad);
     return true;
   }
   return false;
@@ -121,6 +122,12 @@ SurfaceOracle::SurfaceOracle(RTCDevice device, const MeshData& mesh)
   }
   diagonal_ = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                         (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  // Embree prunes by float distances: a search radius must exceed the exact one by more than
+  // float rounding at these coordinates (a relative pad alone fails for points near the
+  // surface far from the origin: a point 1e-3 off a unit sphere's vertex found no triangle).
+  const double extent = std::max(
+      {std::abs(lo[0]), std::abs(lo[1]), std::abs(lo[2]), std::abs(hi[0]), std::abs(hi[1]), std::abs(hi[2])});
+  float_pad_ = 1e-6 * (diagonal_ + extent);
   rtcRetainDevice(device_);
   scene_ = rtcNewScene(device_);
   rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
@@ -223,15 +230,12 @@ delone_closest SurfaceOracle::closest_point(const double p[3]) const {
   uint32_t nearest = 0;
   double nearest2 = 0;
   vertex_index().tree->knnSearch(p, 1, &nearest, &nearest2);
-  // The nearest vertex lies on the surface: its distance bounds the answer (padded for float,
-  // and never below a millionth of the diagonal: for a point on a vertex, a radius of nearly
-  // zero lets Embree's float bounds miss every triangle).
-  query.radius =
-      std::max(static_cast<float>(std::sqrt(nearest2) * (1 + 1e-5)), static_cast<float>(1e-6 * diagonal_));
+  // The nearest vertex lies on the surface: its distance bounds the answer (padded for float).
+  query.radius = static_cast<float>(std::sqrt(nearest2) * (1 + 1e-5) + float_pad_);
   query.time = 0;
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);
-  ClosestQuery q{positions_.data(), triangles_.data(), V3{p[0], p[1], p[2]}};
+  ClosestQuery q{positions_.data(), triangles_.data(), V3{p[0], p[1], p[2]}, float_pad_};
   rtcPointQuery(scene_, &query, &ctx, closest_callback, &q);
   delone_closest out{};
   out.point[0] = q.point.x, out.point[1] = q.point.y, out.point[2] = q.point.z;

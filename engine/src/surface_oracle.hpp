@@ -37,6 +37,7 @@ private:
   std::vector<double> positions_;
   std::vector<uint32_t> triangles_;
   double diagonal_ = 0;
+  double float_pad_ = 0; // above float rounding at this mesh's coordinates
   // A kd-tree over the surface's vertices: the nearest one bounds the closest-point distance
   // from above, so Embree's point query starts with a tight radius instead of infinity.
   struct VertexIndex;

@@ -166,6 +166,28 @@ TEST_F(Oracle, ClosestPointOfAVertexIsTheVertex) {
   EXPECT_EQ(lost, 0u);
 }
 
+// Points just off a unit sphere's vertices along the normal (an output vertex moved outward
+// by a thousandth): found at that distance (a search radius padded relative to the distance
+// alone fell below float rounding at |p| = 1, and no triangle was found).
+TEST_F(Oracle, ClosestPointJustOffTheSurface) {
+  const MeshData m = load(test::icosphere(1, 5));
+  SurfaceOracle oracle(device, m);
+  const size_t n = m.positions.size() / 3;
+  std::vector<double> pts(m.positions);
+  for (size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k)
+      pts[3 * i + size_t(k)] *= 1 + 1e-3 * double(1 + i % 3);
+  std::vector<delone_closest> out(n);
+  oracle.closest(pts.data(), n, out.data());
+  size_t lost = 0;
+  for (size_t i = 0; i < n; ++i) {
+    lost += !std::isfinite(out[i].distance);
+    EXPECT_LE(out[i].distance, 1e-3 * double(1 + i % 3) + 1e-12) << i;
+    EXPECT_GT(out[i].distance, 0.5e-3) << i;
+  }
+  EXPECT_EQ(lost, 0u);
+}
+
 TEST_F(Oracle, InsideOutsideOfASphereAndATorus) {
   SurfaceOracle sphere(device, load(test::icosphere(1.0, 4)));
   std::mt19937_64 rng(3);
