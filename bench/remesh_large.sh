@@ -36,8 +36,11 @@ for model in armadillo refined_elephant; do
   done
   t=$($py -c "import sys; t=sorted(map(float, sys.argv[1:])); print('%.2f (%.2f)' % (t[len(t)//2], t[0]))" "${times[@]}")
   echo "| $model x16 | $tris | Delone curvature | $t | $(measure "$tmp/d.off" "$mesh") |"
-  for mode in isotropic mesh3 mesh3-parallel; do
-    out=$("$build/bin/delone_bench_remesh_cgal" "$mesh" $mode "$n" "$tmp/p.off" "$repeats")
+  # The last row: Mesh_3 parallel on huge pages too, as the delone CLI runs (see hosts/cli).
+  for mode in isotropic mesh3 mesh3-parallel mesh3-parallel-hugepages; do
+    tunables=""
+    [ "$mode" = mesh3-parallel-hugepages ] && tunables=glibc.malloc.hugetlb=1
+    out=$(GLIBC_TUNABLES=$tunables "$build/bin/delone_bench_remesh_cgal" "$mesh" "${mode%-hugepages}" "$n" "$tmp/p.off" "$repeats")
     t=$($py -c "import json,sys; r=json.loads(sys.argv[1]); print('%.2f (%.2f)' % (r['seconds'], r['fastest']))" "$out")
     echo "| $model x16 | $tris | CGAL $mode | $t | $(measure "$tmp/p.off" "$mesh") |"
   done
