@@ -1,3 +1,4 @@
+#include <delone_common/index_groups.hpp>
 #include <delone_common/vertex_normals.hpp>
 
 #include <tbb/blocked_range.h>
@@ -29,23 +30,6 @@ std::vector<Vec3> face_normals(const SurfaceMesh& mesh) {
 namespace {
 
 // Corners (3 face + corner) of each vertex in face order: corners[start[v] .. start[v + 1]).
-struct VertexCorners {
-  std::vector<uint32_t> start, corners;
-};
-VertexCorners corners_by_vertex(const SurfaceMesh& mesh) {
-  const size_t nv = mesh.vertex_count();
-  VertexCorners c;
-  c.start.assign(nv + 1, 0);
-  for (uint32_t v : mesh.triangles)
-    ++c.start[v + 1];
-  std::partial_sum(c.start.begin(), c.start.end(), c.start.begin());
-  c.corners.resize(mesh.triangles.size());
-  std::vector<uint32_t> fill(c.start.begin(), c.start.end() - 1);
-  for (size_t i = 0; i < mesh.triangles.size(); ++i)
-    c.corners[fill[mesh.triangles[i]]++] = uint32_t(i);
-  return c;
-}
-
 // The weight of face f's normal at its corner c.
 double corner_weight(const SurfaceMesh& mesh, NormalWeighting weighting, size_t f, int c) {
   const auto t = mesh.triangle(f);
@@ -65,13 +49,13 @@ std::vector<double> unsplit_vertex_normals(const SurfaceMesh& mesh, NormalWeight
   const std::vector<Vec3> face_normal = face_normals(mesh);
   // A gather per vertex: no write conflicts, and the corners of a vertex are summed in face
   // order whatever the threads.
-  const VertexCorners vc = corners_by_vertex(mesh);
+  const IndexGroups vc = group_indices(mesh.triangles, nv);
   std::vector<double> normals(3 * nv, 0.0);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nv, 2048), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t v = r.begin(); v != r.end(); ++v) {
       Vec3 sum{0, 0, 0};
-      for (uint32_t i = vc.start[v]; i < vc.start[v + 1]; ++i) {
-        const uint32_t f = vc.corners[i] / 3, c = vc.corners[i] % 3;
+      for (uint32_t i = vc.begin(v); i < vc.end(v); ++i) {
+        const uint32_t f = vc.items[i] / 3, c = vc.items[i] % 3;
         const double w = corner_weight(mesh, weighting, f, int(c));
         sum = add(sum, scale(w, face_normal[f]));
       }
@@ -88,8 +72,8 @@ VertexNormals vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting,
                              double feature_angle_degrees) {
   const size_t nv = mesh.vertex_count();
   const std::vector<Vec3> face_normal = face_normals(mesh);
-  const VertexCorners vc = corners_by_vertex(mesh);
-  const std::vector<uint32_t>&start = vc.start, &corners = vc.corners;
+  const IndexGroups vc = group_indices(mesh.triangles, nv);
+  const std::vector<uint32_t>&start = vc.offset, &corners = vc.items;
 
   VertexNormals out;
   out.mesh = mesh;

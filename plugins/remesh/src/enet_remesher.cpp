@@ -2,6 +2,7 @@
 
 #include <delone_common/edge_flips.hpp>
 #include <delone_common/feature_edges.hpp>
+#include <delone_common/index_groups.hpp>
 #include <delone_common/morton_order.hpp>
 #include <delone_common/triangle_distance.hpp>
 #include <delone_common/triangle_quality.hpp>
@@ -204,16 +205,7 @@ namespace {
 std::vector<double> local_errors(const SurfaceMesh& fine, const SurfaceMesh& out,
                                  const std::vector<uint32_t>& owner) {
   const size_t ns = out.vertex_count();
-  std::vector<uint32_t> offset(ns + 1, 0), fan;
-  for (uint32_t v : out.triangles)
-    ++offset[v + 1];
-  for (size_t s = 0; s < ns; ++s)
-    offset[s + 1] += offset[s];
-  fan.resize(offset[ns]);
-  std::vector<uint32_t> fill(offset.begin(), offset.end() - 1);
-  for (uint32_t t = 0; t < out.triangle_count(); ++t)
-    for (int j = 0; j < 3; ++j)
-      fan[fill[out.triangles[3 * t + j]]++] = t;
+  const IndexGroups fan = group_indices(out.triangles, ns, 3);
   const SurfaceMesh& m = fine;
   std::vector<double> error(m.vertex_count(), 0);
   tbb::parallel_for(
@@ -223,8 +215,8 @@ std::vector<double> local_errors(const SurfaceMesh& fine, const SurfaceMesh& out
           if (s >= ns) continue;
           double best = std::numeric_limits<double>::infinity();
           const Vec3 p = m.vertex(v);
-          for (uint32_t e = offset[s]; e < offset[s + 1]; ++e) {
-            const auto t = out.triangle(fan[e]);
+          for (uint32_t e = fan.begin(s); e < fan.end(s); ++e) {
+            const auto t = out.triangle(fan.items[e]);
             best = std::min(best,
                             point_triangle_distance(p, out.vertex(t[0]), out.vertex(t[1]), out.vertex(t[2])));
           }

@@ -1,5 +1,6 @@
 #include "vertex_fit.hpp"
 
+#include <delone_common/index_groups.hpp>
 #include <delone_common/triangle_distance.hpp>
 #include <delone_common/triangle_quality.hpp>
 
@@ -78,16 +79,7 @@ public:
             const MetricGraph& graph, const std::vector<uint8_t>& fixed, const VertexFitOptions& o)
       : out_(out), owner_(owner), fine_(fine), fixed_(fixed), o_(o), graph_(graph) {
     const size_t ns = out_.vertex_count(), nt = out_.triangle_count();
-    fan_offset_.assign(ns + 1, 0);
-    for (uint32_t v : out_.triangles)
-      ++fan_offset_[v + 1];
-    for (size_t s = 0; s < ns; ++s)
-      fan_offset_[s + 1] += fan_offset_[s];
-    fan_.resize(fan_offset_[ns]);
-    std::vector<uint32_t> fill(fan_offset_.begin(), fan_offset_.end() - 1);
-    for (uint32_t t = 0; t < nt; ++t)
-      for (int j = 0; j < 3; ++j)
-        fan_[fill[out_.triangles[3 * t + j]]++] = t;
+    fan_ = group_indices(out_.triangles, ns, 3);
     origin_ = out_.positions;
     offset_.assign(ns, 0);
     normal_.resize(ns);
@@ -95,8 +87,8 @@ public:
     for (size_t s = 0; s < ns; ++s) {
       Vec3 n{0, 0, 0};
       double shortest = std::numeric_limits<double>::infinity();
-      for (uint32_t e = fan_offset_[s]; e < fan_offset_[s + 1]; ++e) {
-        const auto c = out_.triangle(fan_[e]);
+      for (uint32_t e = fan_.begin(s); e < fan_.end(s); ++e) {
+        const auto c = out_.triangle(fan_.items[e]);
         n = add(n,
                 cross(sub(out_.vertex(c[1]), out_.vertex(c[0])), sub(out_.vertex(c[2]), out_.vertex(c[0]))));
         for (uint32_t q : c)
@@ -106,15 +98,7 @@ public:
       if (std::isfinite(shortest)) reach_[s] = o_.max_offset * shortest;
     }
     triangle_error_.assign(nt, 0);
-    cell_offset_.assign(ns + 1, 0);
-    for (uint32_t s : owner_)
-      if (s < ns) ++cell_offset_[s + 1];
-    for (size_t s = 0; s < ns; ++s)
-      cell_offset_[s + 1] += cell_offset_[s];
-    cell_.resize(cell_offset_[ns]);
-    std::vector<uint32_t> at(cell_offset_.begin(), cell_offset_.end() - 1);
-    for (uint32_t v = 0; v < owner_.size(); ++v)
-      if (owner_[v] < ns) cell_[at[owner_[v]]++] = v;
+    cell_ = group_indices(owner_, ns);
     sample_contact_.resize(samples.size() * nt);
     sample_nearest_.assign(samples.size() * nt, none);
   }
@@ -132,12 +116,12 @@ public:
     for (uint32_t s = 0; s < ns; ++s) {
       if (fixed_[s]) continue;
       double e = 0;
-      for (uint32_t i = fan_offset_[s]; i < fan_offset_[s + 1]; ++i)
-        e = std::max(e, triangle_error_[fan_[i]]);
+      for (uint32_t i = fan_.begin(s); i < fan_.end(s); ++i)
+        e = std::max(e, triangle_error_[fan_.items[i]]);
       if (e < o_.active_share * worst) continue;
       active.push_back(s);
-      for (uint32_t i = fan_offset_[s]; i < fan_offset_[s + 1]; ++i)
-        touched[fan_[i]] = 1;
+      for (uint32_t i = fan_.begin(s); i < fan_.end(s); ++i)
+        touched[fan_.items[i]] = 1;
     }
     std::vector<uint32_t> region;
     for (uint32_t t = 0; t < nt; ++t)
@@ -182,18 +166,18 @@ private:
       std::vector<uint32_t> ring;
       for (size_t v = r.begin(); v != r.end(); ++v) {
         const uint32_t s = owner_[v];
-        if (s >= ns || fan_offset_[s] == fan_offset_[s + 1]) continue;
+        if (s >= ns || fan_.begin(s) == fan_.end(s)) continue;
         const Vec3 p = fine_.vertex(v);
         double best = std::numeric_limits<double>::infinity();
         uint32_t best_t = none;
         bool rim = false;
         auto search = [&](uint32_t q) {
-          for (uint32_t e = fan_offset_[q]; e < fan_offset_[q + 1]; ++e) {
-            const auto c = out_.triangle(fan_[e]);
+          for (uint32_t e = fan_.begin(q); e < fan_.end(q); ++e) {
+            const auto c = out_.triangle(fan_.items[e]);
             const Vec3 x = closest_point_on_triangle(p, position(c[0]), position(c[1]), position(c[2]));
             const double d = norm(sub(p, x));
             if (d < best) {
-              best = d, best_t = fan_[e];
+              best = d, best_t = fan_.items[e];
               if (q == s) {
                 const auto w = barycentric(x, position(c[0]), position(c[1]), position(c[2]));
                 const int j = c[0] == s ? 0 : c[1] == s ? 1 : 2;
@@ -205,8 +189,8 @@ private:
         search(s);
         if (rim || best > reach_[s]) {
           ring.clear();
-          for (uint32_t e = fan_offset_[s]; e < fan_offset_[s + 1]; ++e)
-            for (uint32_t q : out_.triangle(fan_[e]))
+          for (uint32_t e = fan_.begin(s); e < fan_.end(s); ++e)
+            for (uint32_t q : out_.triangle(fan_.items[e]))
               if (q != s) ring.push_back(q);
           std::sort(ring.begin(), ring.end());
           ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
@@ -217,20 +201,10 @@ private:
         if (best_t != none) measure_contact(v, best_t);
       }
     });
-    // Fine vertices by triangle, for the sweeps.
-    const size_t nt = out_.triangle_count();
-    by_triangle_offset_.assign(nt + 1, 0);
-    for (uint32_t t : triangle_)
-      if (t != none) ++by_triangle_offset_[t + 1];
-    for (size_t t = 0; t < nt; ++t)
-      by_triangle_offset_[t + 1] += by_triangle_offset_[t];
-    by_triangle_.resize(by_triangle_offset_[nt]);
-    std::vector<uint32_t> fill(by_triangle_offset_.begin(), by_triangle_offset_.end() - 1);
+    by_triangle_ = group_indices(triangle_, out_.triangle_count()); // for the sweeps
     for (uint32_t v = 0; v < n; ++v)
-      if (const uint32_t t = triangle_[v]; t != none) {
-        by_triangle_[fill[t]++] = v;
+      if (const uint32_t t = triangle_[v]; t != none)
         triangle_error_[t] = std::max(triangle_error_[t], std::abs(contact_[v].distance));
-      }
   }
 
   // Area-weighted normals of the fine vertices in the cells of the region's corners and their
@@ -240,13 +214,13 @@ private:
     std::vector<uint8_t> wanted(n, 0), cell(out_.vertex_count(), 0);
     for (uint32_t t : region)
       for (uint32_t q : out_.triangle(t))
-        for (uint32_t e = fan_offset_[q]; e < fan_offset_[q + 1]; ++e)
-          for (uint32_t r : out_.triangle(fan_[e]))
+        for (uint32_t e = fan_.begin(q); e < fan_.end(q); ++e)
+          for (uint32_t r : out_.triangle(fan_.items[e]))
             cell[r] = 1;
     for (uint32_t q = 0; q < out_.vertex_count(); ++q)
       if (cell[q])
-        for (uint32_t i = cell_offset_[q]; i < cell_offset_[q + 1]; ++i)
-          wanted[cell_[i]] = 1;
+        for (uint32_t i = cell_.begin(q); i < cell_.end(q); ++i)
+          wanted[cell_.items[i]] = 1;
     fine_normal_.assign(n, Vec3{0, 0, 0});
     for (size_t t = 0; t < fine_.triangle_count(); ++t) {
       const auto c = fine_.triangle(t);
@@ -290,9 +264,9 @@ private:
               const size_t j = samples.size() * t + k;
               worst = std::max(worst, std::abs(measure_sample(x, c, sample_contact_[j], sample_nearest_[j])));
             }
-            for (uint32_t j = by_triangle_offset_[t]; j < by_triangle_offset_[t + 1]; ++j) {
-              measure_contact(by_triangle_[j], t);
-              worst = std::max(worst, std::abs(contact_[by_triangle_[j]].distance));
+            for (uint32_t j = by_triangle_.begin(t); j < by_triangle_.end(t); ++j) {
+              measure_contact(by_triangle_.items[j], t);
+              worst = std::max(worst, std::abs(contact_[by_triangle_.items[j]].distance));
             }
             triangle_error_[t] = worst;
           }
@@ -312,8 +286,8 @@ private:
     double best = std::numeric_limits<double>::infinity();
     if (nearest == none) {
       for (uint32_t q : c)
-        for (uint32_t i = cell_offset_[q]; i < cell_offset_[q + 1]; ++i)
-          if (const double d = distance2(cell_[i]); d < best) best = d, nearest = cell_[i];
+        for (uint32_t i = cell_.begin(q); i < cell_.end(q); ++i)
+          if (const double d = distance2(cell_.items[i]); d < best) best = d, nearest = cell_.items[i];
     } else {
       best = distance2(nearest);
       for (uint32_t from = none; from != nearest;) {
@@ -339,17 +313,17 @@ private:
   // normal (its barycentric weight there): convex in t, solved exactly by minimax_step.
   double best_step(uint32_t s, std::vector<std::pair<double, double>>& lines) const {
     lines.clear();
-    for (uint32_t e = fan_offset_[s]; e < fan_offset_[s + 1]; ++e) {
-      const uint32_t t = fan_[e];
+    for (uint32_t e = fan_.begin(s); e < fan_.end(s); ++e) {
+      const uint32_t t = fan_.items[e];
       const auto c = out_.triangle(t);
       const int j = c[0] == s ? 0 : c[1] == s ? 1 : 2;
-      for (uint32_t i = by_triangle_offset_[t]; i < by_triangle_offset_[t + 1]; ++i) {
-        const Contact& k = contact_[by_triangle_[i]];
+      for (uint32_t i = by_triangle_.begin(t); i < by_triangle_.end(t); ++i) {
+        const Contact& k = contact_[by_triangle_.items[i]];
         lines.push_back({k.distance, double(k.weight[size_t(j)]) * dot(normal_[s], k.direction)});
       }
     }
-    for (uint32_t e = fan_offset_[s]; e < fan_offset_[s + 1]; ++e) {
-      const uint32_t t = fan_[e];
+    for (uint32_t e = fan_.begin(s); e < fan_.end(s); ++e) {
+      const uint32_t t = fan_.items[e];
       const auto c = out_.triangle(t);
       const size_t j = c[0] == s ? 0 : c[1] == s ? 1 : 2;
       for (size_t k = 0; k < samples.size(); ++k) {
@@ -422,13 +396,15 @@ private:
   const SurfaceMesh& fine_;
   const std::vector<uint8_t>& fixed_;
   VertexFitOptions o_;
-  std::vector<uint32_t> fan_offset_, fan_;
+  IndexGroups fan_;  // output triangles around each output vertex
+  IndexGroups cell_; // fine vertices of each output vertex's cell
   std::vector<double> origin_, offset_, reach_;
   std::vector<Vec3> normal_;
   std::vector<double> triangle_error_;
-  std::vector<uint32_t> triangle_, by_triangle_offset_, by_triangle_;
+  std::vector<uint32_t> triangle_; // nearest output triangle of each fine vertex
+  IndexGroups by_triangle_;
   std::vector<Contact> contact_, sample_contact_;
-  std::vector<uint32_t> sample_nearest_, cell_offset_, cell_;
+  std::vector<uint32_t> sample_nearest_;
   const MetricGraph& graph_;
   std::vector<Vec3> fine_normal_;
 };
