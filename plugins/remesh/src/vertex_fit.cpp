@@ -99,8 +99,6 @@ public:
     }
     triangle_error_.assign(nt, 0);
     cell_ = group_indices(owner_, ns);
-    sample_contact_.resize(samples.size() * nt);
-    sample_nearest_.assign(samples.size() * nt, none);
   }
 
   VertexFitStats run() {
@@ -124,8 +122,11 @@ public:
         touched[fan_.items[i]] = 1;
     }
     std::vector<uint32_t> region;
+    slot_.assign(nt, none);
     for (uint32_t t = 0; t < nt; ++t)
-      if (touched[t]) region.push_back(t);
+      if (touched[t]) slot_[t] = uint32_t(region.size()), region.push_back(t);
+    sample_contact_.resize(samples.size() * region.size());
+    sample_nearest_.assign(samples.size() * region.size(), none);
     region_normals(region);
     evaluate(region);
     stats.error_before = *std::max_element(triangle_error_.begin(), triangle_error_.end());
@@ -248,20 +249,20 @@ private:
     k.weight = {float(bc[0]), float(bc[1]), float(bc[2])};
   }
 
-  // Contacts of the triangles listed, on the current positions, and their largest distance
-  // either way.
-  void evaluate(const std::vector<uint32_t>& list) {
+  // Contacts of the region's triangles (those with a slot_), on the current positions, and
+  // their largest distance either way.
+  void evaluate(const std::vector<uint32_t>& region) {
     tbb::parallel_for(
-        tbb::blocked_range<size_t>(0, list.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
+        tbb::blocked_range<size_t>(0, region.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
           for (size_t i = r.begin(); i != r.end(); ++i) {
-            const uint32_t t = list[i];
+            const uint32_t t = region[i];
             const auto c = out_.triangle(t);
             const Vec3 a = position(c[0]), b = position(c[1]), d = position(c[2]);
             double worst = 0;
             for (size_t k = 0; k < samples.size(); ++k) {
               const auto& w = samples[k];
               const Vec3 x = add(add(scale(w[0], a), scale(w[1], b)), scale(w[2], d));
-              const size_t j = samples.size() * t + k;
+              const size_t j = samples.size() * slot_[t] + k;
               worst = std::max(worst, std::abs(measure_sample(x, c, sample_contact_[j], sample_nearest_[j])));
             }
             for (uint32_t j = by_triangle_.begin(t); j < by_triangle_.end(t); ++j) {
@@ -327,7 +328,7 @@ private:
       const auto c = out_.triangle(t);
       const size_t j = c[0] == s ? 0 : c[1] == s ? 1 : 2;
       for (size_t k = 0; k < samples.size(); ++k) {
-        const Contact& x = sample_contact_[samples.size() * t + k];
+        const Contact& x = sample_contact_[samples.size() * slot_[t] + k];
         lines.push_back({x.distance, -double(samples[k][j]) * dot(normal_[s], x.direction)});
       }
     }
@@ -404,6 +405,7 @@ private:
   std::vector<uint32_t> triangle_; // nearest output triangle of each fine vertex
   IndexGroups by_triangle_;
   std::vector<Contact> contact_, sample_contact_;
+  std::vector<uint32_t> slot_; // each region triangle's place in the sample arrays
   std::vector<uint32_t> sample_nearest_;
   const MetricGraph& graph_;
   std::vector<Vec3> fine_normal_;
