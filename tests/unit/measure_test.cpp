@@ -48,6 +48,16 @@ TEST_F(Measure, HausdorffOfAMeshToItselfIsZero) {
   EXPECT_EQ(h["a_to_b"]["samples"], 100000 + 26002);
 }
 
+// CGAL's cube-ouvert has a ninth vertex, 1.0 off the surface and in no triangle: not a point
+// of the surface, so it is not sampled (it was the whole "distance" of a remesh of it).
+TEST_F(Measure, HausdorffIgnoresVerticesOfNoTriangle) {
+  const Mesh with = Mesh::read(test::mesh_path("cube-ouvert.off"));
+  ASSERT_EQ(with.vertex_count(), 9u);
+  const auto h = run("measure.hausdorff", R"({"samples": 20000})", {&with, &with})["hausdorff"];
+  EXPECT_LT(h["max"].get<double>(), 1e-9);
+  EXPECT_EQ(h["a_to_b"]["samples"], 20000 + 8);
+}
+
 TEST_F(Measure, HausdorffOfRealMeshOffsetAlongVertexNormals) {
   // Offsetting every vertex by d along its (area-weighted) normal moves the surface by about d:
   // the measured distance must be d within the sampling and normal-estimation tolerance.

@@ -7,8 +7,20 @@
 namespace delone {
 
 std::vector<double> sample_surface(const SurfaceMesh& mesh, size_t random_samples, uint64_t seed) {
-  std::vector<double> out(mesh.positions);
   const size_t nf = mesh.triangle_count();
+  std::vector<double> out;
+  if (nf == 0) {
+    out = mesh.positions; // a point set: its points
+  } else {
+    // The vertices of the triangles only: an isolated vertex is not on the surface (one in
+    // CGAL's cube-ouvert, 1.0 away, was that remesh's "Hausdorff distance").
+    std::vector<uint8_t> used(mesh.vertex_count(), 0);
+    for (uint32_t v : mesh.triangles)
+      used[v] = 1;
+    out.reserve(mesh.positions.size());
+    for (size_t v = 0; v < used.size(); ++v)
+      if (used[v]) out.insert(out.end(), mesh.positions.begin() + 3 * v, mesh.positions.begin() + 3 * v + 3);
+  }
   if (nf == 0 || random_samples == 0) return out;
   std::vector<double> cumulative(nf);
   double total = 0;

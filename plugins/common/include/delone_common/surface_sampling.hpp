@@ -9,8 +9,9 @@
 
 namespace delone {
 
-// Returns 3 doubles per sample: every vertex first, then `random_samples` points uniform by
-// area, from a generator seeded with `seed` (same seed, same points).
+// Returns 3 doubles per sample: every vertex of a triangle first (of a point set: every
+// point), then `random_samples` points uniform by area, from a generator seeded with `seed`
+// (same seed, same points).
 std::vector<double> sample_surface(const SurfaceMesh& mesh, size_t random_samples, uint64_t seed);
 
 } // namespace delone
