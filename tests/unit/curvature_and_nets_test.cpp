@@ -192,6 +192,52 @@ TEST(FarthestPointSampling, GreedyNetCoversAndPacksAtItsRadius) {
   EXPECT_NEAR(*std::min_element(nearest.begin(), nearest.end()), packing, 1e-12);
 }
 
+TEST(FarthestPointSampling, UpdatedCellsEqualAFreshDiagram) {
+  // A net of 200 sites, then: 20 sites moved to a neighbouring vertex, 10 removed (their cells
+  // given to the next site), 5 added. update_cells over the changed cells must give the
+  // distances (and, but for ties, the cells) of a fresh multi-source Dijkstra.
+  const SurfaceMesh m = to_surface(test::torus(2, 0.7, 120, 48));
+  const std::vector<MetricTensor> metric(m.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});
+  const MetricGraph g = build_metric_graph(m, metric, {});
+  FarthestPointSampler net(g);
+  net.insert(0);
+  while (net.sites().size() < 200)
+    net.insert(net.farthest());
+  std::vector<uint32_t> sites = net.sites(), owner = net.owner();
+  std::vector<double> distance = net.distance();
+  std::vector<uint8_t> changed(sites.size(), 0);
+  for (size_t s = 0; s < 20; ++s) { // moved
+    sites[10 * s] = g.target[g.offset[sites[10 * s]]];
+    changed[10 * s] = 1;
+  }
+  std::vector<uint32_t> index(sites.size()), kept;
+  for (uint32_t s = 0; s < sites.size(); ++s) { // every 20th, from 5, removed into the next
+    index[s] = uint32_t(kept.size());           // a removed site's: the next kept one's
+    if (s % 20 != 5 || s + 1 == sites.size()) kept.push_back(s);
+  }
+  std::vector<uint32_t> new_sites;
+  std::vector<uint8_t> dirty;
+  for (uint32_t s : kept) {
+    new_sites.push_back(sites[s]);
+    dirty.push_back(changed[s] || (s > 0 && s % 20 == 6));
+  }
+  for (uint32_t& o : owner)
+    o = index[o];
+  for (uint32_t k = 0; k < 5; ++k) { // added (a vertex of some cell)
+    new_sites.push_back(uint32_t(97 * k + 13) % uint32_t(m.vertex_count()));
+    dirty.push_back(1);
+  }
+  update_cells(g, new_sites, dirty, owner, distance);
+  FarthestPointSampler fresh(g);
+  fresh.reset(new_sites);
+  size_t other_cell = 0;
+  for (size_t v = 0; v < distance.size(); ++v) {
+    EXPECT_NEAR(distance[v], fresh.distance()[v], 1e-12) << v;
+    other_cell += owner[v] != fresh.owner()[v];
+  }
+  EXPECT_LE(other_cell, distance.size() / 200); // ties only
+}
+
 TEST(FarthestPointSampling, ConstrainedVerticesAreReachedOnlyAlongConstraints) {
   SurfaceMesh m = to_surface(test::grid(20));
   const std::vector<MetricTensor> metric(m.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});

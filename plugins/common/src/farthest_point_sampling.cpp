@@ -77,10 +77,17 @@ FarthestPointSampler::FarthestPointSampler(const MetricGraph& graph)
   rebuild_heap(); // every vertex, unreached, so components without a site are found first
 }
 
+namespace {
+// Vertices on kept curves are reached only along them: cells never cross a crease.
+bool walkable(const MetricGraph& g, uint32_t e) {
+  return !g.vertex_constrained[g.target[e]] || g.edge_constrained[e];
+}
+} // namespace
+
 void FarthestPointSampler::relax(uint32_t u, double d) {
   for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e) {
     const uint32_t w = g_.target[e];
-    if (g_.vertex_constrained[w] && !g_.edge_constrained[e]) continue;
+    if (!walkable(g_, e)) continue;
     const double nd = d + g_.weight[e];
     if (nd < dist_[w]) {
       dist_[w] = nd;
@@ -152,6 +159,42 @@ void FarthestPointSampler::reset(const std::vector<uint32_t>& sites) {
   rebuild_heap();
 }
 
+void update_cells(const MetricGraph& g, const std::vector<uint32_t>& sites, const std::vector<uint8_t>& dirty,
+                  std::vector<uint32_t>& owner, std::vector<double>& distance) {
+  const size_t n = g.vertex_count();
+  for (size_t v = 0; v < n; ++v)
+    if (owner[v] >= sites.size() || dirty[owner[v]]) owner[v] = kNone, distance[v] = kInf;
+  // Seeds: the dirty sites, and the clean vertices beside a cleared one at their (exact)
+  // distances; all pushed before the first pop, as the radix heap needs.
+  RadixHeap queue;
+  for (uint32_t v = 0; v < n; ++v) {
+    if (owner[v] == kNone) continue;
+    for (uint32_t e = g.offset[v]; e < g.offset[v + 1]; ++e)
+      if (owner[g.target[e]] == kNone) {
+        queue.push(distance[v], v);
+        break;
+      }
+  }
+  for (uint32_t s = uint32_t(sites.size()); s-- > 0;)
+    if (dirty[s]) {
+      distance[sites[s]] = 0, owner[sites[s]] = s;
+      queue.push(0.0, sites[s]);
+    }
+  while (!queue.empty()) {
+    const auto [d, u] = queue.pop();
+    if (d > distance[u]) continue;
+    for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e) {
+      const uint32_t w = g.target[e];
+      if (!walkable(g, e)) continue;
+      const double nd = d + g.weight[e];
+      if (nd < distance[w]) {
+        distance[w] = nd, owner[w] = owner[u];
+        queue.push(nd, w);
+      }
+    }
+  }
+}
+
 void FarthestPointSampler::rebuild_heap() {
   far_.clear();
   for (uint32_t i = 0; i < dist_.size(); ++i)
@@ -204,7 +247,7 @@ std::vector<double> nearest_site_distances(const MetricGraph& g, const std::vect
                           }
                           for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e) {
                             const uint32_t w = g.target[e];
-                            if (g.vertex_constrained[w] && !g.edge_constrained[e]) continue;
+                            if (!walkable(g, e)) continue;
                             const double nd = d + g.weight[e];
                             if (nd < dist[w]) {
                               if (dist[w] == kInf) seen.push_back(w);

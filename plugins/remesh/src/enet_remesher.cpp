@@ -454,6 +454,7 @@ EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_e
     fo.max_normal_angle = o.flip_angle;
     r.flips = improve_by_flips(r.mesh, keep, fo);
   }
+  const std::vector<uint32_t> net_sites = r.sites, net_owner = r.owner; // the repair changes both
   if (o.min_angle > 0) {
     stage("angles", 0);
     AngleRepairOptions ao;
@@ -461,10 +462,21 @@ EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_e
     r.angle_repair = repair_small_angles(r.mesh, r.sites, r.owner, r.fine.mesh, r.graph, fixed, ao);
   }
   if (r.angle_repair.moves > 0 || r.angle_repair.collapses > 0) {
-    FarthestPointSampler cells(r.graph); // the cells of the moved sites, for the radii reported
-    cells.reset(r.sites);
-    r.owner = cells.owner();
-    r.distance = cells.distance();
+    // The exact cells again, for the radii reported: only those of sites that moved, are new
+    // (splits) or took in a collapsed site's cell are computed afresh.
+    constexpr uint32_t none = 0xffffffffu;
+    std::vector<uint32_t> net_index(r.fine.mesh.vertex_count(), none);
+    for (uint32_t s = 0; s < net_sites.size(); ++s)
+      net_index[net_sites[s]] = s;
+    std::vector<uint32_t> was(r.sites.size());
+    std::vector<uint8_t> dirty(r.sites.size(), 0);
+    for (size_t s = 0; s < r.sites.size(); ++s) {
+      was[s] = net_index[r.sites[s]];
+      dirty[s] = was[s] == none;
+    }
+    for (size_t v = 0; v < r.owner.size(); ++v)
+      if (const uint32_t s = r.owner[v]; s < r.sites.size() && net_owner[v] != was[s]) dirty[s] = 1;
+    update_cells(r.graph, r.sites, dirty, r.owner, r.distance);
   }
   if (o.fit) {
     stage("fit", 0);

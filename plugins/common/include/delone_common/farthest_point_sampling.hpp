@@ -64,6 +64,15 @@ private:
   std::vector<uint32_t> settled_;                // the last insertion's new cell
 };
 
+// The Voronoi cells (owner, distance) of `sites` after some of them changed: dirty[s] for a
+// site that moved, is new, or whose cell took in a removed site's. On entry owner holds every
+// vertex's cell and distance is exact for the vertices of clean cells; on return both are what
+// FarthestPointSampler::reset(sites) gives (up to ties), by a Dijkstra over the dirty cells
+// and the clean vertices a dirty site is nearer to only.
+void update_cells(const MetricGraph& graph, const std::vector<uint32_t>& sites,
+                  const std::vector<uint8_t>& dirty, std::vector<uint32_t>& owner,
+                  std::vector<double>& distance);
+
 // Distance from each site to the nearest other site (Dijkstra from the site, stopped at the
 // first other site it settles): the packing radius is the minimum. Infinite for a lone site.
 std::vector<double> nearest_site_distances(const MetricGraph& graph, const std::vector<uint32_t>& sites);
