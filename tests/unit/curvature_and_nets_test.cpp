@@ -161,16 +161,30 @@ TEST(MetricRefinement, StopsAtTheSampleLimitAndSaysSo) {
   EXPECT_LE(m.vertex_count(), 200u);
 }
 
+namespace {
+
+// The edge graph of a torus (R 2, r 0.7, 120 x 48) under the euclidean metric.
+MetricGraph torus_graph() {
+  const SurfaceMesh m = to_surface(test::torus(2, 0.7, 120, 48));
+  const std::vector<MetricTensor> metric(m.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});
+  return build_metric_graph(m, metric, {});
+}
+
+// Gonzalez's greedy net from vertex 0 to `count` sites.
+void greedy_net(FarthestPointSampler& s, size_t count) {
+  s.insert(0);
+  while (s.sites().size() < count)
+    s.insert(s.farthest());
+}
+
+} // namespace
+
 TEST(FarthestPointSampling, GreedyNetCoversAndPacksAtItsRadius) {
   // Gonzalez: after k sites, every vertex is within the k-th insertion radius of a site, and
   // all sites are at least that far apart (checked by independent Dijkstra runs).
-  const SurfaceMesh m = to_surface(test::torus(2, 0.7, 120, 48));
-  const std::vector<MetricTensor> metric(m.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});
-  const MetricGraph g = build_metric_graph(m, metric, {});
+  const MetricGraph g = torus_graph();
   FarthestPointSampler s(g);
-  s.insert(0);
-  while (s.sites().size() < 300)
-    s.insert(s.farthest());
+  greedy_net(s, 300);
   const double covering = s.covering_radius();
   const std::vector<double> d = dijkstra(g, s.sites());
   double worst = 0;
@@ -196,13 +210,9 @@ TEST(FarthestPointSampling, UpdatedCellsEqualAFreshDiagram) {
   // A net of 200 sites, then: 20 sites moved to a neighbouring vertex, 10 removed (their cells
   // given to the next site), 5 added. update_cells over the changed cells must give the
   // distances (and, but for ties, the cells) of a fresh multi-source Dijkstra.
-  const SurfaceMesh m = to_surface(test::torus(2, 0.7, 120, 48));
-  const std::vector<MetricTensor> metric(m.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});
-  const MetricGraph g = build_metric_graph(m, metric, {});
+  const MetricGraph g = torus_graph();
   FarthestPointSampler net(g);
-  net.insert(0);
-  while (net.sites().size() < 200)
-    net.insert(net.farthest());
+  greedy_net(net, 200);
   std::vector<uint32_t> sites = net.sites(), owner = net.owner();
   std::vector<double> distance = net.distance();
   std::vector<uint8_t> changed(sites.size(), 0);
@@ -224,7 +234,7 @@ TEST(FarthestPointSampling, UpdatedCellsEqualAFreshDiagram) {
   for (uint32_t& o : owner)
     o = index[o];
   for (uint32_t k = 0; k < 5; ++k) { // added (a vertex of some cell)
-    new_sites.push_back(uint32_t(97 * k + 13) % uint32_t(m.vertex_count()));
+    new_sites.push_back(uint32_t(97 * k + 13) % uint32_t(g.vertex_count()));
     dirty.push_back(1);
   }
   update_cells(g, new_sites, dirty, owner, distance);
