@@ -366,13 +366,12 @@ private:
   // Moves every vertex by its step; steps that together turn a triangle over or close one of
   // its angles below the bound are taken back, until none does.
   void apply(std::vector<double>& step, const std::vector<uint32_t>& region) {
-    const size_t nt = out_.triangle_count();
-    std::vector<double> before(nt);
-    std::vector<Vec3> facing(nt);
+    std::vector<double> before(region.size()); // by slot_
+    std::vector<Vec3> facing(region.size());
     for (uint32_t t : region) {
       const auto c = out_.triangle(t);
-      before[t] = smallest_angle(position(c[0]), position(c[1]), position(c[2]));
-      facing[t] = cross(sub(position(c[1]), position(c[0])), sub(position(c[2]), position(c[0])));
+      before[slot_[t]] = smallest_angle(position(c[0]), position(c[1]), position(c[2]));
+      facing[slot_[t]] = cross(sub(position(c[1]), position(c[0])), sub(position(c[2]), position(c[0])));
     }
     for (size_t s = 0; s < step.size(); ++s)
       if (step[s] != 0) offset_[s] += step[s], place(uint32_t(s));
@@ -383,8 +382,9 @@ private:
         if (step[c[0]] == 0 && step[c[1]] == 0 && step[c[2]] == 0) continue;
         const Vec3 a = position(c[0]), b = position(c[1]), d = position(c[2]);
         const Vec3 n = cross(sub(b, a), sub(d, a));
-        const bool facing_ok = norm(n) > 0 && dot(n, facing[t]) > 0.5 * norm(n) * norm(facing[t]);
-        if (facing_ok && smallest_angle(a, b, d) >= std::min(o_.min_angle, before[t])) continue;
+        const Vec3& was = facing[slot_[t]];
+        const bool facing_ok = norm(n) > 0 && dot(n, was) > 0.5 * norm(n) * norm(was);
+        if (facing_ok && smallest_angle(a, b, d) >= std::min(o_.min_angle, before[slot_[t]])) continue;
         for (uint32_t q : c)
           if (step[q] != 0) offset_[q] -= step[q], step[q] = 0, place(q);
         changed = true;
