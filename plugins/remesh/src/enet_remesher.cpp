@@ -133,8 +133,7 @@ void finish_fine_surface(FineSurface& fine, const SurfaceMesh& input,
   // the refinement to 3 doubled the fine sampling there, and so the time, for 15 percent less
   // error).
   const double target = o.epsilon > 0 ? mu / (eps / 0.85) / (eps / 0.85) : double(o.vertices);
-  fine.resolution =
-      o.resolution > 0 ? o.resolution : (double(fine.mesh.vertex_count()) >= 10 * target ? 2 : 3);
+  fine.resolution = o.resolution > 0 ? o.resolution : (dense_input(fine.mesh.vertex_count(), target) ? 2 : 3);
   fine.refinement = refine_to_metric(fine.mesh, fine.metric, fine.constrained, eps / fine.resolution,
                                      o.max_samples, [&](double f) { stage("sampling", f); });
   reorder_spatially(fine);
