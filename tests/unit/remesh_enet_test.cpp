@@ -352,6 +352,12 @@ TEST(RemeshEnet, FittedVerticesLowerTheHausdorffDistanceOnTheSameConnectivity) {
     EXPECT_LE(d, 0.5 * shortest[v] * (1 + 1e-9)) << "vertex " << v;
   }
   EXPECT_EQ(changed, moved);
+  // The fit's own measure of the largest distance (fine vertices to the output, and the output's
+  // points to the nearest point of the fine triangles) is what an independent measurement finds:
+  // a vertex's tangent plane in its place missed the worst spot (0.88 of it here).
+  const double estimate = fitted.report["vertex_fit"]["local_error_after"];
+  EXPECT_GE(estimate, 0.95 * after);
+  EXPECT_LE(estimate, 1.25 * after);
   EXPECT_GE(fitted.quality["quality"]["min_angle"].get<double>(), 20.0);
   expect_same_topology(fitted, input);
   expect_hausdorff_confirmed(fitted, input);

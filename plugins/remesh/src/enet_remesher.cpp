@@ -199,29 +199,32 @@ FineSurface limit_fine_surface(const SurfaceMesh& cage, SubdivisionScheme scheme
 
 namespace {
 
-// Distance of every fine vertex to the output triangles around its site: the local
-// approximation error (the nearest output triangle is almost always one of them).
+// Signed distance of every fine vertex to the nearest output triangle around its site (positive
+// on the side the triangle's normal points to): the local approximation error (the nearest
+// output triangle is almost always one of them).
 std::vector<double> local_errors(const SurfaceMesh& fine, const SurfaceMesh& out,
                                  const std::vector<uint32_t>& owner) {
   const size_t ns = out.vertex_count();
   const IndexGroups fan = group_indices(out.triangles, ns, 3);
   const SurfaceMesh& m = fine;
   std::vector<double> error(m.vertex_count(), 0);
-  tbb::parallel_for(
-      tbb::blocked_range<size_t>(0, m.vertex_count(), 4096), [&](const tbb::blocked_range<size_t>& range) {
-        for (size_t v = range.begin(); v != range.end(); ++v) {
-          const uint32_t s = owner[v];
-          if (s >= ns) continue;
-          double best = std::numeric_limits<double>::infinity();
-          const Vec3 p = m.vertex(v);
-          for (uint32_t e = fan.begin(s); e < fan.end(s); ++e) {
-            const auto t = out.triangle(fan.items[e]);
-            best = std::min(best,
-                            point_triangle_distance(p, out.vertex(t[0]), out.vertex(t[1]), out.vertex(t[2])));
-          }
-          error[v] = std::isfinite(best) ? best : 0;
-        }
-      });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, m.vertex_count(), 4096),
+                    [&](const tbb::blocked_range<size_t>& range) {
+                      for (size_t v = range.begin(); v != range.end(); ++v) {
+                        const uint32_t s = owner[v];
+                        if (s >= ns) continue;
+                        double best = std::numeric_limits<double>::infinity(), side = 0;
+                        const Vec3 p = m.vertex(v);
+                        for (uint32_t e = fan.begin(s); e < fan.end(s); ++e) {
+                          const auto t = out.triangle(fan.items[e]);
+                          const Vec3 a = out.vertex(t[0]), b = out.vertex(t[1]), c = out.vertex(t[2]);
+                          const Vec3 d = sub(p, closest_point_on_triangle(p, a, b, c));
+                          const double l = norm(d);
+                          if (l < best) best = l, side = dot(d, cross(sub(b, a), sub(c, a)));
+                        }
+                        error[v] = std::isfinite(best) ? (side < 0 ? -best : best) : 0;
+                      }
+                    });
   return error;
 }
 
@@ -382,20 +385,29 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
     // A candidate keeps half the greedy radius from every site, and no two are taken in
     // neighbouring cells in one round (one detail seen from both sides would give two sites).
     const double keep_off = 0.5 * r.greedy_radius;
+    // Cells ranked by what the vertex fit (which moves vertices along their normals) is
+    // expected to leave: an error all on one side of a curved part it halves, one with both
+    // signs (scan detail) it cannot lower below half the spread. Halfway between that estimate
+    // and the error itself, since the fit is held back in places (angles, curves, its reach):
+    // armadillo at 20k, 0.107 against 0.113 percent (seeds 1-4) for the error alone, armadillo
+    // x16 0.075 against 0.081 percent; the spread alone was worse on dense inputs (0.094).
+    std::vector<double> hi(ns, 0), lo(ns, 0);
     std::vector<uint32_t> worst(ns, 0xffffffffu);
     for (uint32_t v = 0; v < n; ++v) {
       const uint32_t s = sampler->owner()[v];
       // Curve vertices are left to the curve sampling (a site beside curve sites on a straight
       // crease would make a flat triangle).
-      if (s >= ns || error[v] <= 0 || sampler->distance()[v] < keep_off || r.graph.vertex_constrained[v])
+      if (s >= ns || error[v] == 0 || sampler->distance()[v] < keep_off || r.graph.vertex_constrained[v])
         continue;
-      if (worst[s] == 0xffffffffu || error[v] > error[worst[s]]) worst[s] = v;
+      hi[s] = std::max(hi[s], error[v]), lo[s] = std::min(lo[s], error[v]);
+      if (worst[s] == 0xffffffffu || std::abs(error[v]) > std::abs(error[worst[s]])) worst[s] = v;
     }
     std::vector<uint32_t> order;
     for (uint32_t s = 0; s < ns; ++s)
       if (worst[s] != 0xffffffffu) order.push_back(s);
+    auto expected = [&](uint32_t s) { return 0.25 * (hi[s] - lo[s]) + 0.5 * std::max(hi[s], -lo[s]); };
     std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-      return error[worst[a]] > error[worst[b]] || (error[worst[a]] == error[worst[b]] && a < b);
+      return expected(a) > expected(b) || (expected(a) == expected(b) && a < b);
     });
     std::vector<std::vector<uint32_t>> neighbours(ns);
     for (size_t t = 0; t < dual.triangles.size(); t += 3)
@@ -484,7 +496,7 @@ EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_e
       keep[s] = r.graph.vertex_constrained[r.sites[s]];
     VertexFitOptions fo;
     fo.min_angle = o.min_angle;
-    r.fit = fit_vertices(r.mesh, r.owner, r.fine.mesh, r.graph, keep, fo);
+    r.fit = fit_vertices(r.mesh, r.owner, r.fine.mesh, keep, fo);
   }
   const SurfaceMesh& m = r.fine.mesh;
   const size_t n = m.vertex_count();

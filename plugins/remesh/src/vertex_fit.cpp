@@ -52,18 +52,19 @@ double smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
 }
 
 // Points of each output triangle whose distance to the input is measured the other way (the
-// output's side of the Hausdorff distance): its corners, centroid, edge midpoints and the points half-way
-// from the centroid to its corners.
-constexpr std::array<std::array<float, 3>, 10> samples = {{{1, 0, 0},
-                                                           {0, 1, 0},
-                                                           {0, 0, 1},
-                                                           {1.f / 3, 1.f / 3, 1.f / 3},
-                                                           {0.5f, 0.5f, 0},
-                                                           {0, 0.5f, 0.5f},
-                                                           {0.5f, 0, 0.5f},
-                                                           {2.f / 3, 1.f / 6, 1.f / 6},
-                                                           {1.f / 6, 2.f / 3, 1.f / 6},
-                                                           {1.f / 6, 1.f / 6, 2.f / 3}}};
+// output's side of the Hausdorff distance): the 15 points of its barycentric grid of step 1/4
+// (ten points, corners, centroid and midpoints, missed the largest distance over long
+// triangles: elephant at 5k, 0.23 against 0.19 percent measured).
+constexpr int grid = 4;
+constexpr auto make_samples() {
+  std::array<std::array<float, 3>, (grid + 1) * (grid + 2) / 2> r{};
+  size_t k = 0;
+  for (int i = 0; i <= grid; ++i)
+    for (int j = 0; i + j <= grid; ++j)
+      r[k++] = {float(i) / grid, float(j) / grid, float(grid - i - j) / grid};
+  return r;
+}
+constexpr auto samples = make_samples();
 
 // Where a fine vertex meets the output: its nearest triangle (kept through the sweeps), and
 // there its signed distance, the direction it is measured in and the triangle's weights.
@@ -76,8 +77,8 @@ struct Contact {
 class VertexFit {
 public:
   VertexFit(SurfaceMesh& out, const std::vector<uint32_t>& owner, const SurfaceMesh& fine,
-            const MetricGraph& graph, const std::vector<uint8_t>& fixed, const VertexFitOptions& o)
-      : out_(out), owner_(owner), fine_(fine), fixed_(fixed), o_(o), graph_(graph) {
+            const std::vector<uint8_t>& fixed, const VertexFitOptions& o)
+      : out_(out), owner_(owner), fine_(fine), fixed_(fixed), o_(o) {
     const size_t ns = out_.vertex_count(), nt = out_.triangle_count();
     fan_ = group_indices(out_.triangles, ns, 3);
     origin_ = out_.positions;
@@ -99,6 +100,7 @@ public:
     }
     triangle_error_.assign(nt, 0);
     cell_ = group_indices(owner_, ns);
+    fine_fan_ = group_indices(fine_.triangles, fine_.vertex_count(), 3);
   }
 
   VertexFitStats run() {
@@ -126,8 +128,7 @@ public:
     for (uint32_t t = 0; t < nt; ++t)
       if (touched[t]) slot_[t] = uint32_t(region.size()), region.push_back(t);
     sample_contact_.resize(samples.size() * region.size());
-    sample_nearest_.assign(samples.size() * region.size(), none);
-    region_normals(region);
+    sample_triangle_.assign(samples.size() * region.size(), none);
     evaluate(region);
     stats.error_before = *std::max_element(triangle_error_.begin(), triangle_error_.end());
     std::vector<double> step(ns, 0);
@@ -208,33 +209,6 @@ private:
         triangle_error_[t] = std::max(triangle_error_[t], std::abs(contact_[v].distance));
   }
 
-  // Area-weighted normals of the fine vertices in the cells of the region's corners and their
-  // neighbours (where the output's points find their nearest fine vertex); zero elsewhere.
-  void region_normals(const std::vector<uint32_t>& region) {
-    const size_t n = fine_.vertex_count();
-    std::vector<uint8_t> wanted(n, 0), cell(out_.vertex_count(), 0);
-    for (uint32_t t : region)
-      for (uint32_t q : out_.triangle(t))
-        for (uint32_t e = fan_.begin(q); e < fan_.end(q); ++e)
-          for (uint32_t r : out_.triangle(fan_.items[e]))
-            cell[r] = 1;
-    for (uint32_t q = 0; q < out_.vertex_count(); ++q)
-      if (cell[q])
-        for (uint32_t i = cell_.begin(q); i < cell_.end(q); ++i)
-          wanted[cell_.items[i]] = 1;
-    fine_normal_.assign(n, Vec3{0, 0, 0});
-    for (size_t t = 0; t < fine_.triangle_count(); ++t) {
-      const auto c = fine_.triangle(t);
-      if (!wanted[c[0]] && !wanted[c[1]] && !wanted[c[2]]) continue;
-      const Vec3 a = fine_.vertex(c[0]);
-      const Vec3 area = cross(sub(fine_.vertex(c[1]), a), sub(fine_.vertex(c[2]), a));
-      for (uint32_t v : c)
-        if (wanted[v]) fine_normal_[v] = add(fine_normal_[v], area);
-    }
-    for (size_t v = 0; v < n; ++v)
-      if (wanted[v]) fine_normal_[v] = unit(fine_normal_[v]);
-  }
-
   void measure_contact(uint32_t v, uint32_t t) {
     const auto c = out_.triangle(t);
     const Vec3 a = position(c[0]), b = position(c[1]), d = position(c[2]), p = fine_.vertex(v);
@@ -263,7 +237,8 @@ private:
               const auto& w = samples[k];
               const Vec3 x = add(add(scale(w[0], a), scale(w[1], b)), scale(w[2], d));
               const size_t j = samples.size() * slot_[t] + k;
-              worst = std::max(worst, std::abs(measure_sample(x, c, sample_contact_[j], sample_nearest_[j])));
+              worst =
+                  std::max(worst, std::abs(measure_sample(x, c, sample_contact_[j], sample_triangle_[j])));
             }
             for (uint32_t j = by_triangle_.begin(t); j < by_triangle_.end(t); ++j) {
               measure_contact(by_triangle_.items[j], t);
@@ -275,38 +250,62 @@ private:
   }
 
   // The output point x of a triangle with corners c against the input: the distance to the
-  // tangent plane of the nearest fine vertex (dense enough that the plane's error is far below
-  // the distances fitted): among the corners' cells first, then by descent along the fine
-  // mesh's edges from the last one as the output moves.
+  // nearest point of the fine triangles, found from the fan of the nearest fine vertex among
+  // the corners' cells the first time, then from the last nearest triangle as the output moves,
+  // walking on through the fans of the corners the nearest point lies on while that gets
+  // nearer (the nearest vertex's fan need not hold it where triangles are long). A fine
+  // vertex's tangent plane alone overestimates the distance over scan detail, and the minimax
+  // then trades real error for it.
   double measure_sample(const Vec3& x, const std::array<uint32_t, 3>& c, Contact& k,
-                        uint32_t& nearest) const {
-    auto distance2 = [&](uint32_t v) {
-      const Vec3 e = sub(x, fine_.vertex(v));
-      return dot(e, e);
+                        uint32_t& triangle) const {
+    double closest = std::numeric_limits<double>::infinity();
+    Vec3 along{0, 0, 0}, facing{0, 0, 0};
+    auto consider = [&](uint32_t t) {
+      const auto f = fine_.triangle(t);
+      const Vec3 a = fine_.vertex(f[0]), b = fine_.vertex(f[1]), d = fine_.vertex(f[2]);
+      const Vec3 q = sub(x, closest_point_on_triangle(x, a, b, d));
+      const double l = norm(q);
+      if (l >= closest) return false;
+      closest = l, along = q, facing = cross(sub(b, a), sub(d, a)), triangle = t;
+      return true;
     };
-    double best = std::numeric_limits<double>::infinity();
-    if (nearest == none) {
+    auto scan = [&](uint32_t u) {
+      bool nearer = false;
+      for (uint32_t i = fine_fan_.begin(u); i < fine_fan_.end(u); ++i)
+        nearer |= consider(fine_fan_.items[i]);
+      return nearer;
+    };
+    if (triangle == none) {
+      uint32_t nearest = none;
+      double best = std::numeric_limits<double>::infinity();
       for (uint32_t q : c)
-        for (uint32_t i = cell_.begin(q); i < cell_.end(q); ++i)
-          if (const double d = distance2(cell_.items[i]); d < best) best = d, nearest = cell_.items[i];
+        for (uint32_t i = cell_.begin(q); i < cell_.end(q); ++i) {
+          const Vec3 e = sub(x, fine_.vertex(cell_.items[i]));
+          if (const double d = dot(e, e); d < best) best = d, nearest = cell_.items[i];
+        }
+      if (nearest == none) return k.distance = 0;
+      scan(nearest);
     } else {
-      best = distance2(nearest);
-      for (uint32_t from = none; from != nearest;) {
-        from = nearest;
-        for (uint32_t e = graph_.offset[from]; e < graph_.offset[from + 1]; ++e)
-          if (const double d = distance2(graph_.target[e]); d < best) best = d, nearest = graph_.target[e];
-      }
+      consider(triangle);
     }
-    if (nearest == none) return k.distance = 0;
-    const Vec3 e = sub(x, fine_.vertex(nearest)), &n = fine_normal_[nearest];
-    if (n[0] == 0 && n[1] == 0 && n[2] == 0) { // outside the region's cells: the point distance
-      const double l = norm(e);
-      k.direction = l > 0 ? scale(1 / l, e) : Vec3{0, 0, 0};
-      return k.distance = l;
+    if (triangle == none) return k.distance = 0;
+    std::array<uint32_t, 16> scanned;
+    size_t scans = 0;
+    for (bool nearer = true; nearer && scans < scanned.size();) {
+      nearer = false;
+      const auto f = fine_.triangle(triangle);
+      const auto w = barycentric(sub(x, along), fine_.vertex(f[0]), fine_.vertex(f[1]), fine_.vertex(f[2]));
+      const bool inside = w[0] > 1e-9 && w[1] > 1e-9 && w[2] > 1e-9;
+      for (size_t j = 0; j < 3 && !inside && scans < scanned.size(); ++j)
+        if (w[j] > 1e-9 && std::find(scanned.begin(), scanned.begin() + long(scans), f[j]) ==
+                               scanned.begin() + long(scans)) {
+          scanned[scans++] = f[j];
+          nearer |= scan(f[j]);
+        }
     }
-    k.direction = n;
-    k.distance = dot(e, n);
-    return k.distance;
+    const double side = dot(along, facing) < 0 ? -1 : 1;
+    k.direction = closest > 0 ? scale(side / closest, along) : unit(facing);
+    return k.distance = side * closest;
   }
 
   // The offset change of s that minimises max |distance - a t| over the fine vertices on its
@@ -364,7 +363,7 @@ private:
   }
 
   // Moves every vertex by its step; steps that together turn a triangle over or close one of
-  // its angles below the bound are taken back, until none does.
+  // its angles below the bound are shortened, until none does.
   void apply(std::vector<double>& step, const std::vector<uint32_t>& region) {
     std::vector<double> before(region.size()); // by slot_
     std::vector<Vec3> facing(region.size());
@@ -375,6 +374,7 @@ private:
     }
     for (size_t s = 0; s < step.size(); ++s)
       if (step[s] != 0) offset_[s] += step[s], place(uint32_t(s));
+    std::vector<uint8_t> halvings(step.size(), 0);
     for (bool changed = true; changed;) {
       changed = false;
       for (uint32_t t : region) {
@@ -385,8 +385,14 @@ private:
         const Vec3& was = facing[slot_[t]];
         const bool facing_ok = norm(n) > 0 && dot(n, was) > 0.5 * norm(n) * norm(was);
         if (facing_ok && smallest_angle(a, b, d) >= std::min(o_.min_angle, before[slot_[t]])) continue;
+        // Half of the step back, four times, then all of it: a triangle at the bound beside a
+        // vertex would otherwise pin it where the error is largest.
         for (uint32_t q : c)
-          if (step[q] != 0) offset_[q] -= step[q], step[q] = 0, place(q);
+          if (step[q] != 0) {
+            const double back = halvings[q] < 4 ? 0.5 * step[q] : step[q];
+            ++halvings[q];
+            offset_[q] -= back, step[q] -= back, place(q);
+          }
         changed = true;
       }
     }
@@ -405,19 +411,17 @@ private:
   std::vector<uint32_t> triangle_; // nearest output triangle of each fine vertex
   IndexGroups by_triangle_;
   std::vector<Contact> contact_, sample_contact_;
-  std::vector<uint32_t> slot_; // each region triangle's place in the sample arrays
-  std::vector<uint32_t> sample_nearest_;
-  const MetricGraph& graph_;
-  std::vector<Vec3> fine_normal_;
+  std::vector<uint32_t> slot_;            // each region triangle's place in the sample arrays
+  std::vector<uint32_t> sample_triangle_; // each sample's nearest fine triangle, kept between sweeps
+  IndexGroups fine_fan_;                  // fine triangles around each fine vertex
 };
 
 } // namespace
 
 VertexFitStats fit_vertices(SurfaceMesh& out, const std::vector<uint32_t>& owner, const SurfaceMesh& fine,
-                            const MetricGraph& graph, const std::vector<uint8_t>& fixed,
-                            const VertexFitOptions& options) {
+                            const std::vector<uint8_t>& fixed, const VertexFitOptions& options) {
   if (out.triangle_count() == 0 || options.sweeps <= 0) return {};
-  return VertexFit(out, owner, fine, graph, fixed, options).run();
+  return VertexFit(out, owner, fine, fixed, options).run();
 }
 
 } // namespace delone::remesh

@@ -29,9 +29,7 @@ struct VertexFitStats {
 
 // out: the mesh, its vertices on fine vertices; owner: the output vertex of each fine vertex;
 // fixed[s] != 0: s stays (corners, kept curves, boundaries). out's positions change.
-// graph: the fine sampling's edges.
 VertexFitStats fit_vertices(SurfaceMesh& out, const std::vector<uint32_t>& owner, const SurfaceMesh& fine,
-                            const MetricGraph& graph, const std::vector<uint8_t>& fixed,
-                            const VertexFitOptions& options);
+                            const std::vector<uint8_t>& fixed, const VertexFitOptions& options);
 
 } // namespace delone::remesh
