@@ -9,6 +9,7 @@
 #include <delone_common/vertex_normals.hpp>
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <cmath>
@@ -104,8 +105,8 @@ void reorder_spatially(FineSurface& fine) {
 // From shape operators at the vertices of fine.mesh: the metric, the kept curves and the
 // refinement to the target's resolution.
 void finish_fine_surface(FineSurface& fine, const SurfaceMesh& input,
-                         const std::vector<CurvatureFrame>& frames, const EnetOptions& o,
-                         const StageFn& stage, double* estimated_epsilon) {
+                         const std::vector<CurvatureFrame>& frames, const FeatureEdges& features,
+                         const EnetOptions& o, const StageFn& stage, double* estimated_epsilon) {
   const double diag = input.diagonal();
   MetricOptions mo;
   mo.kind = o.metric;
@@ -120,8 +121,6 @@ void finish_fine_surface(FineSurface& fine, const SurfaceMesh& input,
     fine.metric[i] = metric_tensor(frames[i], mo, feature.empty() ? 1.0 : feature[i]);
   });
 
-  stage("features", 0);
-  const FeatureEdges features = feature_edges(input, o.feature_angle, o.preserve_boundary);
   fine.constrained = features.edges;
   fine.corners = features.corners;
 
@@ -149,6 +148,20 @@ FineSurface mesh_fine_surface(const SurfaceMesh& input, const EnetOptions& o, co
   stage("curvature", 0);
   const std::vector<double> normals = unsplit_vertex_normals(input, NormalWeighting::Angle);
   std::vector<CurvatureFrame> frames(input.vertex_count());
+  // The kept curves need only the input: found on the other core while the jets are fitted
+  // (one serial pass over the edges, a quarter of a second on 1M triangles).
+  FeatureEdges features;
+  tbb::task_group curves;
+  curves.run([&] { features = feature_edges(input, o.feature_angle, o.preserve_boundary); });
+  struct Join { // a cancel thrown by the curvature stage waits for the curves before unwinding
+    tbb::task_group& g;
+    ~Join() {
+      try {
+        g.wait();
+      } catch (...) {
+      }
+    }
+  } join{curves};
   if (o.metric != MetricKind::Euclidean) {
     CurvatureOptions co;
     co.neighbors = o.curvature_neighbors;
@@ -171,7 +184,8 @@ FineSurface mesh_fine_surface(const SurfaceMesh& input, const EnetOptions& o, co
       if (norm(n) > 0) frames[i].normal = scale(1 / norm(n), n);
     }
   }
-  finish_fine_surface(fine, input, frames, o, stage, estimated_epsilon);
+  curves.wait();
+  finish_fine_surface(fine, input, frames, features, o, stage, estimated_epsilon);
   return fine;
 }
 
@@ -193,7 +207,9 @@ FineSurface limit_fine_surface(const SurfaceMesh& cage, SubdivisionScheme scheme
   const SurfaceMesh surface = fine.mesh;
   EnetOptions limit_options = o; // the grid above is made for its resolution
   limit_options.resolution = resolution;
-  finish_fine_surface(fine, surface, frames, limit_options, stage, estimated_epsilon);
+  stage("features", 0);
+  const FeatureEdges features = feature_edges(surface, o.feature_angle, o.preserve_boundary);
+  finish_fine_surface(fine, surface, frames, features, limit_options, stage, estimated_epsilon);
   return fine;
 }
 

@@ -289,19 +289,26 @@ private:
       consider(triangle);
     }
     if (triangle == none) return k.distance = 0;
-    std::array<uint32_t, 16> scanned;
-    size_t scans = 0;
-    for (bool nearer = true; nearer && scans < scanned.size();) {
-      nearer = false;
-      const auto f = fine_.triangle(triangle);
+    // On to the triangle across the edge the nearest point lies on, or around its corner.
+    for (int walk = 0; walk < 16; ++walk) {
+      const uint32_t from = triangle;
+      const auto f = fine_.triangle(from);
       const auto w = barycentric(sub(x, along), fine_.vertex(f[0]), fine_.vertex(f[1]), fine_.vertex(f[2]));
-      const bool inside = w[0] > 1e-9 && w[1] > 1e-9 && w[2] > 1e-9;
-      for (size_t j = 0; j < 3 && !inside && scans < scanned.size(); ++j)
-        if (w[j] > 1e-9 && std::find(scanned.begin(), scanned.begin() + long(scans), f[j]) ==
-                               scanned.begin() + long(scans)) {
-          scanned[scans++] = f[j];
-          nearer |= scan(f[j]);
-        }
+      std::array<uint32_t, 3> on;
+      size_t count = 0;
+      for (size_t j = 0; j < 3; ++j)
+        if (w[j] > 1e-9) on[count++] = f[j];
+      if (count == 3) break;
+      if (count == 1) {
+        scan(on[0]);
+      } else {
+        for (uint32_t i = fine_fan_.begin(on[0]); i < fine_fan_.end(on[0]); ++i)
+          if (const uint32_t t = fine_fan_.items[i]; t != from) {
+            const auto g = fine_.triangle(t);
+            if (g[0] == on[1] || g[1] == on[1] || g[2] == on[1]) consider(t);
+          }
+      }
+      if (triangle == from) break;
     }
     const double side = dot(along, facing) < 0 ? -1 : 1;
     k.direction = closest > 0 ? scale(side / closest, along) : unit(facing);
