@@ -217,18 +217,23 @@ namespace {
 
 // Signed distance of every fine vertex to the nearest output triangle around its site (positive
 // on the side the triangle's normal points to): the local approximation error (the nearest
-// output triangle is almost always one of them).
-std::vector<double> local_errors(const SurfaceMesh& fine, const SurfaceMesh& out,
-                                 const std::vector<uint32_t>& owner) {
+// output triangle is almost always one of them). Only the fine vertices of sites with
+// dirty[s] != 0 are measured again (all where dirty is empty); the others keep their error.
+void local_errors(const SurfaceMesh& fine, const SurfaceMesh& out, const std::vector<uint32_t>& owner,
+                  const std::vector<uint8_t>& dirty, std::vector<double>& error) {
   const size_t ns = out.vertex_count();
   const IndexGroups fan = group_indices(out.triangles, ns, 3);
   const SurfaceMesh& m = fine;
-  std::vector<double> error(m.vertex_count(), 0);
+  error.resize(m.vertex_count(), 0);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, m.vertex_count(), 4096),
                     [&](const tbb::blocked_range<size_t>& range) {
                       for (size_t v = range.begin(); v != range.end(); ++v) {
                         const uint32_t s = owner[v];
-                        if (s >= ns) continue;
+                        if (s >= ns) {
+                          error[v] = 0;
+                          continue;
+                        }
+                        if (!dirty.empty() && !dirty[s]) continue;
                         double best = std::numeric_limits<double>::infinity(), side = 0;
                         const Vec3 p = m.vertex(v);
                         for (uint32_t e = fan.begin(s); e < fan.end(s); ++e) {
@@ -241,7 +246,6 @@ std::vector<double> local_errors(const SurfaceMesh& fine, const SurfaceMesh& out
                         error[v] = std::isfinite(best) ? (side < 0 ? -best : best) : 0;
                       }
                     });
-  return error;
 }
 
 // One Lloyd step on the fine surface: the new site of each cell (constrained sites stay).
@@ -392,12 +396,28 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
   }
   // Error-driven insertion: the fine vertex farthest from the output in each of the worst
   // cells becomes a site, in rounds, until the reserve is spent.
+  // Each round measures again only the cells of the sites added since the last (the
+  // error-driven ones and repairs) and of their neighbours: the dual changes only there.
+  std::vector<double> error;
+  size_t measured = 0; // sites when the errors were last measured
   for (size_t round = 0; r.error_sites < reserve && dual.manifold() && round < 8 * o.adapt; ++round) {
     stage("adapt", double(r.error_sites) / double(reserve));
     SurfaceMesh out = positions();
     out.triangles = dual.triangles;
-    const std::vector<double> error = local_errors(m, out, sampler->owner());
     const size_t ns = sampler->sites().size();
+    std::vector<uint8_t> dirty;
+    if (measured > 0) {
+      dirty.assign(ns, 0);
+      for (size_t s = measured; s < ns; ++s)
+        dirty[s] = 1;
+      for (size_t t = 0; t < out.triangles.size(); t += 3) {
+        const uint32_t* c = &out.triangles[t];
+        if (c[0] >= measured || c[1] >= measured || c[2] >= measured)
+          dirty[c[0]] = dirty[c[1]] = dirty[c[2]] = 1;
+      }
+    }
+    local_errors(m, out, sampler->owner(), dirty, error);
+    measured = ns;
     // A candidate keeps half the greedy radius from every site, and no two are taken in
     // neighbouring cells in one round (one detail seen from both sides would give two sites).
     const double keep_off = 0.5 * r.greedy_radius;
