@@ -206,6 +206,67 @@ TEST(FarthestPointSampling, GreedyNetCoversAndPacksAtItsRadius) {
   EXPECT_NEAR(*std::min_element(nearest.begin(), nearest.end()), packing, 1e-12);
 }
 
+// A plain multi-source Dijkstra (binary heap, whole graph), with the graph's rule that
+// constrained vertices are reached only along constrained edges.
+std::vector<double> reference_distances(const MetricGraph& g, const std::vector<uint32_t>& sites) {
+  std::vector<double> d(g.vertex_count(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+  for (uint32_t s : sites)
+    d[s] = 0, q.push({0.0, s});
+  while (!q.empty()) {
+    const auto [du, u] = q.top();
+    q.pop();
+    if (du > d[u]) continue;
+    for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e) {
+      const uint32_t w = g.target[e];
+      if (g.vertex_constrained[w] && !g.edge_constrained[e]) continue;
+      if (du + g.weight[e] < d[w]) d[w] = du + g.weight[e], q.push({d[w], w});
+    }
+  }
+  return d;
+}
+
+TEST(FarthestPointSampling, ResetIsOneMultiSourceDijkstra) {
+  // reset runs two halves of the vertices on two cores and mends the cut: the distances must be
+  // a whole-graph Dijkstra's, and each vertex's cell a site at that distance. On the torus the
+  // cut is a ring across the tube; on the grid a constraint curve crosses it.
+  SurfaceMesh grid = to_surface(test::grid(60));
+  std::vector<uint64_t> constrained;
+  for (size_t t = 0; t < grid.triangle_count(); ++t)
+    for (int j = 0; j < 3; ++j) {
+      const uint32_t a = grid.triangles[3 * t + j], b = grid.triangles[3 * t + (j + 1) % 3];
+      if (std::abs(grid.vertex(a)[0] - 0.5) < 1e-9 && std::abs(grid.vertex(b)[0] - 0.5) < 1e-9)
+        constrained.push_back(edge_key(a, b));
+    }
+  std::sort(constrained.begin(), constrained.end());
+  const std::vector<MetricTensor> metric(grid.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});
+  for (const MetricGraph& g : {torus_graph(), build_metric_graph(grid, metric, constrained)}) {
+    FarthestPointSampler net(g);
+    greedy_net(net, 150);
+    std::vector<uint32_t> moved = net.sites();
+    for (size_t s = 0; s < moved.size(); s += 3) // a third moved to a neighbour, as Lloyd does
+      moved[s] = g.target[g.offset[moved[s]]];
+    std::sort(moved.begin(), moved.end());
+    moved.erase(std::unique(moved.begin(), moved.end()), moved.end());
+    FarthestPointSampler fresh(g);
+    fresh.reset(moved);
+    const std::vector<double> want = reference_distances(g, moved);
+    size_t reached = 0;
+    for (size_t v = 0; v < want.size(); ++v) {
+      ASSERT_NEAR(fresh.distance()[v], want[v], 1e-12) << v;
+      if (std::isinf(want[v])) continue;
+      ++reached;
+      ASSERT_LT(fresh.owner()[v], moved.size());
+      // the cell's site is at that distance: the vertex's distance to its own site alone
+      const std::vector<double> own = reference_distances(g, {moved[fresh.owner()[v]]});
+      ASSERT_NEAR(own[v], want[v], 1e-12) << v;
+      if (reached > 300) break; // (one Dijkstra per checked vertex)
+    }
+    EXPECT_EQ(fresh.covering_radius(), *std::max_element(want.begin(), want.end()));
+  }
+}
+
 TEST(FarthestPointSampling, UpdatedCellsEqualAFreshDiagram) {
   // A net of 200 sites, then: 20 sites moved to a neighbouring vertex, 10 removed (their cells
   // given to the next site), 5 added. update_cells over the changed cells must give the

@@ -3,6 +3,7 @@
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <functional>
@@ -144,12 +145,52 @@ void FarthestPointSampler::reset(const std::vector<uint32_t>& sites) {
   std::fill(owner_.begin(), owner_.end(), kNone);
   sites_ = sites;
   insertion_radius_.assign(sites.size(), kInf);
+  // Two halves of the vertex numbering (spatially coherent: the fine vertices are in Morton
+  // order), each a multi-source Dijkstra of its own sites on its own core, restricted to its
+  // half; then one Dijkstra from every edge across the cut that shortens a path, which
+  // reaches only the vertices near the cut whose nearest site is on the other side. Exact:
+  // a shortest path's first crossing starts from an exact distance, and each later stretch
+  // within a half is either already there or relaxed again. (The Lloyd step's full reset on
+  // 1M triangles: the smoothing stage 0.31 -> 0.20 s.)
+  const uint32_t n = uint32_t(dist_.size()), cut = n / 2;
+  auto half = [&](uint32_t lo, uint32_t hi) {
+    RadixHeap queue;
+    // Pushed last first: the first site comes out first among the zero keys.
+    for (uint32_t s = uint32_t(sites.size()); s-- > 0;)
+      if (sites[s] >= lo && sites[s] < hi) {
+        dist_[sites[s]] = 0;
+        owner_[sites[s]] = s;
+        queue.push(0.0, sites[s]);
+      }
+    while (!queue.empty()) {
+      const auto [d, u] = queue.pop();
+      if (d > dist_[u]) continue;
+      for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e) {
+        const uint32_t w = g_.target[e];
+        if (w < lo || w >= hi || !walkable(g_, e)) continue;
+        const double nd = d + g_.weight[e];
+        if (nd < dist_[w]) {
+          dist_[w] = nd;
+          owner_[w] = owner_[u];
+          queue.push(nd, w);
+        }
+      }
+    }
+  };
+  tbb::parallel_invoke([&] { half(0, cut); }, [&] { half(cut, n); });
   queue_.clear();
-  // Pushed last first: the first site comes out first among the zero keys.
-  for (uint32_t s = uint32_t(sites.size()); s-- > 0;) {
-    dist_[sites[s]] = 0;
-    owner_[sites[s]] = s;
-    queue_.push(0.0, sites[s]);
+  for (uint32_t u = 0; u < n; ++u) {
+    if (dist_[u] == kInf) continue;
+    for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e) {
+      const uint32_t w = g_.target[e];
+      if ((u < cut) == (w < cut) || !walkable(g_, e)) continue;
+      const double nd = dist_[u] + g_.weight[e];
+      if (nd < dist_[w]) {
+        dist_[w] = nd;
+        owner_[w] = owner_[u];
+        queue_.push(nd, w);
+      }
+    }
   }
   while (!queue_.empty()) {
     const auto [d, u] = queue_.pop();
