@@ -6,7 +6,8 @@
 //  mesh3-parallel: the same with TBB.
 // The length/size is adjusted from the previous run's count (n ~ 1 / length^2) until within 2
 // percent (at most 6 runs); the time printed is that of the last run alone, which writes OUT.off.
-// Usage: delone_bench_remesh_cgal MESH.off isotropic|mesh3|mesh3-parallel TARGET OUT.off
+// Usage: delone_bench_remesh_cgal MESH.off isotropic|mesh3|mesh3-parallel TARGET OUT.off [REPEATS]
+//        [PARAMETER] (a length/size found before: no search, for interleaved timings)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
@@ -75,8 +76,10 @@ template <class Tag> Run mesh3(const Polyhedron& poly, double size, const char* 
 }
 
 int main(int argc, char** argv) {
-  if (argc != 5 && argc != 6) {
-    std::fprintf(stderr, "usage: %s MESH.off isotropic|mesh3|mesh3-parallel TARGET OUT.off [REPEATS]\n", argv[0]);
+  if (argc < 5 || argc > 7) {
+    std::fprintf(stderr,
+                 "usage: %s MESH.off isotropic|mesh3|mesh3-parallel TARGET OUT.off [REPEATS] [PARAMETER]\n",
+                 argv[0]);
     return 2;
   }
   const std::string mode = argv[2];
@@ -100,13 +103,14 @@ int main(int argc, char** argv) {
   };
   if (mode != "isotropic") length *= 0.6; // a size bound is a ball radius, above the edge length
   Run r;
-  for (int i = 0; i < 6; ++i) {
+  if (argc == 7) length = std::stod(argv[6]);
+  for (int i = 0; i < 6 && argc < 7; ++i) {
     r = once(length, nullptr);
     if (std::abs(double(r.vertices) - target) <= 0.02 * target) break;
     length *= std::sqrt(double(r.vertices) / target);
   }
   // The timed runs at the size found: the median of REPEATS (default 1), and the fastest.
-  const int repeats = argc == 6 ? std::max(1, std::atoi(argv[5])) : 1;
+  const int repeats = argc >= 6 ? std::max(1, std::atoi(argv[5])) : 1;
   std::vector<double> seconds;
   for (int i = 0; i < repeats; ++i) {
     r = once(length, argv[4]);

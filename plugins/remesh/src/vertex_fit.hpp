@@ -14,7 +14,7 @@
 namespace delone::remesh {
 
 struct VertexFitOptions {
-  int sweeps = 6;
+  int sweeps = 4;            // Jacobi sweeps (6 gave the same errors on armadillo and elephant at 5k and 20k)
   double damping = 0.5;      // of each sweep's own optimum (neighbours move too)
   double max_offset = 0.5;   // of the vertex's shortest edge
   double min_angle = 20;     // degrees: no triangle goes below it (or below its own, if lower)
