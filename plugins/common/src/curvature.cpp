@@ -29,6 +29,46 @@ int unknowns(int degree) {
   return (degree + 1) * (degree + 2) / 2;
 }
 
+// The least-squares polynomial of `degree` (M = its coefficient count) through the local
+// points (x, y, height), its coefficients up to degree 2. Normal equations at a fixed size
+// (unrolled: the jets were half of the curvature stage in dynamic-size storage; the scaled
+// local coordinates keep them well conditioned), QR on the full system where they are singular.
+template <int M>
+std::array<double, 6> jet_coefficients(const std::vector<std::array<double, 3>>& local, int degree) {
+  using Matrix = Eigen::Matrix<double, M, M>;
+  using Vector = Eigen::Matrix<double, M, 1>;
+  Matrix ata = Matrix::Zero();
+  Vector atb = Vector::Zero(), row;
+  auto monomials = [&](const std::array<double, 3>& l) {
+    double px[5] = {1, 0, 0, 0, 0}, py[5] = {1, 0, 0, 0, 0};
+    for (int d = 1; d <= degree; ++d)
+      px[d] = px[d - 1] * l[0], py[d] = py[d - 1] * l[1];
+    int col = 0;
+    for (int d = 0; d <= degree; ++d)
+      for (int j = 0; j <= d; ++j) // x^(d-j) y^j
+        row[col++] = px[d - j] * py[j];
+  };
+  for (const auto& l : local) {
+    monomials(l);
+    ata.noalias() += row * row.transpose();
+    atb += l[2] * row;
+  }
+  const Eigen::LDLT<Matrix> ldlt(ata);
+  Vector x = ldlt.solve(atb);
+  const double pivot = ldlt.vectorD().cwiseAbs().minCoeff(), largest = ldlt.vectorD().cwiseAbs().maxCoeff();
+  if (ldlt.info() != Eigen::Success || !(pivot > 1e-12 * largest) || !x.allFinite()) {
+    Eigen::MatrixXd a(Eigen::Index(local.size()), M);
+    Eigen::VectorXd b(Eigen::Index(local.size()));
+    for (size_t r = 0; r < local.size(); ++r) {
+      monomials(local[r]);
+      a.row(Eigen::Index(r)) = row.transpose();
+      b[Eigen::Index(r)] = local[r][2];
+    }
+    x = a.colPivHouseholderQr().solve(b);
+  }
+  return {x[0], x[1], x[2], x[3], x[4], x[5]};
+}
+
 // The fit at vertex i over its neighbours idx[0, found) (i among them), the farthest of which
 // is at squared distance max_d2.
 CurvatureFrame fit_vertex(const SurfaceMesh& mesh, const std::vector<double>& normals,
@@ -54,39 +94,17 @@ CurvatureFrame fit_vertex(const SurfaceMesh& mesh, const std::vector<double>& no
   while (degree > 2 && local.size() < size_t(unknowns(degree)) + 3)
     --degree;
   if (local.size() < size_t(unknowns(2)) + 1) return c;
-  const int m = unknowns(degree);
-  // Normal equations in fixed-capacity storage (no allocation per vertex; the scaled local
-  // coordinates keep them well conditioned), QR on the full system where they are singular.
-  using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 15, 15>;
-  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 15, 1>;
-  Small ata = Small::Zero(m, m);
-  SmallVector atb = SmallVector::Zero(m), row(m);
-  auto monomials = [&](const std::array<double, 3>& l) {
-    double px[5] = {1, 0, 0, 0, 0}, py[5] = {1, 0, 0, 0, 0};
-    for (int d = 1; d <= degree; ++d)
-      px[d] = px[d - 1] * l[0], py[d] = py[d - 1] * l[1];
-    int col = 0;
-    for (int d = 0; d <= degree; ++d)
-      for (int j = 0; j <= d; ++j) // x^(d-j) y^j
-        row[col++] = px[d - j] * py[j];
-  };
-  for (const auto& l : local) {
-    monomials(l);
-    ata.selfadjointView<Eigen::Lower>().rankUpdate(row);
-    atb += l[2] * row;
-  }
-  const Eigen::LDLT<Small> ldlt(ata.selfadjointView<Eigen::Lower>());
-  SmallVector x = ldlt.solve(atb);
-  const double pivot = ldlt.vectorD().cwiseAbs().minCoeff(), largest = ldlt.vectorD().cwiseAbs().maxCoeff();
-  if (ldlt.info() != Eigen::Success || !(pivot > 1e-12 * largest) || !x.allFinite()) {
-    Eigen::MatrixXd a(Eigen::Index(local.size()), m);
-    Eigen::VectorXd b(Eigen::Index(local.size()));
-    for (size_t r = 0; r < local.size(); ++r) {
-      monomials(local[r]);
-      a.row(Eigen::Index(r)) = row.transpose();
-      b[Eigen::Index(r)] = local[r][2];
-    }
-    x = a.colPivHouseholderQr().solve(b);
+  std::array<double, 6> x{};
+  switch (degree) {
+  case 2:
+    x = jet_coefficients<6>(local, 2);
+    break;
+  case 3:
+    x = jet_coefficients<10>(local, 3);
+    break;
+  default:
+    x = jet_coefficients<15>(local, 4);
+    break;
   }
   // Coefficients in scaled units: f(x) = h F(x / h), so f_x = F_x and f_xx = F_xx / h.
   c = shape_operator(t1, t2, nv, x[1], x[2], 2 * x[3] / h, x[4] / h, 2 * x[5] / h);
