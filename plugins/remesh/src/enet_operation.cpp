@@ -53,7 +53,7 @@ constexpr const char* kSchema = R"json({
     "repair_rounds": {"type": "integer", "default": 60, "minimum": 0, "maximum": 10000,
       "title": "Repair rounds", "description": "Rounds of site insertion that remove orphans and non-manifold dual parts."},
     "adapt": {"type": "boolean", "default": true,
-      "title": "Error-driven sites", "description": "With a vertex target: the greedy net takes all but error_share of the count; the rest go, in rounds, to the fine vertices farthest from the output in the worst cells (input details below the metric's resolution). Off: the pure net."},
+      "title": "Error-driven sites", "description": "With a vertex target: the greedy net takes all but error_share of the count; the rest go, in rounds, to the fine vertices farthest from the output in the cells the vertex fit is expected to leave worst (input details below the metric's resolution; ranked by the spread and size of their signed errors). Off: the pure net."},
     "error_share": {"type": "number", "default": 0.05, "minimum": 0, "maximum": 0.5,
       "title": "Error share", "description": "With adapt: the share of the vertex count placed by error."},
     "smoothing": {"type": "integer", "default": 1, "minimum": 0, "maximum": 50,
