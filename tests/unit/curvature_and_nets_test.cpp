@@ -206,27 +206,6 @@ TEST(FarthestPointSampling, GreedyNetCoversAndPacksAtItsRadius) {
   EXPECT_NEAR(*std::min_element(nearest.begin(), nearest.end()), packing, 1e-12);
 }
 
-// A plain multi-source Dijkstra (binary heap, whole graph), with the graph's rule that
-// constrained vertices are reached only along constrained edges.
-std::vector<double> reference_distances(const MetricGraph& g, const std::vector<uint32_t>& sites) {
-  std::vector<double> d(g.vertex_count(), std::numeric_limits<double>::infinity());
-  using Item = std::pair<double, uint32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
-  for (uint32_t s : sites)
-    d[s] = 0, q.push({0.0, s});
-  while (!q.empty()) {
-    const auto [du, u] = q.top();
-    q.pop();
-    if (du > d[u]) continue;
-    for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e) {
-      const uint32_t w = g.target[e];
-      if (g.vertex_constrained[w] && !g.edge_constrained[e]) continue;
-      if (du + g.weight[e] < d[w]) d[w] = du + g.weight[e], q.push({d[w], w});
-    }
-  }
-  return d;
-}
-
 TEST(FarthestPointSampling, ResetIsOneMultiSourceDijkstra) {
   // reset runs two halves of the vertices on two cores and mends the cut: the distances must be
   // a whole-graph Dijkstra's, and each vertex's cell a site at that distance. On the torus the
@@ -251,7 +230,7 @@ TEST(FarthestPointSampling, ResetIsOneMultiSourceDijkstra) {
     moved.erase(std::unique(moved.begin(), moved.end()), moved.end());
     FarthestPointSampler fresh(g);
     fresh.reset(moved);
-    const std::vector<double> want = reference_distances(g, moved);
+    const std::vector<double> want = dijkstra(g, moved);
     size_t reached = 0;
     for (size_t v = 0; v < want.size(); ++v) {
       ASSERT_NEAR(fresh.distance()[v], want[v], 1e-12) << v;
@@ -259,7 +238,7 @@ TEST(FarthestPointSampling, ResetIsOneMultiSourceDijkstra) {
       ++reached;
       ASSERT_LT(fresh.owner()[v], moved.size());
       // the cell's site is at that distance: the vertex's distance to its own site alone
-      const std::vector<double> own = reference_distances(g, {moved[fresh.owner()[v]]});
+      const std::vector<double> own = dijkstra(g, {moved[fresh.owner()[v]]});
       ASSERT_NEAR(own[v], want[v], 1e-12) << v;
       if (reached > 300) break; // (one Dijkstra per checked vertex)
     }
