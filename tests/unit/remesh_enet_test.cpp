@@ -354,7 +354,7 @@ TEST(RemeshEnet, FittedVerticesLowerTheHausdorffDistanceOnTheSameConnectivity) {
   EXPECT_EQ(changed, moved);
   // The fit's own measure of the largest distance (fine vertices to the output, and the output's
   // points to the nearest point of the fine triangles) is what an independent measurement finds:
-  // a vertex's tangent plane in its place missed the worst spot (0.88 of it here).
+  // ten points per triangle instead of the 15 of its grid missed the worst spot (0.88 of it here).
   const double estimate = fitted.report["vertex_fit"]["local_error_after"];
   EXPECT_GE(estimate, 0.95 * after);
   EXPECT_LE(estimate, 1.25 * after);
