@@ -252,7 +252,7 @@ private:
   // The output point x of a triangle with corners c against the input: the distance to the
   // nearest point of the fine triangles, found from the fan of the nearest fine vertex among
   // the corners' cells the first time, then from the last nearest triangle as the output moves,
-  // walking on through the fans of the corners the nearest point lies on while that gets
+  // walking across the edge, or around the corner, the nearest point lies on while that gets
   // nearer (the nearest vertex's fan need not hold it where triangles are long). A fine
   // vertex's tangent plane alone overestimates the distance over scan detail, and the minimax
   // then trades real error for it.

@@ -5,7 +5,6 @@
 // (a one-dimensional minimax problem), in damped Jacobi sweeps, where the error is large.
 #pragma once
 
-#include <delone_common/farthest_point_sampling.hpp>
 #include <delone_common/surface_mesh.hpp>
 
 #include <cstdint>
