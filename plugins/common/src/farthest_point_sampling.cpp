@@ -83,6 +83,27 @@ namespace {
 bool walkable(const MetricGraph& g, uint32_t e) {
   return !g.vertex_constrained[g.target[e]] || g.edge_constrained[e];
 }
+
+// Dijkstra's loop over what queue holds: pops, skips stale entries, and relaxes the walkable
+// edges to vertices keep(w) accepts, handing the cell on.
+template <class Keep>
+void settle(const MetricGraph& g, RadixHeap& queue, std::vector<double>& dist, std::vector<uint32_t>& owner,
+            Keep keep) {
+  while (!queue.empty()) {
+    const auto [d, u] = queue.pop();
+    if (d > dist[u]) continue;
+    for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e) {
+      const uint32_t w = g.target[e];
+      if (!keep(w) || !walkable(g, e)) continue;
+      const double nd = d + g.weight[e];
+      if (nd < dist[w]) {
+        dist[w] = nd, owner[w] = owner[u];
+        queue.push(nd, w);
+      }
+    }
+  }
+}
+constexpr auto every_vertex = [](uint32_t) { return true; };
 } // namespace
 
 void FarthestPointSampler::relax(uint32_t u, double d) {
@@ -162,20 +183,7 @@ void FarthestPointSampler::reset(const std::vector<uint32_t>& sites) {
         owner_[sites[s]] = s;
         queue.push(0.0, sites[s]);
       }
-    while (!queue.empty()) {
-      const auto [d, u] = queue.pop();
-      if (d > dist_[u]) continue;
-      for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e) {
-        const uint32_t w = g_.target[e];
-        if (w < lo || w >= hi || !walkable(g_, e)) continue;
-        const double nd = d + g_.weight[e];
-        if (nd < dist_[w]) {
-          dist_[w] = nd;
-          owner_[w] = owner_[u];
-          queue.push(nd, w);
-        }
-      }
-    }
+    settle(g_, queue, dist_, owner_, [&](uint32_t w) { return w >= lo && w < hi; });
   };
   tbb::parallel_invoke([&] { half(0, cut); }, [&] { half(cut, n); });
   queue_.clear();
@@ -192,11 +200,7 @@ void FarthestPointSampler::reset(const std::vector<uint32_t>& sites) {
       }
     }
   }
-  while (!queue_.empty()) {
-    const auto [d, u] = queue_.pop();
-    if (d > dist_[u]) continue;
-    relax(u, d);
-  }
+  settle(g_, queue_, dist_, owner_, every_vertex);
   rebuild_heap();
 }
 
@@ -221,19 +225,7 @@ void update_cells(const MetricGraph& g, const std::vector<uint32_t>& sites, cons
       distance[sites[s]] = 0, owner[sites[s]] = s;
       queue.push(0.0, sites[s]);
     }
-  while (!queue.empty()) {
-    const auto [d, u] = queue.pop();
-    if (d > distance[u]) continue;
-    for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e) {
-      const uint32_t w = g.target[e];
-      if (!walkable(g, e)) continue;
-      const double nd = d + g.weight[e];
-      if (nd < distance[w]) {
-        distance[w] = nd, owner[w] = owner[u];
-        queue.push(nd, w);
-      }
-    }
-  }
+  settle(g, queue, distance, owner, every_vertex);
 }
 
 void FarthestPointSampler::rebuild_heap() {
