@@ -13,6 +13,7 @@
 #include <delone_common/mesh_topology.hpp>
 #include <delone_common/metric_refinement.hpp>
 #include <delone_common/surface_metric.hpp>
+#include <delone_common/triangle_quality.hpp>
 #include <delone_common/vertex_normals.hpp>
 
 #include <gtest/gtest.h>
@@ -443,4 +444,55 @@ TEST(EnetRemesher, FandiskKeepsItsCreases) {
   const Topology t = compute_topology(r.mesh);
   EXPECT_TRUE(t.manifold() && t.closed());
   EXPECT_EQ(t.genus, 0);
+}
+
+TEST(VertexFit, MovingTheWorstSpotsVerticesWithinTheirCellsLowersTheLargestError) {
+  // Armadillo's scan detail leaves spots whose errors have both signs around a vertex, which no
+  // offset along its normal balances; trying the vertex at the other fine vertices of its cell
+  // lowers the largest error further, on the same triangles and within the angle bound.
+  const MeshData data = read_mesh(test::mesh_path("armadillo.off"), {});
+  SurfaceMesh input;
+  input.positions = data.positions;
+  input.triangles = data.triangles;
+  remesh::EnetOptions o;
+  o.vertices = 2000;
+  o.fit = false;
+  const auto no_stage = [](const char*, double) {};
+  double eps = 0;
+  remesh::FineSurface fine = remesh::mesh_fine_surface(input, o, no_stage, &eps);
+  const remesh::EnetResult r = remesh::build_enet(std::move(fine), o, eps, no_stage);
+  std::vector<uint8_t> keep(r.sites.size(), 0);
+  for (size_t s = 0; s < r.sites.size(); ++s)
+    keep[s] = r.graph.vertex_constrained[r.sites[s]];
+  remesh::VertexFitOptions sweeps_only, with_spots;
+  sweeps_only.spot_rounds = 0;
+  SurfaceMesh a = r.mesh, b = r.mesh;
+  const remesh::VertexFitStats sa = remesh::fit_vertices(a, r.owner, r.fine.mesh, keep, sweeps_only);
+  const remesh::VertexFitStats sb = remesh::fit_vertices(b, r.owner, r.fine.mesh, keep, with_spots);
+  EXPECT_EQ(sa.relocated, 0u);
+  EXPECT_GT(sb.relocated, 0u);
+  EXPECT_LE(sb.error_after, 0.97 * sa.error_after) << sa.error_after << " -> " << sb.error_after;
+  EXPECT_LT(sb.error_after, sb.error_before);
+  ASSERT_EQ(a.triangles, b.triangles);
+  // Every vertex is a fine vertex of its own cell moved along its normal by at most half its
+  // shortest edge, and no angle went below the bound.
+  std::vector<double> shortest(b.vertex_count(), std::numeric_limits<double>::infinity());
+  double smallest = 180;
+  for (size_t t = 0; t < b.triangle_count(); ++t) {
+    const auto c = b.triangle(t);
+    const auto angles = triangle_angles(b.vertex(c[0]), b.vertex(c[1]), b.vertex(c[2]));
+    smallest = std::min({smallest, angles[0], angles[1], angles[2]});
+    for (int j = 0; j < 3; ++j) {
+      const uint32_t u = c[size_t(j)], v = c[size_t(j + 1) % 3];
+      const double l = norm(sub(r.mesh.vertex(u), r.mesh.vertex(v)));
+      shortest[u] = std::min(shortest[u], l), shortest[v] = std::min(shortest[v], l);
+    }
+  }
+  EXPECT_GE(smallest, 20.0 - 1e-9);
+  std::vector<double> nearest(b.vertex_count(), std::numeric_limits<double>::infinity());
+  for (size_t v = 0; v < r.owner.size(); ++v)
+    if (const uint32_t s = r.owner[v]; s < b.vertex_count())
+      nearest[s] = std::min(nearest[s], norm(sub(b.vertex(s), r.fine.mesh.vertex(uint32_t(v)))));
+  for (uint32_t s = 0; s < b.vertex_count(); ++s)
+    EXPECT_LE(nearest[s], 0.5 * shortest[s] * (1 + 1e-9)) << "vertex " << s;
 }

@@ -233,6 +233,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
           {"corner_exempt", r.angle_repair.corner_exempt}}},
         {"vertex_fit",
          {{"moved", r.fit.moved},
+          {"relocated", r.fit.relocated},
           {"mean_offset", r.fit.mean_offset},
           {"max_offset", r.fit.max_offset},
           {"local_error_before", r.fit.error_before},

@@ -30,6 +30,11 @@ std::array<double, 3> barycentric(const Vec3& q, const Vec3& a, const Vec3& b, c
   return {1 - v - w, v, w};
 }
 
+void sort_unique(std::vector<uint32_t>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
 Vec3 unit(const Vec3& v) {
   const double l = norm(v);
   return l > 0 ? scale(1 / l, v) : Vec3{0, 0, 0};
@@ -107,41 +112,46 @@ public:
     VertexFitStats stats;
     const size_t ns = out_.vertex_count(), nt = out_.triangle_count();
     assign();
-    // Only the vertices whose triangles hold a large error (measured from the input's side
-    // first: before the fit, the output's side is no larger) take part: the Hausdorff distance
+    slot_.assign(nt, none);
+    in_region_.assign(nt, 0);
+    measure_edge_midpoints();
+    // Only the vertices whose triangles hold a large error take part: the Hausdorff distance
     // is set there, and the sweeps then cost a fraction of the whole mesh.
     const double worst = *std::max_element(triangle_error_.begin(), triangle_error_.end());
-    std::vector<uint32_t> active;
-    std::vector<uint8_t> touched(nt, 0);
+    std::vector<uint32_t> chosen;
     for (uint32_t s = 0; s < ns; ++s) {
-      if (fixed_[s]) continue;
       double e = 0;
       for (uint32_t i = fan_.begin(s); i < fan_.end(s); ++i)
         e = std::max(e, triangle_error_[fan_.items[i]]);
-      if (e < o_.active_share * worst) continue;
-      active.push_back(s);
-      for (uint32_t i = fan_.begin(s); i < fan_.end(s); ++i)
-        touched[fan_.items[i]] = 1;
+      if (e >= o_.active_share * worst) chosen.push_back(s);
     }
-    std::vector<uint32_t> region;
-    slot_.assign(nt, none);
-    for (uint32_t t = 0; t < nt; ++t)
-      if (touched[t]) slot_[t] = uint32_t(region.size()), region.push_back(t);
-    sample_contact_.resize(samples.size() * region.size());
-    sample_triangle_.assign(samples.size() * region.size(), none);
-    evaluate(region);
+    std::vector<uint32_t> active, region;
+    std::vector<uint8_t> is_active(ns, 0);
+    activate(chosen, active, region, is_active);
     stats.error_before = *std::max_element(triangle_error_.begin(), triangle_error_.end());
-    std::vector<double> step(ns, 0);
-    tbb::enumerable_thread_specific<std::vector<std::pair<double, double>>> lines;
-    for (int sweep = 0; sweep < o_.sweeps && !active.empty(); ++sweep) {
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, active.size(), 64),
-                        [&](const tbb::blocked_range<size_t>& r) {
-                          auto& l = lines.local();
-                          for (size_t i = r.begin(); i != r.end(); ++i)
-                            step[active[i]] = o_.damping * best_step(active[i], l);
-                        });
-      apply(step, region);
-      evaluate(region);
+    for (int i = 0; i < o_.sweeps && !active.empty(); ++i)
+      sweep(active, region);
+    // Then the worst spot, again and again: its vertices tried elsewhere in their cells, their
+    // neighbours settling around them, until the largest error stops falling.
+    for (int round = 0, stalled = 0; round < o_.spot_rounds && stalled < 2; ++round) {
+      const double before = *std::max_element(triangle_error_.begin(), triangle_error_.end());
+      const std::vector<uint32_t> moved = relocate(active, region, is_active);
+      if (moved.empty()) break;
+      stats.relocated += moved.size();
+      std::vector<uint32_t> around, tris;
+      for (uint32_t q : moved)
+        for (uint32_t e = fan_.begin(q); e < fan_.end(q); ++e)
+          for (uint32_t u : out_.triangle(fan_.items[e]))
+            if (is_active[u]) around.push_back(u);
+      sort_unique(around);
+      for (uint32_t q : around)
+        for (uint32_t e = fan_.begin(q); e < fan_.end(q); ++e)
+          tris.push_back(fan_.items[e]);
+      sort_unique(tris);
+      for (int i = 0; i < 2; ++i)
+        sweep(around, tris);
+      const double after = *std::max_element(triangle_error_.begin(), triangle_error_.end());
+      stalled = after < (1 - 1e-3) * before ? 0 : stalled + 1;
     }
     stats.error_after = *std::max_element(triangle_error_.begin(), triangle_error_.end());
     double sum = 0;
@@ -157,6 +167,262 @@ public:
 
 private:
   Vec3 position(uint32_t s) const { return out_.vertex(s); }
+
+  // One damped Jacobi sweep of the vertices vs, whose triangles are tris. Steps taken together
+  // can raise the error where neighbours moved at once: those of a triangle that went above the
+  // largest error before the sweep are halved, four times, then taken back, so no sweep raises
+  // the largest error.
+  void sweep(const std::vector<uint32_t>& vs, const std::vector<uint32_t>& tris) {
+    step_.assign(out_.vertex_count(), 0);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, vs.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
+      auto& l = lines_.local();
+      for (size_t i = r.begin(); i != r.end(); ++i)
+        step_[vs[i]] = o_.damping * best_step(vs[i], l);
+    });
+    const double ceiling = *std::max_element(triangle_error_.begin(), triangle_error_.end());
+    apply(step_, tris);
+    evaluate(tris);
+    for (int h = 0; h < 5; ++h) {
+      std::vector<uint32_t> back, redo;
+      for (uint32_t t : tris)
+        if (triangle_error_[t] > ceiling)
+          for (uint32_t q : out_.triangle(t))
+            if (step_[q] != 0) back.push_back(q);
+      if (back.empty()) break;
+      sort_unique(back);
+      for (uint32_t q : back) {
+        const double b = h < 4 ? 0.5 * step_[q] : step_[q];
+        offset_[q] -= b, step_[q] -= b, place(q);
+        for (uint32_t e = fan_.begin(q); e < fan_.end(q); ++e)
+          redo.push_back(fan_.items[e]);
+      }
+      sort_unique(redo);
+      evaluate(redo);
+    }
+  }
+
+  // The output's side at the midpoint of every edge, for choosing where the fit works: an edge
+  // over a pit or past a bump of the input lies off it between fine vertices close to its
+  // triangles, which the input's side does not see (armadillo at 20k, seed 4: 0.113 percent
+  // chosen by the input's side alone, 0.102 with the midpoints).
+  void measure_edge_midpoints() {
+    const size_t nt = out_.triangle_count();
+    std::vector<double> at(3 * nt, 0); // each edge measured once, from the triangle holding it ascending
+    auto twin = [&](uint32_t t, uint32_t a, uint32_t b) {
+      for (uint32_t e = fan_.begin(a); e < fan_.end(a); ++e)
+        if (const uint32_t u = fan_.items[e]; u != t) {
+          const auto c = out_.triangle(u);
+          if (c[0] == b || c[1] == b || c[2] == b) return u;
+        }
+      return none;
+    };
+    tbb::parallel_for(
+        tbb::blocked_range<uint32_t>(0, uint32_t(nt), 256), [&](const tbb::blocked_range<uint32_t>& r) {
+          for (uint32_t t = r.begin(); t != r.end(); ++t) {
+            const auto c = out_.triangle(t);
+            for (size_t j = 0; j < 3; ++j) {
+              const uint32_t a = c[j], b = c[(j + 1) % 3];
+              if (a > b && twin(t, a, b) != none) continue;
+              Contact k;
+              uint32_t hint = none;
+              at[3 * t + j] = std::abs(measure_sample(scale(0.5, add(position(a), position(b))), c, k, hint));
+            }
+          }
+        });
+    for (uint32_t t = 0; t < nt; ++t) {
+      const auto c = out_.triangle(t);
+      for (size_t j = 0; j < 3; ++j) {
+        const uint32_t a = c[j], b = c[(j + 1) % 3];
+        double e = at[3 * t + j];
+        if (a > b)
+          if (const uint32_t u = twin(t, a, b); u != none) {
+            const auto d = out_.triangle(u);
+            e = at[3 * u + (d[0] == b ? 0 : d[1] == b ? 1 : 2)];
+          }
+        triangle_error_[t] = std::max(triangle_error_[t], e);
+      }
+    }
+  }
+
+  // The chosen vertices join the fit; their triangles join the region, measured both ways.
+  void activate(const std::vector<uint32_t>& chosen, std::vector<uint32_t>& active,
+                std::vector<uint32_t>& region, std::vector<uint8_t>& is_active) {
+    std::vector<uint32_t> fresh;
+    for (uint32_t s : chosen) {
+      if (fixed_[s] || is_active[s]) continue;
+      active.push_back(s), is_active[s] = 1;
+      for (uint32_t i = fan_.begin(s); i < fan_.end(s); ++i)
+        if (const uint32_t t = fan_.items[i]; !in_region_[t]) fresh.push_back(t), in_region_[t] = 1;
+    }
+    std::sort(fresh.begin(), fresh.end());
+    region.insert(region.end(), fresh.begin(), fresh.end());
+    for (uint32_t t : fresh)
+      slot_[t] = uint32_t(slot_count_++);
+    sample_contact_.resize(samples.size() * slot_count_);
+    sample_triangle_.resize(samples.size() * slot_count_, none);
+    evaluate(fresh);
+  }
+
+  // The vertices of the worst triangles, each tried at the fine vertices of its cell with the
+  // best offset along its normal there (the vertex stays in its Voronoi cell): a vertex beside a ridge of scan detail has errors of
+  // both signs around it that no offset balances, and moving it onto the ridge removes them
+  // (armadillo at 20k, seed 2: 0.30 to 0.24 from three vertices). Returns those moved.
+  std::vector<uint32_t> relocate(std::vector<uint32_t>& active, std::vector<uint32_t>& region,
+                                 std::vector<uint8_t>& is_active) {
+    const double worst = *std::max_element(triangle_error_.begin(), triangle_error_.end());
+    std::vector<uint32_t> order;
+    for (uint32_t t = 0; t < out_.triangle_count(); ++t)
+      if (triangle_error_[t] >= o_.spot_share * worst) order.push_back(t);
+    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+      return triangle_error_[a] > triangle_error_[b] || (triangle_error_[a] == triangle_error_[b] && a < b);
+    });
+    if (order.size() > o_.spot_triangles) order.resize(o_.spot_triangles);
+    std::vector<uint32_t> vertices;
+    std::vector<uint8_t> seen(out_.vertex_count(), 0);
+    for (uint32_t t : order)
+      for (uint32_t q : out_.triangle(t))
+        if (!fixed_[q] && !seen[q]) seen[q] = 1, vertices.push_back(q);
+    activate(vertices, active, region, is_active);
+    std::vector<uint32_t> moved;
+    for (uint32_t s : vertices) {
+      Fan fan;
+      double current = 0;
+      for (uint32_t e = fan_.begin(s); e < fan_.end(s); ++e) {
+        const uint32_t t = fan_.items[e];
+        const auto c = out_.triangle(t);
+        fan.triangles.push_back(t);
+        fan.facing.push_back(cross(sub(position(c[1]), position(c[0])), sub(position(c[2]), position(c[0]))));
+        fan.angle = std::min(fan.angle, smallest_angle(position(c[0]), position(c[1]), position(c[2])));
+        current = std::max(current, triangle_error_[t]);
+      }
+      struct Best {
+        double value;
+        uint32_t v;
+        double offset;
+      };
+      // The cell's fine vertices ranked by the input's side alone (cheap), then the best few
+      // measured both ways.
+      const uint32_t first = cell_.begin(s), count = cell_.end(s) - first;
+      std::vector<double> rough(count);
+      tbb::parallel_for(
+          tbb::blocked_range<uint32_t>(0, count, 8), [&](const tbb::blocked_range<uint32_t>& r) {
+            auto& l = lines_.local();
+            double offset = 0;
+            for (uint32_t i = r.begin(); i != r.end(); ++i)
+              rough[i] = value_at(s, fine_.vertex(cell_.items[first + i]), fan, l, offset, false);
+          });
+      std::vector<uint32_t> ranked(count);
+      for (uint32_t i = 0; i < count; ++i)
+        ranked[i] = i;
+      const size_t keep = std::min<size_t>(count, o_.spot_candidates);
+      std::partial_sort(
+          ranked.begin(), ranked.begin() + long(keep), ranked.end(),
+          [&](uint32_t a, uint32_t b) { return rough[a] < rough[b] || (rough[a] == rough[b] && a < b); });
+      std::vector<Best> full(keep);
+      tbb::parallel_for(size_t(0), keep, [&](size_t i) {
+        const uint32_t v = cell_.items[first + ranked[i]];
+        full[i].v = v;
+        full[i].value = rough[ranked[i]] < current
+                            ? value_at(s, fine_.vertex(v), fan, lines_.local(), full[i].offset, true)
+                            : std::numeric_limits<double>::infinity();
+      });
+      Best best{current, none, 0};
+      for (const Best& b : full)
+        if (b.value < best.value) best = b;
+      if (best.v == none || best.value > 0.98 * current) continue;
+      const double was_offset = offset_[s];
+      const Vec3 was_origin{origin_[3 * s], origin_[3 * s + 1], origin_[3 * s + 2]};
+      auto move_to = [&](const Vec3& origin, double offset) {
+        for (size_t k = 0; k < 3; ++k)
+          origin_[3 * s + k] = origin[k];
+        offset_[s] = offset;
+        place(s);
+        evaluate(fan.triangles);
+      };
+      move_to(fine_.vertex(best.v), best.offset);
+      double after = 0;
+      for (uint32_t t : fan.triangles)
+        after = std::max(after, triangle_error_[t]);
+      if (after < current && fan_keeps(s, position(s), fan))
+        moved.push_back(s);
+      else
+        move_to(was_origin, was_offset); // measured worse than its estimate
+    }
+    return moved;
+  }
+
+  struct Fan {
+    std::vector<uint32_t> triangles;
+    std::vector<Vec3> facing;
+    double angle = 180; // smallest
+  };
+
+  // With s at x: no triangle of its fan turned over or closing an angle below the bound (or
+  // below the fan's smallest, if lower).
+  bool fan_keeps(uint32_t s, const Vec3& x, const Fan& fan) const {
+    for (size_t f = 0; f < fan.triangles.size(); ++f) {
+      const auto c = out_.triangle(fan.triangles[f]);
+      const Vec3 a = c[0] == s ? x : position(c[0]), b = c[1] == s ? x : position(c[1]),
+                 d = c[2] == s ? x : position(c[2]);
+      const Vec3 n = cross(sub(b, a), sub(d, a));
+      if (!(norm(n) > 0 && dot(n, fan.facing[f]) > 0.5 * norm(n) * norm(fan.facing[f])) ||
+          smallest_angle(a, b, d) < std::min(o_.min_angle, fan.angle))
+        return false;
+    }
+    return true;
+  }
+
+  // The largest error around s with s at the fine vertex p and then moved along its normal by
+  // the best offset (returned in offset) for the sweeps' linear model. With both_sides, that of
+  // the fine vertices and of the output's grid points measured there (infinite where the fan
+  // would not keep its angles); else the model's, of the fine vertices alone (a cheap ranking).
+  double value_at(uint32_t s, const Vec3& p, const Fan& fan, std::vector<std::pair<double, double>>& lines,
+                  double& offset, bool both_sides) const {
+    distances_at(s, p, fan, both_sides, lines);
+    offset = reach_[s] > 0 ? minimax_step(lines, -reach_[s], reach_[s]) : 0;
+    double value = 0;
+    if (!both_sides) {
+      for (const auto& [d, a] : lines)
+        value = std::max(value, std::abs(d - a * offset));
+      return value;
+    }
+    const Vec3 x = add(p, scale(offset, normal_[s]));
+    if (!fan_keeps(s, x, fan)) return std::numeric_limits<double>::infinity();
+    distances_at(s, x, fan, true, lines);
+    for (const auto& [d, a] : lines)
+      value = std::max(value, std::abs(d));
+    return value;
+  }
+
+  // With s at x: the signed distances around it (its fan's fine vertices, and with
+  // both_sides its fan's grid points) and how each changes as s moves along its normal.
+  void distances_at(uint32_t s, const Vec3& x, const Fan& fan, bool both_sides,
+                    std::vector<std::pair<double, double>>& lines) const {
+    lines.clear();
+    for (uint32_t t : fan.triangles) {
+      const auto c = out_.triangle(t);
+      const size_t j = c[0] == s ? 0 : c[1] == s ? 1 : 2;
+      const Vec3 a = c[0] == s ? x : position(c[0]), b = c[1] == s ? x : position(c[1]),
+                 d = c[2] == s ? x : position(c[2]);
+      const Vec3 nt = cross(sub(b, a), sub(d, a));
+      for (uint32_t m = by_triangle_.begin(t); m < by_triangle_.end(t); ++m) {
+        const Vec3 q = fine_.vertex(by_triangle_.items[m]);
+        const Vec3 y = closest_point_on_triangle(q, a, b, d);
+        const Vec3 e = sub(q, y);
+        const double l = norm(e), side = dot(e, nt) < 0 ? -1 : 1;
+        const Vec3 direction = l > 0 ? scale(side / l, e) : unit(nt);
+        lines.push_back({side * l, barycentric(y, a, b, d)[j] * dot(normal_[s], direction)});
+      }
+      for (size_t k = 0; k < samples.size() && both_sides; ++k) {
+        const auto& w = samples[k];
+        const Vec3 y = add(add(scale(w[0], a), scale(w[1], b)), scale(w[2], d));
+        Contact contact;
+        uint32_t hint = sample_triangle_[samples.size() * slot_[t] + k];
+        const double distance = measure_sample(y, c, contact, hint);
+        lines.push_back({distance, -double(w[j]) * dot(normal_[s], contact.direction)});
+      }
+    }
+  }
 
   // The nearest triangle of each fine vertex: among its site's, or, where the nearest point
   // there is on the fan's rim or far off, among the neighbours' too (cells around thin parts).
@@ -372,8 +638,8 @@ private:
   // Moves every vertex by its step; steps that together turn a triangle over or close one of
   // its angles below the bound are shortened, until none does.
   void apply(std::vector<double>& step, const std::vector<uint32_t>& region) {
-    std::vector<double> before(region.size()); // by slot_
-    std::vector<Vec3> facing(region.size());
+    std::vector<double> before(slot_count_); // by slot_
+    std::vector<Vec3> facing(slot_count_);
     for (uint32_t t : region) {
       const auto c = out_.triangle(t);
       before[slot_[t]] = smallest_angle(position(c[0]), position(c[1]), position(c[2]));
@@ -421,6 +687,10 @@ private:
   std::vector<uint32_t> slot_;            // each region triangle's place in the sample arrays
   std::vector<uint32_t> sample_triangle_; // each sample's nearest fine triangle, kept between sweeps
   IndexGroups fine_fan_;                  // fine triangles around each fine vertex
+  size_t slot_count_ = 0;
+  std::vector<uint8_t> in_region_; // triangles around the vertices that move
+  std::vector<double> step_;
+  tbb::enumerable_thread_specific<std::vector<std::pair<double, double>>> lines_;
 };
 
 } // namespace
