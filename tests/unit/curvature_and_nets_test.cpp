@@ -59,6 +59,16 @@ std::vector<double> dijkstra(const MetricGraph& g, const std::vector<uint32_t>& 
   return d;
 }
 
+void no_stage(const char*, double) {}
+
+// The fine surface of one of libcgal-demo's meshes, and its estimated epsilon.
+remesh::FineSurface demo_fine_surface(const char* name, const remesh::EnetOptions& o, double* eps) {
+  const MeshData data = read_mesh(test::mesh_path(name), {});
+  SurfaceMesh input;
+  input.positions = data.positions;
+  input.triangles = data.triangles;
+  return remesh::mesh_fine_surface(input, o, no_stage, eps);
+}
 } // namespace
 
 TEST(Curvature, SphereHasBothPrincipalCurvaturesOneOverR) {
@@ -317,7 +327,6 @@ TEST(EnetRemesher, TorusNetIsAManifoldDualOfGenusOneWithItsGuarantees) {
   o.metric = MetricKind::Euclidean;
   o.vertices = 600;
   o.adapt = 0, o.smoothing = 0, o.flip_angle = 0, o.min_angle = 0; // the pure net and its dual
-  const auto no_stage = [](const char*, double) {};
   double eps = 0;
   remesh::FineSurface fine = remesh::mesh_fine_surface(input, o, no_stage, &eps);
   const remesh::EnetResult r = remesh::build_enet(std::move(fine), o, eps, no_stage);
@@ -415,15 +424,10 @@ INSTANTIATE_TEST_SUITE_P(Schemes, LimitSurface,
 TEST(EnetRemesher, FandiskKeepsItsCreases) {
   // fandisk's sharp edges are constraint curves: their corners are sites, and every vertex on
   // a crease belongs to the cell of a site on the creases (so the dual's edges follow them).
-  const MeshData data = read_mesh(test::mesh_path("fandisk.off"), {});
-  SurfaceMesh input;
-  input.positions = data.positions;
-  input.triangles = data.triangles;
   remesh::EnetOptions o;
   o.vertices = 3000;
-  const auto no_stage = [](const char*, double) {};
   double eps = 0;
-  remesh::FineSurface fine = remesh::mesh_fine_surface(input, o, no_stage, &eps);
+  remesh::FineSurface fine = demo_fine_surface("fandisk.off", o, &eps);
   EXPECT_GT(fine.constrained.size(), 500u);
   EXPECT_GT(fine.corners.size(), 10u);
   const remesh::EnetResult r = remesh::build_enet(std::move(fine), o, eps, no_stage);
@@ -450,16 +454,11 @@ TEST(VertexFit, MovingTheWorstSpotsVerticesWithinTheirCellsLowersTheLargestError
   // Armadillo's scan detail leaves spots whose errors have both signs around a vertex, which no
   // offset along its normal balances; trying the vertex at the other fine vertices of its cell
   // lowers the largest error further, on the same triangles and within the angle bound.
-  const MeshData data = read_mesh(test::mesh_path("armadillo.off"), {});
-  SurfaceMesh input;
-  input.positions = data.positions;
-  input.triangles = data.triangles;
   remesh::EnetOptions o;
   o.vertices = 2000;
   o.fit = false;
-  const auto no_stage = [](const char*, double) {};
   double eps = 0;
-  remesh::FineSurface fine = remesh::mesh_fine_surface(input, o, no_stage, &eps);
+  remesh::FineSurface fine = demo_fine_surface("armadillo.off", o, &eps);
   const remesh::EnetResult r = remesh::build_enet(std::move(fine), o, eps, no_stage);
   std::vector<uint8_t> keep(r.sites.size(), 0);
   for (size_t s = 0; s < r.sites.size(); ++s)
