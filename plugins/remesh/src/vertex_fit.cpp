@@ -263,10 +263,11 @@ private:
     evaluate(fresh);
   }
 
-  // The vertices of the worst triangles, each tried at the fine vertices of its cell with the
-  // best offset along its normal there (the vertex stays in its Voronoi cell): a vertex beside a ridge of scan detail has errors of
-  // both signs around it that no offset balances, and moving it onto the ridge removes them
-  // (armadillo at 20k, seed 2: 0.30 to 0.24 from three vertices). Returns those moved.
+  // The vertices of the worst triangles, each tried at the fine vertices of its own Voronoi
+  // cell with the best offset along its normal there: a vertex beside a ridge of scan detail
+  // has errors of both signs around it that no offset balances, and moving it onto the ridge
+  // removes them (armadillo at 20k, seed 2: 0.30 to 0.24 from three vertices). Returns those
+  // moved.
   std::vector<uint32_t> relocate(std::vector<uint32_t>& active, std::vector<uint32_t>& region,
                                  std::vector<uint8_t>& is_active) {
     const double worst = *std::max_element(triangle_error_.begin(), triangle_error_.end());
