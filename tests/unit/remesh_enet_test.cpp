@@ -362,3 +362,20 @@ TEST(RemeshEnet, FittedVerticesLowerTheHausdorffDistanceOnTheSameConnectivity) {
   expect_same_topology(fitted, input);
   expect_hausdorff_confirmed(fitted, input);
 }
+
+TEST(RemeshEnet, FitMeasuresTheErrorWhereTheAngleRepairChangedTheCells) {
+  // An ellipsoid at 32k vertices: after the angle repair's collapses and splits, a fine vertex's
+  // nearest output triangle lay two rings from its cell's vertex; the fit measured it at nine
+  // times its distance, worked on that spot alone, and left the error elsewhere (9.3e-5 of the
+  // diagonal here, 1.2e-4 on bench/make_ellipsoid.py's, against 5.7e-5). The fit's estimate is
+  // what is measured.
+  const Mesh input = test::to_mesh(test::ellipsoid(2, 1, 0.5, 8));
+  const Remeshed r = remesh(input, {{"vertices", 32000}});
+  ASSERT_TRUE(r.mesh.get());
+  EXPECT_GT(r.report["angle_repair"]["collapses"].get<size_t>(), 0u);
+  const double after = r.report["hausdorff"]["max"], estimate = r.report["vertex_fit"]["local_error_after"];
+  EXPECT_GE(estimate, 0.95 * after);
+  EXPECT_LE(estimate, 1.25 * after);
+  EXPECT_LE(r.report["hausdorff"]["relative"].get<double>(), 8e-5);
+  expect_same_topology(r, input);
+}

@@ -426,7 +426,8 @@ private:
   }
 
   // The nearest triangle of each fine vertex: among its site's, or, where the nearest point
-  // there is on the fan's rim or far off, among the neighbours' too (cells around thin parts).
+  // there is on the fan's rim or far off, among the neighbours' too (cells around thin parts)
+  // and on around the nearest found.
   void assign() {
     const size_t n = fine_.vertex_count(), ns = out_.vertex_count();
     triangle_.assign(n, none);
@@ -465,6 +466,15 @@ private:
           ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
           for (uint32_t q : ring)
             search(q);
+          // On from there while it gets nearer: after the angle repair's collapses and
+          // splits a cell can lie two rings from its vertex's nearest triangle (an ellipsoid at
+          // 32k: 0.00113 measured there against 0.00021, and the fit chased it alone).
+          for (int step = 0; step < 8 && best_t != none; ++step) {
+            const uint32_t from = best_t;
+            for (uint32_t q : out_.triangle(from))
+              search(q);
+            if (best_t == from) break;
+          }
         }
         triangle_[v] = best_t;
         if (best_t != none) measure_contact(v, best_t);
