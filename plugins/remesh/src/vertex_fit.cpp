@@ -56,6 +56,14 @@ double smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
   return s > 0 ? std::atan2(s, d) * (180 / M_PI) : 0;
 }
 
+// A triangle (a, b, d) that replaces one with normal `was` and smallest angle `angle`: not
+// turned over, and no angle closed below the bound (or below its own, if lower).
+bool keeps_shape(const Vec3& a, const Vec3& b, const Vec3& d, const Vec3& was, double angle, double bound) {
+  const Vec3 n = cross(sub(b, a), sub(d, a));
+  return norm(n) > 0 && dot(n, was) > 0.5 * norm(n) * norm(was) &&
+         smallest_angle(a, b, d) >= std::min(bound, angle);
+}
+
 // Points of each output triangle whose distance to the input is measured the other way (the
 // output's side of the Hausdorff distance): the 15 points of its barycentric grid of step 1/4
 // (ten points, corners, centroid and midpoints, missed the largest distance over long
@@ -138,16 +146,13 @@ public:
       const std::vector<uint32_t> moved = relocate(active, region, is_active);
       if (moved.empty()) break;
       stats.relocated += moved.size();
-      std::vector<uint32_t> around, tris;
+      std::vector<uint32_t> around;
       for (uint32_t q : moved)
         for (uint32_t e = fan_.begin(q); e < fan_.end(q); ++e)
           for (uint32_t u : out_.triangle(fan_.items[e]))
             if (is_active[u]) around.push_back(u);
       sort_unique(around);
-      for (uint32_t q : around)
-        for (uint32_t e = fan_.begin(q); e < fan_.end(q); ++e)
-          tris.push_back(fan_.items[e]);
-      sort_unique(tris);
+      const std::vector<uint32_t> tris = triangles_around(around);
       for (int i = 0; i < 2; ++i)
         sweep(around, tris);
       const double after = *std::max_element(triangle_error_.begin(), triangle_error_.end());
@@ -183,7 +188,7 @@ private:
     apply(step_, tris);
     evaluate(tris);
     for (int h = 0; h < 5; ++h) {
-      std::vector<uint32_t> back, redo;
+      std::vector<uint32_t> back;
       for (uint32_t t : tris)
         if (triangle_error_[t] > ceiling)
           for (uint32_t q : out_.triangle(t))
@@ -193,12 +198,19 @@ private:
       for (uint32_t q : back) {
         const double b = h < 4 ? 0.5 * step_[q] : step_[q];
         offset_[q] -= b, step_[q] -= b, place(q);
-        for (uint32_t e = fan_.begin(q); e < fan_.end(q); ++e)
-          redo.push_back(fan_.items[e]);
       }
-      sort_unique(redo);
-      evaluate(redo);
+      evaluate(triangles_around(back));
     }
+  }
+
+  // The output triangles around the vertices vs, sorted, each once.
+  std::vector<uint32_t> triangles_around(const std::vector<uint32_t>& vs) const {
+    std::vector<uint32_t> tris;
+    for (uint32_t q : vs)
+      for (uint32_t e = fan_.begin(q); e < fan_.end(q); ++e)
+        tris.push_back(fan_.items[e]);
+    sort_unique(tris);
+    return tris;
   }
 
   // The output's side at the midpoint of every edge, for choosing where the fit works: an edge
@@ -208,6 +220,7 @@ private:
   void measure_edge_midpoints() {
     const size_t nt = out_.triangle_count();
     std::vector<double> at(3 * nt, 0); // each edge measured once, from the triangle holding it ascending
+    std::vector<uint32_t> from(3 * nt, none); // for the other side: where its twin's value is
     auto twin = [&](uint32_t t, uint32_t a, uint32_t b) {
       for (uint32_t e = fan_.begin(a); e < fan_.end(a); ++e)
         if (const uint32_t u = fan_.items[e]; u != t) {
@@ -222,26 +235,20 @@ private:
             const auto c = out_.triangle(t);
             for (size_t j = 0; j < 3; ++j) {
               const uint32_t a = c[j], b = c[(j + 1) % 3];
-              if (a > b && twin(t, a, b) != none) continue;
+              if (a > b)
+                if (const uint32_t u = twin(t, a, b); u != none) {
+                  const auto d = out_.triangle(u);
+                  from[3 * t + j] = 3 * u + (d[0] == b ? 0 : d[1] == b ? 1 : 2);
+                  continue;
+                }
               Contact k;
               uint32_t hint = none;
               at[3 * t + j] = std::abs(measure_sample(scale(0.5, add(position(a), position(b))), c, k, hint));
             }
           }
         });
-    for (uint32_t t = 0; t < nt; ++t) {
-      const auto c = out_.triangle(t);
-      for (size_t j = 0; j < 3; ++j) {
-        const uint32_t a = c[j], b = c[(j + 1) % 3];
-        double e = at[3 * t + j];
-        if (a > b)
-          if (const uint32_t u = twin(t, a, b); u != none) {
-            const auto d = out_.triangle(u);
-            e = at[3 * u + (d[0] == b ? 0 : d[1] == b ? 1 : 2)];
-          }
-        triangle_error_[t] = std::max(triangle_error_[t], e);
-      }
-    }
+    for (size_t i = 0; i < 3 * nt; ++i)
+      triangle_error_[i / 3] = std::max(triangle_error_[i / 3], from[i] == none ? at[i] : at[from[i]]);
   }
 
   // The chosen vertices join the fit; their triangles join the region, measured both ways.
@@ -365,10 +372,7 @@ private:
       const auto c = out_.triangle(fan.triangles[f]);
       const Vec3 a = c[0] == s ? x : position(c[0]), b = c[1] == s ? x : position(c[1]),
                  d = c[2] == s ? x : position(c[2]);
-      const Vec3 n = cross(sub(b, a), sub(d, a));
-      if (!(norm(n) > 0 && dot(n, fan.facing[f]) > 0.5 * norm(n) * norm(fan.facing[f])) ||
-          smallest_angle(a, b, d) < std::min(o_.min_angle, fan.angle))
-        return false;
+      if (!keeps_shape(a, b, d, fan.facing[f], fan.angle, o_.min_angle)) return false;
     }
     return true;
   }
@@ -664,11 +668,9 @@ private:
       for (uint32_t t : region) {
         const auto c = out_.triangle(t);
         if (step[c[0]] == 0 && step[c[1]] == 0 && step[c[2]] == 0) continue;
-        const Vec3 a = position(c[0]), b = position(c[1]), d = position(c[2]);
-        const Vec3 n = cross(sub(b, a), sub(d, a));
-        const Vec3& was = facing[slot_[t]];
-        const bool facing_ok = norm(n) > 0 && dot(n, was) > 0.5 * norm(n) * norm(was);
-        if (facing_ok && smallest_angle(a, b, d) >= std::min(o_.min_angle, before[slot_[t]])) continue;
+        if (keeps_shape(position(c[0]), position(c[1]), position(c[2]), facing[slot_[t]], before[slot_[t]],
+                        o_.min_angle))
+          continue;
         // Half of the step back, four times, then all of it: a triangle at the bound beside a
         // vertex would otherwise pin it where the error is largest.
         for (uint32_t q : c)
