@@ -35,3 +35,6 @@ delone_strict(delone_bench_split)
 
 add_executable(delone_bench_surface_implicit_cgal surface_implicit_peer_cgal.cpp)
 target_link_libraries(delone_bench_surface_implicit_cgal PRIVATE CGAL::CGAL)
+
+add_executable(delone_bench_loop_refine loop_refine.cpp)
+target_link_libraries(delone_bench_loop_refine PRIVATE CGAL::CGAL)

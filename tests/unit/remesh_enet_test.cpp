@@ -379,3 +379,18 @@ TEST(RemeshEnet, FitMeasuresTheErrorWhereTheAngleRepairChangedTheCells) {
   EXPECT_LE(r.report["hausdorff"]["relative"].get<double>(), 8e-5);
   expect_same_topology(r, input);
 }
+
+TEST(RemeshEnet, ErrorFallsAsOneOverTheVertexCountOnASmoothSurface) {
+  // Paper 001 Theorem 4.2: under the root-curvature metric the Hausdorff error of an n-vertex net
+  // goes as (total root curvature / n)^(2/d), 1/n on a surface. Four times the vertices on an
+  // ellipsoid whose curvature varies 64-fold: close to a quarter of the error (1/3.65 measured
+  // at 4k and 16k on this 164k-vertex mesh, slope -0.93; -0.84 allowed, Mesh_3's is -0.78).
+  const Mesh input = test::to_mesh(test::ellipsoid(2, 1, 0.5, 7));
+  const Remeshed coarse = remesh(input, {{"vertices", 4000}});
+  const Remeshed fine = remesh(input, {{"vertices", 16000}});
+  ASSERT_TRUE(coarse.mesh.get() && fine.mesh.get());
+  const double h4 = coarse.report["hausdorff"]["max"], h16 = fine.report["hausdorff"]["max"];
+  EXPECT_LE(h16, h4 / std::pow(4.0, 0.84)) << h4 << " at 4k, " << h16 << " at 16k";
+  expect_same_topology(fine, input);
+  expect_hausdorff_confirmed(fine, input);
+}
