@@ -257,6 +257,23 @@ TEST(FarthestPointSampling, ResetIsOneMultiSourceDijkstra) {
   }
 }
 
+TEST(FarthestPointSampling, GreedyFromResetSeedsEqualsGreedyFromInsertedSeeds) {
+  // remesh.enet starts the net from the curves' corners by one reset, not one insert each: the
+  // net grown from there (the heap then holds only the local maxima) must be the same.
+  const MetricGraph g = torus_graph();
+  const std::vector<uint32_t> seeds = {0, 517, 1234, 2020, 3001};
+  FarthestPointSampler one_by_one(g), at_once(g);
+  for (uint32_t v : seeds)
+    one_by_one.insert(v);
+  at_once.reset(seeds);
+  for (FarthestPointSampler* s : {&one_by_one, &at_once})
+    while (s->sites().size() < 250)
+      s->insert(s->farthest());
+  EXPECT_EQ(at_once.sites(), one_by_one.sites());
+  EXPECT_EQ(at_once.distance(), one_by_one.distance());
+  EXPECT_EQ(at_once.owner(), one_by_one.owner());
+}
+
 TEST(FarthestPointSampling, UpdatedCellsEqualAFreshDiagram) {
   // A net of 200 sites, then: 20 sites moved to a neighbouring vertex, 10 removed (their cells
   // given to the next site), 5 added. update_cells over the changed cells must give the

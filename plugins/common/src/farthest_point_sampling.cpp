@@ -139,13 +139,6 @@ size_t FarthestPointSampler::insert(uint32_t v) {
   // The farthest vertex is a local maximum of the distance field, and only the new cell and
   // its rim can have become one: only those enter the lazy max-heap (far fewer than all the
   // settled vertices).
-  auto local_max = [&](uint32_t u) { // among the candidates
-    for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e) {
-      const uint32_t w = g_.target[e];
-      if (dist_[w] > dist_[u] && (!mask_ || (*mask_)[w])) return false;
-    }
-    return true;
-  };
   auto offer = [&](uint32_t u) {
     if ((!mask_ || (*mask_)[u]) && local_max(u)) {
       far_.push_back({dist_[u], u});
@@ -228,10 +221,19 @@ void update_cells(const MetricGraph& g, const std::vector<uint32_t>& sites, cons
   settle(g, queue, distance, owner, every_vertex);
 }
 
+bool FarthestPointSampler::local_max(uint32_t u) const { // among the candidates
+  for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e) {
+    const uint32_t w = g_.target[e];
+    if (dist_[w] > dist_[u] && (!mask_ || (*mask_)[w])) return false;
+  }
+  return true;
+}
+
 void FarthestPointSampler::rebuild_heap() {
+  // The local maxima only: after a reset a few per cell, not every vertex to be popped stale.
   far_.clear();
   for (uint32_t i = 0; i < dist_.size(); ++i)
-    if (!mask_ || (*mask_)[i]) far_.push_back({dist_[i], i});
+    if ((!mask_ || (*mask_)[i]) && local_max(i)) far_.push_back({dist_[i], i});
   std::make_heap(far_.begin(), far_.end());
 }
 

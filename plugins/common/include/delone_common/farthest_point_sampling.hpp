@@ -52,6 +52,7 @@ public:
 
 private:
   void rebuild_heap();
+  bool local_max(uint32_t u) const; // no candidate neighbour is farther
   void relax(uint32_t u, double d); // Dijkstra's step from settled vertex u, at distance d
   const MetricGraph& g_;
   const std::vector<uint8_t>* mask_ = nullptr;
