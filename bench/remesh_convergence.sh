@@ -2,8 +2,8 @@
 # Hausdorff error of remesh.enet (curvature metric) and of CGAL's Mesh_3 against the vertex
 # count n on one mesh, n from 1k to 64k: a CSV and a log-log plot (PNG) with the fitted slopes.
 # Paper 001 Theorem 4.2 predicts error ~ (total root curvature / n)^(2/d), slope -1 for
-# surfaces (d = 2). Needs python3-matplotlib.
-# Usage: bash bench/remesh_convergence.sh [BUILD_DIR] [MESH] [OUT_PREFIX]
+# surfaces (d = 2), drawn dotted from Delone's first point. Needs python3-matplotlib.
+# Usage: [PLOT_ONLY=1] bash bench/remesh_convergence.sh [BUILD_DIR] [MESH] [OUT_PREFIX]
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$here/build}"
@@ -17,7 +17,9 @@ hausdorff() {
   "$cli" run measure.hausdorff -i "$1" -i "$mesh" --set samples=400000 --report "$tmp/h.json" --progress none >/dev/null
   /usr/bin/python3 -c "import json; print(json.load(open('$tmp/h.json'))['hausdorff']['relative'])"
 }
-echo "tool,n,vertices,seconds,hausdorff_relative" > "$out.csv"
+# PLOT_ONLY=1: only the plot again, from the CSV already there.
+[ -n "${PLOT_ONLY:-}" ] && counts=""
+[ -z "${PLOT_ONLY:-}" ] && echo "tool,n,vertices,seconds,hausdorff_relative" > "$out.csv"
 for n in $counts; do
   "$cli" run remesh.enet -i "$mesh" -o "$tmp/d.off" --set vertices=$n --set hausdorff_samples=0 \
     --report "$tmp/d.json" --progress none >/dev/null
@@ -44,6 +46,11 @@ for tool, style in (("delone-curvature", "o-"), ("cgal-mesh3", "s--")):
     slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
     ax.loglog([p[0] for p in pts], [p[1] for p in pts], style, label="%s (slope %.2f)" % (tool, slope))
     print("%s slope %.3f" % (tool, slope))
+ref = sorted((float(r["vertices"]), float(r["hausdorff_relative"])) for r in rows if r["tool"] == "delone-curvature")
+if ref:
+    x0, y0 = ref[0]
+    x1 = ref[-1][0]
+    ax.loglog([x0, x1], [y0, y0 * x0 / x1], ":", color="gray", label="slope -1 (theory)")
 ax.set_xlabel("vertices n")
 ax.set_ylabel("Hausdorff distance / bounding-box diagonal")
 ax.set_title("Error against vertex count (theory: slope -1)")
