@@ -365,6 +365,48 @@ TEST(EnetRemesher, TorusNetIsAManifoldDualOfGenusOneWithItsGuarantees) {
   EXPECT_FLOAT_EQ(*std::max_element(r.epsilon.begin(), r.epsilon.end()), float(r.covering_radius));
 }
 
+TEST(EnetRemesher, ReportedRadiiHoldWithEveryStageOnAScan) {
+  // The radii reported for what remesh.enet runs by default (error-driven sites, a Lloyd step,
+  // flips, the angle repair's moves and splits, the fit), checked by a labelled Dijkstra of our
+  // own from the final sites: every fine vertex lies within the covering radius of a site and
+  // one at it; the packing radius is the shortest path between two sites, found as the
+  // shortest d(u) + |uw| + d(w) over the edges between two cells (a shortest path between
+  // two sites crosses such an edge, and every such sum is a path between two sites).
+  remesh::EnetOptions o;
+  o.vertices = 3000;
+  o.adapt = 1;
+  double eps = 0;
+  remesh::FineSurface fine = demo_fine_surface("armadillo.off", o, &eps);
+  ASSERT_TRUE(fine.constrained.empty()); // symmetric walks: no kept curve on the scan
+  const remesh::EnetResult r = remesh::build_enet(std::move(fine), o, eps, no_stage);
+  ASSERT_TRUE(r.repaired);
+  EXPECT_GT(r.error_sites, 0u);
+  EXPECT_GT(r.angle_repair.moves, 0u);
+  const MetricGraph& g = r.graph;
+  std::vector<double> d(g.vertex_count(), std::numeric_limits<double>::infinity());
+  std::vector<uint32_t> label(g.vertex_count(), 0xffffffffu);
+  using E = std::pair<double, uint32_t>;
+  std::priority_queue<E, std::vector<E>, std::greater<>> q;
+  for (uint32_t s = 0; s < r.sites.size(); ++s)
+    d[r.sites[s]] = 0, label[r.sites[s]] = s, q.push({0, r.sites[s]});
+  while (!q.empty()) {
+    const auto [du, u] = q.top();
+    q.pop();
+    if (du > d[u]) continue;
+    for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e)
+      if (const uint32_t w = g.target[e]; du + g.weight[e] < d[w])
+        d[w] = du + g.weight[e], label[w] = label[u], q.push({d[w], w});
+  }
+  const double covering = *std::max_element(d.begin(), d.end());
+  EXPECT_NEAR(covering, r.covering_radius, 1e-9 * r.covering_radius);
+  double packing = std::numeric_limits<double>::infinity();
+  for (uint32_t u = 0; u < g.vertex_count(); ++u)
+    for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e)
+      if (label[g.target[e]] != label[u]) packing = std::min(packing, d[u] + g.weight[e] + d[g.target[e]]);
+  EXPECT_NEAR(packing, r.packing_radius, 1e-9 * r.packing_radius);
+  EXPECT_GT(r.packing_radius, 0.0);
+}
+
 TEST(EdgeFlips, RaiseTheMinimumAngleOfAFlatFanAndKeepTheMesh) {
   // A square split along its long-way diagonal after squashing: flipping fixes the slivers.
   SurfaceMesh m;
