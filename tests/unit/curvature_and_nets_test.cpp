@@ -40,12 +40,15 @@ std::vector<CurvatureFrame> curvature_of(const SurfaceMesh& m) {
 }
 
 // Plain multi-source Dijkstra over the metric graph with the same constraint rule.
-std::vector<double> dijkstra(const MetricGraph& g, const std::vector<uint32_t>& sources) {
+// label (optional): the index in sources of each vertex's nearest source.
+std::vector<double> dijkstra(const MetricGraph& g, const std::vector<uint32_t>& sources,
+                             std::vector<uint32_t>* label = nullptr) {
   std::vector<double> d(g.vertex_count(), std::numeric_limits<double>::infinity());
+  std::vector<uint32_t> from(g.vertex_count(), 0xffffffffu);
   using E = std::pair<double, uint32_t>;
   std::priority_queue<E, std::vector<E>, std::greater<>> q;
-  for (uint32_t s : sources)
-    d[s] = 0, q.push({0, s});
+  for (uint32_t s = 0; s < sources.size(); ++s)
+    d[sources[s]] = 0, from[sources[s]] = s, q.push({0, sources[s]});
   while (!q.empty()) {
     const auto [du, u] = q.top();
     q.pop();
@@ -53,9 +56,10 @@ std::vector<double> dijkstra(const MetricGraph& g, const std::vector<uint32_t>& 
     for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e) {
       const uint32_t v = g.target[e];
       if (g.vertex_constrained[v] && !g.edge_constrained[e]) continue;
-      if (du + g.weight[e] < d[v]) d[v] = du + g.weight[e], q.push({d[v], v});
+      if (du + g.weight[e] < d[v]) d[v] = du + g.weight[e], from[v] = from[u], q.push({d[v], v});
     }
   }
+  if (label) *label = std::move(from);
   return d;
 }
 
@@ -383,20 +387,8 @@ TEST(EnetRemesher, ReportedRadiiHoldWithEveryStageOnAScan) {
   EXPECT_GT(r.error_sites, 0u);
   EXPECT_GT(r.angle_repair.moves, 0u);
   const MetricGraph& g = r.graph;
-  std::vector<double> d(g.vertex_count(), std::numeric_limits<double>::infinity());
-  std::vector<uint32_t> label(g.vertex_count(), 0xffffffffu);
-  using E = std::pair<double, uint32_t>;
-  std::priority_queue<E, std::vector<E>, std::greater<>> q;
-  for (uint32_t s = 0; s < r.sites.size(); ++s)
-    d[r.sites[s]] = 0, label[r.sites[s]] = s, q.push({0, r.sites[s]});
-  while (!q.empty()) {
-    const auto [du, u] = q.top();
-    q.pop();
-    if (du > d[u]) continue;
-    for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e)
-      if (const uint32_t w = g.target[e]; du + g.weight[e] < d[w])
-        d[w] = du + g.weight[e], label[w] = label[u], q.push({d[w], w});
-  }
+  std::vector<uint32_t> label;
+  const std::vector<double> d = dijkstra(g, r.sites, &label);
   const double covering = *std::max_element(d.begin(), d.end());
   EXPECT_NEAR(covering, r.covering_radius, 1e-9 * r.covering_radius);
   double packing = std::numeric_limits<double>::infinity();

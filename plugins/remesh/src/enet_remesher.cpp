@@ -310,8 +310,10 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
     for (uint32_t c : r.fine.corners)
       if (!is_site[c]) is_site[c] = 1, corners.push_back(c);
     // One Dijkstra from them all (armadillo x16's 16 corners: 0.35 s inserted one by one).
-    if (!corners.empty()) s.reset(corners);
-    if (corners.empty() && n > 0) insert(s, uint32_t(splitmix(o.seed) % n));
+    if (!corners.empty())
+      s.reset(corners);
+    else if (n > 0)
+      insert(s, uint32_t(splitmix(o.seed) % n));
     return s.sites().size();
   };
   // Greedy insertion until `target` sites or the farthest candidate is within `radius`.
