@@ -4,11 +4,14 @@ add_library(delone_formats STATIC
   src/atomic_file.cpp
   src/gltf_reader.cpp
   src/gltf_writer.cpp
-  src/openmesh_io.cpp
+  src/obj_io.cpp
+  src/off_io.cpp
+  src/ply_io.cpp
+  src/stl_io.cpp
   src/xyz_io.cpp)
 delone_strict(delone_formats)
 target_include_directories(delone_formats PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/engine/include>)
 target_link_libraries(delone_formats PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE TinyGLTF::TinyGLTF OpenMeshCore Eigen3::Eigen)
+  PRIVATE TinyGLTF::TinyGLTF Eigen3::Eigen)

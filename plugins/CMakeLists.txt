@@ -1,5 +1,6 @@
 add_subdirectory(common)
 add_subdirectory(measure)
+add_subdirectory(mesh)
 add_subdirectory(normals)
 add_subdirectory(surface)
 add_subdirectory(remesh)

@@ -409,7 +409,11 @@ void prescan(const std::string& path, bool binary) {
       if (ext.is_string() && !kSupportedRequiredExtensions.count(ext.get<std::string>()))
         fail(DELONE_ERROR_UNSUPPORTED, "glTF '" + path + "' requires extension " + ext.get<std::string>() +
                                            ", which Delone does not support");
-  if (!doc.contains("asset") || !doc["asset"].is_object() || doc["asset"].value("version", "") != "2.0")
+  // glTF 1.0 files may hold the version as a number, and some have no asset at all.
+  const auto asset = doc.find("asset");
+  const bool v2 = asset != doc.end() && asset->is_object() && asset->contains("version") &&
+                  (*asset)["version"].is_string() && (*asset)["version"].get<std::string>() == "2.0";
+  if (!v2)
     fail(DELONE_ERROR_UNSUPPORTED, "glTF '" + path + "' is not glTF 2.0 (asset.version must be \"2.0\")");
 }
 

@@ -34,8 +34,14 @@ MeshData read_mesh(const std::string& path, const ReadOptions& options, std::vec
     m = read_gltf(path, f == "glb", options, w);
   else if (f == "xyz")
     m = read_xyz(path);
+  else if (f == "obj")
+    m = read_obj(path, w);
+  else if (f == "off")
+    m = read_off(path, w);
+  else if (f == "ply")
+    m = read_ply(path, w);
   else
-    m = read_openmesh(path, f, w);
+    m = read_stl(path, w);
   m.validate(path);
   return m;
 }
@@ -49,10 +55,15 @@ void write_mesh(const MeshData& mesh, const std::string& path, const WriteOption
     write_gltf(mesh, path, f == "glb", options.embed);
   else if (f == "xyz")
     write_xyz(mesh, path);
+  else if (f == "obj")
+    write_obj(mesh, path);
+  else if (f == "off")
+    write_off(mesh, path);
+  else if (f == "ply")
+    write_ply(mesh, path, options.ascii);
   else {
-    if (mesh.triangles.empty() && f != "ply" && f != "obj" && f != "off")
-      fail(DELONE_ERROR_UNSUPPORTED, "'" + path + "': " + f + " cannot hold a point set");
-    write_openmesh(mesh, path, f, options.ascii);
+    if (mesh.triangles.empty()) fail(DELONE_ERROR_UNSUPPORTED, "'" + path + "': stl cannot hold a point set");
+    write_stl(mesh, path, options.ascii);
   }
 }
 

@@ -2,6 +2,9 @@
 add_library(delone_plugin_common STATIC
   src/plugin_host.cpp
   src/mesh_topology.cpp
+  src/mesh_repair.cpp
+  src/input_repair.cpp
+  src/attribute_transfer.cpp
   src/triangle_quality.cpp
   src/surface_sampling.cpp
   src/point_neighbors.cpp

@@ -34,9 +34,14 @@ void write_mesh(const MeshData& mesh, const std::string& path, const WriteOption
 MeshData read_gltf(const std::string& path, bool binary, const ReadOptions& options,
                    std::vector<std::string>& warnings);
 void write_gltf(const MeshData& mesh, const std::string& path, bool binary, bool embed);
-MeshData read_openmesh(const std::string& path, const std::string& format,
-                       std::vector<std::string>& warnings);
-void write_openmesh(const MeshData& mesh, const std::string& path, const std::string& format, bool ascii);
+MeshData read_obj(const std::string& path, std::vector<std::string>& warnings);
+void write_obj(const MeshData& mesh, const std::string& path);
+MeshData read_off(const std::string& path, std::vector<std::string>& warnings);
+void write_off(const MeshData& mesh, const std::string& path);
+MeshData read_ply(const std::string& path, std::vector<std::string>& warnings);
+void write_ply(const MeshData& mesh, const std::string& path, bool ascii);
+MeshData read_stl(const std::string& path, std::vector<std::string>& warnings);
+void write_stl(const MeshData& mesh, const std::string& path, bool ascii);
 MeshData read_xyz(const std::string& path);
 void write_xyz(const MeshData& mesh, const std::string& path);
 

@@ -190,6 +190,7 @@ int command_info(const Engine& engine, const std::string& file, bool json) {
   j["triangles"] = m.triangle_count();
   j["kind"] = m.triangle_count() ? "triangle mesh" : "point set";
   const auto pos = m.positions();
+  if (pos.size() < 3) return report_error("'" + file + "' has no vertices", kBadInput);
   double lo[3] = {pos[0], pos[1], pos[2]}, hi[3] = {pos[0], pos[1], pos[2]};
   for (size_t i = 0; i < pos.size(); ++i) {
     lo[i % 3] = std::min(lo[i % 3], pos[i]);
@@ -207,8 +208,8 @@ int command_info(const Engine& engine, const std::string& file, bool json) {
     RunResult r = engine.run("measure.quality", "{}", {&m});
     if (r.status == DELONE_OK) {
       const auto rep = nlohmann::json::parse(r.report_json);
-      j["quality"] = rep["quality"];
-      j["topology"] = rep["topology"];
+      j["quality"] = rep.value("quality", nlohmann::json::object());
+      j["topology"] = rep.value("topology", nlohmann::json::object());
     } else {
       j["quality"] = r.message;
     }
@@ -224,16 +225,28 @@ int command_info(const Engine& engine, const std::string& file, bool json) {
     std::printf("  attribute %s (%s, %s x%d)\n", a["name"].get<std::string>().c_str(),
                 a["domain"].get<std::string>().c_str(), a["type"].get<std::string>().c_str(),
                 a["components"].get<int>());
-  if (j.contains("topology") && j["topology"].is_object()) {
-    const auto& t = j["topology"];
-    const auto& q = j["quality"];
-    std::printf("  topology  %s, %s, %d component(s), %d boundary loop(s), genus %s, euler %d\n",
-                t["manifold"].get<bool>() ? "manifold" : "NON-MANIFOLD",
-                t["closed"].get<bool>() ? "closed" : "open", t["components"].get<int>(),
-                t["boundary_loops"].get<int>(), t["genus"].dump().c_str(),
-                t["euler_characteristic"].get<int>());
-    std::printf("  angles    min %.2f, max %.2f degrees; area %g; volume %s\n", q["min_angle"].get<double>(),
-                q["max_angle"].get<double>(), q["area"].get<double>(), q["volume"].dump().c_str());
+  const auto topology = j.find("topology");
+  const auto quality = j.find("quality");
+  if (topology != j.end() && topology->is_object() && quality != j.end() && quality->is_object()) {
+    const nlohmann::json& t = *topology;
+    const nlohmann::json& q = *quality;
+    // Genus and volume exist only for closed (or at least manifold) meshes: say why when absent.
+    const nlohmann::json genus = t.value("genus", nlohmann::json());
+    const nlohmann::json volume = q.value("volume", nlohmann::json());
+    const bool manifold = t.value("manifold", false), closed = t.value("closed", false);
+    const std::string genus_text = genus.is_number() ? genus.dump() : "undefined (not a manifold)";
+    const std::string volume_text =
+        volume.is_number() ? volume.dump() : closed && manifold ? "undefined (inconsistent winding)" : "undefined (not closed)";
+    std::printf("  topology  %s, %s, %ld component(s), %ld boundary loop(s), genus %s, euler %ld\n",
+                manifold ? "manifold" : "NON-MANIFOLD", closed ? "closed" : "open", t.value("components", 0L),
+                t.value("boundary_loops", 0L), genus_text.c_str(), t.value("euler_characteristic", 0L));
+    if (!manifold)
+      std::printf("            %ld non-manifold edge(s), %ld non-manifold vertex(es); mesh.repair fixes them\n",
+                  t.value("non_manifold_edges", 0L), t.value("non_manifold_vertices", 0L));
+    std::printf("  angles    min %.2f, max %.2f degrees; area %g; volume %s\n", q.value("min_angle", 0.0),
+                q.value("max_angle", 0.0), q.value("area", 0.0), volume_text.c_str());
+  } else if (quality != j.end() && quality->is_string()) {
+    std::printf("  quality   not measured: %s\n", quality->get<std::string>().c_str());
   }
   return kOk;
 }

@@ -34,7 +34,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     delone_mesh b = input_count > 1 ? inputs[1] : nullptr;
     delone_mesh owned = nullptr;
     if (!b) {
-      const std::string ref = p["reference"].get<std::string>();
+      const std::string ref = p.at("reference").get<std::string>();
       if (ref.empty())
         throw PluginError(
             DELONE_ERROR_INVALID_ARGUMENT,
@@ -46,8 +46,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     const OwnedMesh destroy(host, owned);
 
     const SurfaceMesh ma = host.read(a), mb = host.read(b);
-    const size_t samples = p["samples"].get<size_t>();
-    const uint64_t seed = p["seed"].get<uint64_t>();
+    const size_t samples = p.at("samples").get<size_t>();
+    const uint64_t seed = p.at("seed").get<uint64_t>();
     if (mb.triangles.empty())
       throw PluginError(DELONE_ERROR_BAD_INPUT,
                         "measure.hausdorff: mesh B is a point set; it needs triangles");

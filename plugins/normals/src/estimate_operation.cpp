@@ -106,18 +106,18 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
   return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& p) {
     const SurfaceMesh in = host.read(inputs[0]);
     const bool is_mesh = !in.triangles.empty();
-    std::string method = p["method"];
+    std::string method = p.at("method");
     if (method == "auto") method = is_mesh ? "faces" : "robust";
     if (method == "faces" && !is_mesh)
       throw PluginError(
           DELONE_ERROR_INVALID_ARGUMENT,
           "method 'faces' needs a triangle mesh; the input is a point set (use pca, jet, poles or robust)");
-    std::string orientation = p["orientation"];
+    std::string orientation = p.at("orientation");
     const bool auto_orientation = orientation == "auto";
     const double diagonal = in.diagonal();
-    size_t k = std::min<size_t>(p["k"].get<size_t>(), in.vertex_count());
+    size_t k = std::min<size_t>(p.at("k").get<size_t>(), in.vertex_count());
     const std::vector<float> reference = host.read_float_attribute(
-        inputs[0], p["reference"].get<std::string>().c_str(), DELONE_DOMAIN_VERTEX, 3);
+        inputs[0], p.at("reference").get<std::string>().c_str(), DELONE_DOMAIN_VERTEX, 3);
 
     nlohmann::json report = {{"method", method}, {"points", in.vertex_count()}};
     std::vector<double> normals;
@@ -129,17 +129,17 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     if (method == "faces") {
       host.progress(0, "faces");
       StageTimer t(host, "estimate");
-      const std::string w = p["weighting"];
+      const std::string w = p.at("weighting");
       VertexNormals vn = vertex_normals(in,
                                         w == "area"      ? NormalWeighting::Area
                                         : w == "uniform" ? NormalWeighting::Uniform
                                                          : NormalWeighting::Angle,
-                                        p["feature_angle"].get<double>());
+                                        p.at("feature_angle").get<double>());
       normals = std::move(vn.normals);
       out_mesh = std::move(vn.mesh);
       source = std::move(vn.source);
       report["weighting"] = w;
-      report["feature_angle"] = p["feature_angle"];
+      report["feature_angle"] = p.at("feature_angle");
       report["split_vertices"] = vn.split_vertices;
       oriented = true; // by the winding
       summary.components = 0;
@@ -151,8 +151,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       if (method != "poles" || orientation == "mst" || orientation == "auto") {
         StageTimer t(host, "neighbours");
         graph = knn_graph(index, in.positions, k, [&](double f) { host.progress(0.3 * f, "neighbours"); });
-        if (p["radius"].get<double>() > 0)
-          limit_to_radius(graph, p["radius"].get<double>(), std::min<size_t>(6, k));
+        if (p.at("radius").get<double>() > 0)
+          limit_to_radius(graph, p.at("radius").get<double>(), std::min<size_t>(6, k));
       }
       {
         StageTimer t(host, "estimate");
@@ -160,21 +160,21 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         if (method == "pca")
           normals = pca_normals(in.positions, graph, prog);
         else if (method == "jet")
-          normals = jet_normals(in.positions, graph, p["jet_degree"].get<int>(), prog);
+          normals = jet_normals(in.positions, graph, p.at("jet_degree").get<int>(), prog);
         else if (method == "poles")
           normals = pole_normals(in.positions, prog);
         else
-          normals = robust_normals(in.positions, graph, p["iterations"].get<int>(), prog);
+          normals = robust_normals(in.positions, graph, p.at("iterations").get<int>(), prog);
       }
       report["k"] = k;
-      if (p["radius"].get<double>() > 0) report["radius"] = p["radius"];
-      if (method == "jet") report["jet_degree"] = p["jet_degree"];
-      if (method == "robust") report["iterations"] = p["iterations"];
+      if (p.at("radius").get<double>() > 0) report["radius"] = p.at("radius");
+      if (method == "jet") report["jet_degree"] = p.at("jet_degree");
+      if (method == "robust") report["iterations"] = p.at("iterations");
       source.resize(in.vertex_count());
       std::iota(source.begin(), source.end(), 0u);
       if (orientation == "auto") orientation = "mst";
       StageTimer t(host, "orient");
-      const std::vector<double> vp = p["viewpoint"].get<std::vector<double>>();
+      const std::vector<double> vp = p.at("viewpoint").get<std::vector<double>>();
       if (orientation == "mst" || orientation == "outward") {
         summary = orient_normals_mst(in.positions, graph, normals, nullptr,
                                      [&](double f) { host.progress(0.7 + 0.3 * f, "orient"); });
@@ -197,7 +197,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       report["flipped_outward"] = make_outward(host, inputs[0], out_mesh.positions, normals, diagonal);
     }
     if (orientation == "viewpoint" && method == "faces") {
-      const std::vector<double> vp = p["viewpoint"].get<std::vector<double>>();
+      const std::vector<double> vp = p.at("viewpoint").get<std::vector<double>>();
       summary = orient_towards(out_mesh.positions, normals, vp.data());
     }
 
@@ -215,7 +215,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         for (int c = 0; c < 3; ++c)
           ref[3 * i + c] = reference[3 * source[i] + c];
       report["reference"] = compare(normals, ref);
-      report["reference"]["attribute"] = p["reference"];
+      report["reference"]["attribute"] = p.at("reference");
     }
 
     delone_mesh out = host.create(out_mesh);

@@ -3,12 +3,11 @@
 #include "enet_remesher.hpp"
 #include "operations.hpp"
 
+#include <delone_common/attribute_transfer.hpp>
 #include <delone_common/hausdorff_distance.hpp>
+#include <delone_common/input_repair.hpp>
 #include <delone_common/plugin_host.hpp>
 #include <delone_common/triangle_quality.hpp>
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <chrono>
@@ -84,27 +83,27 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
                   delone_mesh* output) {
   return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& p) {
     EnetOptions o;
-    o.metric = parse_metric_kind(p["metric"]);
-    o.vertices = p["vertices"];
-    o.epsilon = p["epsilon"];
-    o.delta = p["delta"];
-    o.isophotic_scale = p["isophotic_scale"];
-    o.max_anisotropy = p["max_anisotropy"];
-    o.seed = p["seed"];
-    o.resolution = p["resolution"];
-    o.max_samples = p["max_samples"];
-    o.preserve_boundary = p["preserve_boundary"];
-    o.feature_angle = p["feature_angle"];
-    o.curvature_neighbors = p["curvature_neighbors"];
-    o.repair_rounds = p["repair_rounds"];
-    o.adapt = p["adapt"].get<bool>() ? 1 : 0;
-    o.error_share = p["error_share"];
-    o.flip_angle = p["flip_angle"];
-    o.min_angle = p["min_angle"];
-    o.smoothing = p["smoothing"];
-    o.fit = p["fit"];
-    const std::string subdivision = p["subdivision"];
-    const size_t hausdorff_samples = p["hausdorff_samples"];
+    o.metric = parse_metric_kind(p.at("metric"));
+    o.vertices = p.at("vertices");
+    o.epsilon = p.at("epsilon");
+    o.delta = p.at("delta");
+    o.isophotic_scale = p.at("isophotic_scale");
+    o.max_anisotropy = p.at("max_anisotropy");
+    o.seed = p.at("seed");
+    o.resolution = p.at("resolution");
+    o.max_samples = p.at("max_samples");
+    o.preserve_boundary = p.at("preserve_boundary");
+    o.feature_angle = p.at("feature_angle");
+    o.curvature_neighbors = p.at("curvature_neighbors");
+    o.repair_rounds = p.at("repair_rounds");
+    o.adapt = p.at("adapt").get<bool>() ? 1 : 0;
+    o.error_share = p.at("error_share");
+    o.flip_angle = p.at("flip_angle");
+    o.min_angle = p.at("min_angle");
+    o.smoothing = p.at("smoothing");
+    o.fit = p.at("fit");
+    const std::string subdivision = p.at("subdivision");
+    const size_t hausdorff_samples = p.at("hausdorff_samples");
 
     // Each stage's time runs from its first progress call to the next stage's.
     auto clock = [] { return std::chrono::steady_clock::now(); };
@@ -120,32 +119,9 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       it->second += seconds(since, now);
       current = next, since = now;
     };
-    const SurfaceMesh input = host.read(inputs[0]);
-    if (input.triangle_count() == 0)
-      throw PluginError(DELONE_ERROR_BAD_INPUT,
-                        "remesh.enet needs a triangle mesh; the input has no triangles");
+    const RepairedMesh prepared = prepare_surface(host, inputs[0], p, "remesh.enet");
+    const SurfaceMesh& input = prepared.mesh;
     const Topology before = compute_topology(input);
-    if (!before.manifold())
-      throw PluginError(DELONE_ERROR_BAD_INPUT,
-                        "remesh.enet needs a 2-manifold input: it has " +
-                            std::to_string(before.non_manifold_edges) + " non-manifold edges, " +
-                            std::to_string(before.non_manifold_vertices) + " non-manifold vertices and " +
-                            std::to_string(before.degenerate_faces) + " faces with a repeated vertex");
-    // Zero-area triangles (the angles summarize_quality also measures took a third of this
-    // stage on 1M triangles).
-    const size_t degenerate = tbb::parallel_reduce(
-        tbb::blocked_range<size_t>(0, input.triangle_count(), 4096), size_t(0),
-        [&](const tbb::blocked_range<size_t>& range, size_t count) {
-          for (size_t t = range.begin(); t != range.end(); ++t) {
-            const auto v = input.triangle(t);
-            count += triangle_area(input.vertex(v[0]), input.vertex(v[1]), input.vertex(v[2])) == 0;
-          }
-          return count;
-        },
-        std::plus<>());
-    if (degenerate > 0)
-      throw PluginError(DELONE_ERROR_BAD_INPUT, "remesh.enet: the input has " + std::to_string(degenerate) +
-                                                    " zero-area triangles; remove them first");
     const double scale = input.diagonal();
 
     double reported = 0;
@@ -191,19 +167,24 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     const QualitySummary q = summarize_quality(r.mesh);
     const bool topology_kept = after.manifold() && after.components == before.components &&
                                after.genus == before.genus && after.boundary_loops == before.boundary_loops;
-    if (!r.repaired || !topology_kept)
-      host.log(DELONE_LOG_WARNING,
-               "remesh.enet: the dual is not a 2-manifold with the input's topology after " +
-                   std::to_string(r.repair_rounds) +
-                   " repair rounds; raise vertices, resolution or repair_rounds");
+    check_guarantee(host, p, r.repaired && topology_kept,
+                    "remesh.enet: the dual is not a 2-manifold with the input's topology after " +
+                        std::to_string(r.repair_rounds) +
+                        " repair rounds; raise vertices, resolution or repair_rounds");
 
-    delone_mesh out = host.create(r.mesh);
+    // The input's UVs, colours and custom attributes, seams split (the Embree oracle finds
+    // each vertex's closest input point).
+    const TransferredMesh carried =
+        transfer_attributes(host, read_carried_attributes(host, inputs[0], {"_EPSILON"}), prepared, r.mesh);
+    delone_mesh out = host.create(carried.mesh);
     OwnedMesh guard(host, out);
-    host.set_attribute(out, "_EPSILON", DELONE_DOMAIN_VERTEX, 1, r.epsilon);
+    host.set_attribute(out, "_EPSILON", DELONE_DOMAIN_VERTEX, 1, follow_origin(r.epsilon, carried.origin));
+    write_carried_attributes(host, out, carried);
 
     nlohmann::json report = {
-        {"metric", p["metric"]},
-        {"vertices", r.mesh.vertex_count()},
+        {"metric", p.at("metric")},
+        {"vertices", carried.mesh.vertex_count()},
+        {"net_vertices", r.mesh.vertex_count()},
         {"triangles", r.mesh.triangle_count()},
         {"target_vertices", o.epsilon > 0 ? nlohmann::json(nullptr) : nlohmann::json(o.vertices)},
         {"target_epsilon", o.epsilon > 0 ? nlohmann::json(o.epsilon) : nlohmann::json(nullptr)},
@@ -251,6 +232,9 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         {"topology_before", topology_json(before)},
         {"topology_after", topology_json(after)},
         {"topology_preserved", topology_kept},
+        {"guarantees_hold", r.repaired && topology_kept},
+        {"attributes",
+         {{"carried", carried.attributes.size()}, {"charts", carried.charts}, {"seam_vertices", carried.seam_copies}}},
         {"min_angle", q.min_angle},
         {"mean_min_angle", q.mean_min_angle},
         {"angle_histogram", q.angle_histogram},
@@ -281,6 +265,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
   });
 }
 
+const std::string kFullSchema = with_input_repair_parameters(kSchema);
+
 } // namespace
 
 const delone_operation_desc enet_operation = {
@@ -293,7 +279,7 @@ const delone_operation_desc enet_operation = {
     "non-manifold parts of the dual are repaired by adding sites. Reports the covering and packing radii, "
     "the Hausdorff distance to the input, topology before and after and the minimum angle; the vertex "
     "attribute _EPSILON holds each vertex's Voronoi cell radius.",
-    kSchema,
+    kFullSchema.c_str(),
     DELONE_OP_CONCURRENT | DELONE_OP_PRODUCES_MESH,
     1,
     1,

@@ -3,7 +3,9 @@
 // guarantees measured in the report.
 #include "domains.hpp"
 
+#include <delone_common/attribute_transfer.hpp>
 #include <delone_common/hausdorff_distance.hpp>
+#include <delone_common/input_repair.hpp>
 #include <delone_common/mesh_topology.hpp>
 #include <delone_common/normal_estimation.hpp>
 #include <delone_common/normal_orientation.hpp>
@@ -109,15 +111,18 @@ std::vector<double> oriented_normals(Host& host, delone_mesh input, const std::v
 delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs, size_t input_count,
                   delone_mesh* output) {
   return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& p) {
-    const std::string kind = p["domain"];
+    const std::string kind = p.at("domain");
     std::unique_ptr<SurfaceDomain> domain;
     std::optional<ImplicitFunction> implicit; // for the report's distance to the surface
     nlohmann::json report = {{"domain", kind}};
     double scale = 1; // what size and distance are relative to
     std::function<double(const Vec3&)> size_field;
     double level_cap = std::numeric_limits<double>::infinity();
-    SurfaceMesh input; // a mesh domain's input, read once
-    const std::string size_expression = p["size_expression"];
+    SurfaceMesh input; // a mesh domain's input, read once and repaired
+    RepairedMesh prepared;
+    OwnedMesh repaired_input(host);
+    delone_mesh reference = nullptr; // the mesh domain's surface (the input, or its repair)
+    const std::string size_expression = p.at("size_expression");
     host.progress(0, "initialise");
     {
       StageTimer t(host, "initialise");
@@ -134,22 +139,29 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         if (input_count < 1 || services->mesh_triangle_count(inputs[0]) == 0)
           throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
                             "surface.mesh with domain 'mesh' needs a closed triangle mesh as input");
-        input = host.read(inputs[0]);
+        prepared = prepare_surface(host, inputs[0], p, "surface.mesh");
+        input = prepared.mesh;
+        if (prepared.counts.changed()) {
+          // The oracle and a size attribute work on the repaired mesh.
+          repaired_input.reset(host.create(input));
+          host.copy_vertex_attributes(inputs[0], repaired_input.get(), prepared.vertex_source);
+        }
+        reference = repaired_input.get() ? repaired_input.get() : inputs[0];
         scale = input.diagonal();
-        domain = make_mesh_domain(host, inputs[0], input, 24, p["size_attribute"], size_field);
+        domain = make_mesh_domain(host, reference, input, 24, p.at("size_attribute"), size_field);
       } else {
         if (kind == "implicit") {
-          const std::string expression = p["expression"];
+          const std::string expression = p.at("expression");
           if (!expression.empty()) {
-            const std::vector<double> c = p["bounding_centre"].get<std::vector<double>>();
+            const std::vector<double> c = p.at("bounding_centre").get<std::vector<double>>();
             implicit =
-                expression_implicit(expression, {c[0], c[1], c[2]}, p["bounding_radius"].get<double>());
+                expression_implicit(expression, {c[0], c[1], c[2]}, p.at("bounding_radius").get<double>());
           } else {
-            implicit = named_implicit(p["surface"]);
+            implicit = named_implicit(p.at("surface"));
           }
           scale = 2 * implicit->radius;
         } else if (kind == "image") {
-          implicit = image_implicit({p["image"], p["grid"], p["iso"].get<double>(), p["inside"]});
+          implicit = image_implicit({p.at("image"), p.at("grid"), p.at("iso").get<double>(), p.at("inside")});
           scale = 2 * implicit->radius;
         } else {
           if (input_count < 1 || services->mesh_vertex_count(inputs[0]) < 4)
@@ -159,17 +171,17 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
           const SurfaceMesh in = host.read(inputs[0]);
           scale = in.diagonal();
           if (!(scale > 0)) throw PluginError(DELONE_ERROR_BAD_INPUT, "the input points all coincide");
-          const std::string method = p["method"];
+          const std::string method = p.at("method");
           report["method"] = method;
           report["points"] = in.vertex_count();
           if (method == "implicit") {
             std::vector<double> normals = oriented_normals(host, inputs[0], in.positions, report);
-            implicit = point_set_implicit(in.positions, std::move(normals), p["k"].get<size_t>());
+            implicit = point_set_implicit(in.positions, std::move(normals), p.at("k").get<size_t>());
           } else {
             const size_t k =
-                std::max<size_t>(1, size_t(std::ceil(p["mass"].get<double>() * double(in.vertex_count()))));
+                std::max<size_t>(1, size_t(std::ceil(p.at("mass").get<double>() * double(in.vertex_count()))));
             report["k"] = k;
-            double level = p["level"].get<double>() * scale;
+            double level = p.at("level").get<double>() * scale;
             if (level == 0) level = 2 * median_distance_to_measure(in.positions, k);
             report["level"] = level;
             implicit = distance_to_measure_implicit(in.positions, k, level);
@@ -183,14 +195,14 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       }
     }
     RefinementCriteria c;
-    c.angle_degrees = p["angle"];
-    c.size = std::min(p["size"].get<double>() * scale, level_cap);
-    c.distance = p["distance"].get<double>() * scale;
-    c.max_points = p["max_vertices"];
+    c.angle_degrees = p.at("angle");
+    c.size = std::min(p.at("size").get<double>() * scale, level_cap);
+    c.distance = p.at("distance").get<double>() * scale;
+    c.max_points = p.at("max_vertices");
     // Below a tenth of the size bound the angle bound is not enforced: a mesh input's creases
     // would otherwise make it cascade (the report's min_angle shows what remains).
     if (kind == "mesh") c.angle_exempt_fraction = 0.1;
-    c.manifold = p["manifold"];
+    c.manifold = p.at("manifold");
     host.progress(0.05, "refine");
     RefinementResult r;
     {
@@ -229,7 +241,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         {"euler_characteristic", t.euler},
         {"genus", t.genus >= 0 ? nlohmann::json(t.genus) : nlohmann::json(nullptr)},
     });
-    if (size_field || !p["size_attribute"].get<std::string>().empty())
+    if (size_field || !p.at("size_attribute").get<std::string>().empty())
       report["max_ball_radius_over_local_size"] = r.max_size_ratio;
     if (implicit) {
       // Distance of the facets to the surface, to first order: |f| / |grad f| at facet samples
@@ -248,13 +260,26 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       }
       report["max_distance_to_surface"] = worst;
     }
-    OwnedMesh out(host, host.create(r.mesh));
-    const size_t hausdorff_samples = p["hausdorff_samples"];
+    // A closed 2-manifold meeting the bounds is what this operation promises (manifold
+    // vertices included: compute_topology checks each vertex's fan).
+    const bool holds = r.converged && t.closed() && t.manifold();
+    report["guarantees_hold"] = holds;
+    check_guarantee(host, p, holds,
+                    "surface.mesh: " + std::string(!r.converged ? "refinement did not converge" : "the output is not a closed 2-manifold") +
+                        " (" + std::to_string(t.boundary_edges) + " boundary edges, " + std::to_string(t.non_manifold_edges) +
+                        " non-manifold edges, " + std::to_string(t.non_manifold_vertices) + " non-manifold vertices, minimum angle " +
+                        std::to_string(q.min_angle) + ")");
+    TransferredMesh carried;
+    carried.mesh = r.mesh;
+    if (kind == "mesh") carried = transfer_attributes(host, read_carried_attributes(host, inputs[0], {}), prepared, r.mesh);
+    OwnedMesh out(host, host.create(carried.mesh));
+    write_carried_attributes(host, out.get(), carried);
+    const size_t hausdorff_samples = p.at("hausdorff_samples");
     if (kind == "mesh" && hausdorff_samples > 0) {
       // The distance to the surface for a mesh domain: measure.hausdorff's, both ways.
       StageTimer st(host, "hausdorff");
       const OneSidedDistance to_input =
-          one_sided_distance(host, r.mesh, inputs[0], hausdorff_samples, 1, 0.9, 0.05, "hausdorff");
+          one_sided_distance(host, r.mesh, reference, hausdorff_samples, 1, 0.9, 0.05, "hausdorff");
       const OneSidedDistance to_output =
           one_sided_distance(host, input, out.get(), hausdorff_samples, 2, 0.95, 0.05, "hausdorff");
       const double h = std::max(to_input.max, to_output.max);
@@ -271,6 +296,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
 
 } // namespace
 
+const std::string kFullSchema = with_input_repair_parameters(kSchema);
+
 const delone_operation_desc mesh_operation = {
     sizeof(delone_operation_desc),
     "surface.mesh",
@@ -281,7 +308,7 @@ const delone_operation_desc mesh_operation = {
     "a closed 2-manifold. Domains: a closed triangle mesh (Embree oracle), a named implicit surface or a "
     "muparser expression, a 3D image (NRRD, OpenVDB) at an iso value, or a point set (partition-of-unity "
     "implicit, or the distance to a measure for sets with outliers).",
-    kSchema,
+    kFullSchema.c_str(),
     DELONE_OP_CONCURRENT | DELONE_OP_PRODUCES_MESH,
     0,
     1,

@@ -1,0 +1,44 @@
+// Polygons as the text formats store them, turned into the engine's triangles. No reader
+// refuses a face for its shape (repeated vertices, non-manifold edges): that is mesh.repair's
+// job, and refusing here would lose data the user can still repair.
+#pragma once
+
+#include <delone_formats/mesh_data.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace delone {
+
+// Appends a fan over `polygon` (a triangle as it is); returns how many triangles it added
+// (0 for fewer than three corners).
+inline size_t append_fan(std::vector<uint32_t>& triangles, const std::vector<uint32_t>& polygon) {
+  if (polygon.size() < 3) return 0;
+  for (size_t i = 1; i + 1 < polygon.size(); ++i)
+    triangles.insert(triangles.end(), {polygon[0], polygon[i], polygon[i + 1]});
+  return polygon.size() - 2;
+}
+
+// A float attribute of `components` per element, from values laid out one element after another.
+inline Attribute float_attribute(std::string name, delone_domain domain, uint32_t components,
+                                 std::vector<float> values) {
+  Attribute a;
+  a.name = std::move(name);
+  a.domain = domain;
+  a.scalar = DELONE_SCALAR_FLOAT32;
+  a.components = components;
+  a.f = std::move(values);
+  return a;
+}
+
+// The attributes a writer can store as named scalar properties (PLY): a float or uint32
+// attribute of 1-4 components. Colours are 0..1 floats in the engine.
+inline bool is_colour(const Attribute& a) {
+  return a.name == "COLOR_0" && a.scalar == DELONE_SCALAR_FLOAT32 && (a.components == 3 || a.components == 4);
+}
+inline bool is_float_vector(const Attribute* a, uint32_t components) {
+  return a && a->scalar == DELONE_SCALAR_FLOAT32 && a->components == components;
+}
+
+} // namespace delone

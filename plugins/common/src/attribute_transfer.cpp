@@ -1,0 +1,275 @@
+#include <delone_common/attribute_transfer.hpp>
+#include <delone_common/triangle_distance.hpp>
+#include <delone_common/union_find.hpp>
+
+#include <algorithm>
+#include <unordered_map>
+
+namespace delone {
+namespace {
+
+// Corner values agree when they come from one input vertex or hold the same numbers.
+bool same_values(const std::vector<CarriedAttribute>& attributes, uint32_t a, uint32_t b) {
+  if (a == b) return true;
+  if (a == kNoSource || b == kNoSource) return true; // a hole fill belongs to its surroundings
+  for (const CarriedAttribute& c : attributes)
+    for (uint32_t k = 0; k < c.components; ++k) {
+      const bool equal = c.scalar == DELONE_SCALAR_FLOAT32 ? c.f[a * c.components + k] == c.f[b * c.components + k]
+                                                           : c.u[a * c.components + k] == c.u[b * c.components + k];
+      if (!equal) return false;
+    }
+  return true;
+}
+
+struct Charts {
+  std::vector<uint32_t> of_triangle;
+  std::vector<uint32_t> across; // corner-edge -> corner-edge, kNoSource on boundaries
+  size_t count = 0;
+};
+
+Charts find_charts(const std::vector<CarriedAttribute>& attributes, const RepairedMesh& ref) {
+  const SurfaceMesh& m = ref.mesh;
+  const size_t nt = m.triangle_count();
+  std::vector<std::pair<uint64_t, uint32_t>> edges(3 * nt);
+  for (uint32_t c = 0; c < 3 * nt; ++c) {
+    const uint32_t a = m.triangles[c], b = m.triangles[c - c % 3 + (c % 3 + 1) % 3];
+    edges[c] = {(uint64_t(std::min(a, b)) << 32) | std::max(a, b), c};
+  }
+  std::sort(edges.begin(), edges.end());
+  Charts charts;
+  charts.across.assign(3 * nt, kNoSource);
+  UnionFind sets(nt);
+  auto next = [](uint32_t c) { return c - c % 3 + (c % 3 + 1) % 3; };
+  for (size_t i = 0; i + 1 < edges.size(); ++i) {
+    if (edges[i].first != edges[i + 1].first || (i + 2 < edges.size() && edges[i + 2].first == edges[i].first))
+      continue;
+    const uint32_t e = edges[i].second, o = edges[i + 1].second;
+    charts.across[e] = o, charts.across[o] = e;
+    // Matching corners: e's start is o's end when the two run opposite ways.
+    const bool opposite = m.triangles[e] != m.triangles[o];
+    const uint32_t e0 = e, e1 = next(e), o0 = opposite ? next(o) : o, o1 = opposite ? o : next(o);
+    if (same_values(attributes, ref.corner_source[e0], ref.corner_source[o0]) &&
+        same_values(attributes, ref.corner_source[e1], ref.corner_source[o1]))
+      sets.unite(e / 3, o / 3);
+  }
+  std::unordered_map<uint32_t, uint32_t> number;
+  charts.of_triangle.resize(nt);
+  for (uint32_t t = 0; t < nt; ++t)
+    charts.of_triangle[t] = number.try_emplace(sets.find(t), static_cast<uint32_t>(number.size())).first->second;
+  charts.count = number.size();
+  return charts;
+}
+
+std::vector<delone_closest> closest_points(const Host& host, delone_mesh surface, const std::vector<double>& points) {
+  const delone_services& s = host.services();
+  delone_oracle* oracle = nullptr;
+  host.check(s.oracle_acquire(host.context(), surface, &oracle), "building the surface oracle");
+  std::vector<delone_closest> out(points.size() / 3);
+  const delone_status status = s.oracle_closest(oracle, points.data(), out.size(), out.data());
+  s.oracle_release(oracle);
+  host.check(status, "closest-point queries");
+  return out;
+}
+
+Vec3 barycentric(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 v0 = sub(b, a), v1 = sub(c, a), v2 = sub(p, a);
+  const double d00 = dot(v0, v0), d01 = dot(v0, v1), d11 = dot(v1, v1), d20 = dot(v2, v0), d21 = dot(v2, v1);
+  const double den = d00 * d11 - d01 * d01;
+  if (!(std::abs(den) > 0)) return {1, 0, 0};
+  const double v = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
+  return {1 - v - w, v, w};
+}
+
+// The triangle of `chart` nearest to p, searched outward from `start` over a few rings.
+uint32_t nearest_in_chart(const RepairedMesh& ref, const Charts& charts, uint32_t start, uint32_t chart,
+                          const Vec3& p) {
+  if (charts.of_triangle[start] == chart) return start;
+  std::vector<uint32_t> queue{start};
+  std::unordered_map<uint32_t, bool> seen{{start, true}};
+  uint32_t best = start;
+  double best_d = 1e300;
+  for (size_t q = 0; q < queue.size() && queue.size() < 256; ++q) {
+    const uint32_t t = queue[q];
+    if (charts.of_triangle[t] == chart) {
+      const auto v = ref.mesh.triangle(t);
+      const double d = point_triangle_distance(p, ref.mesh.vertex(v[0]), ref.mesh.vertex(v[1]), ref.mesh.vertex(v[2]));
+      if (d < best_d) best_d = d, best = t;
+    }
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t o = charts.across[3 * t + k];
+      if (o != kNoSource && seen.try_emplace(o / 3, true).second) queue.push_back(o / 3);
+    }
+  }
+  return best;
+}
+
+void interpolate(const std::vector<CarriedAttribute>& in, const RepairedMesh& ref, uint32_t t, const Vec3& p,
+                 std::vector<CarriedAttribute>& out, size_t vertex) {
+  const auto v = ref.mesh.triangle(t);
+  const Vec3 w = barycentric(closest_point_on_triangle(p, ref.mesh.vertex(v[0]), ref.mesh.vertex(v[1]),
+                                                       ref.mesh.vertex(v[2])),
+                             ref.mesh.vertex(v[0]), ref.mesh.vertex(v[1]), ref.mesh.vertex(v[2]));
+  uint32_t src[3];
+  for (int k = 0; k < 3; ++k) {
+    src[k] = ref.corner_source[3 * t + k];
+    if (src[k] == kNoSource) src[k] = ref.vertex_source[v[k]];
+  }
+  const int nearest = int(std::max_element(w.begin(), w.end()) - w.begin());
+  for (size_t a = 0; a < in.size(); ++a) {
+    const CarriedAttribute& c = in[a];
+    for (uint32_t k = 0; k < c.components; ++k) {
+      if (c.scalar == DELONE_SCALAR_UINT32) {
+        const uint32_t s = src[nearest] != kNoSource ? src[nearest] : src[0];
+        out[a].u[vertex * c.components + k] = s != kNoSource ? c.u[s * c.components + k] : 0;
+        continue;
+      }
+      double value = 0, weight = 0;
+      for (int j = 0; j < 3; ++j)
+        if (src[j] != kNoSource) value += w[j] * c.f[src[j] * c.components + k], weight += w[j];
+      out[a].f[vertex * c.components + k] = weight != 0 ? static_cast<float>(value / weight) : 0.0f;
+    }
+  }
+}
+
+} // namespace
+
+std::vector<CarriedAttribute> read_carried_attributes(const Host& host, delone_mesh input,
+                                                      const std::vector<std::string>& except) {
+  const delone_services& s = host.services();
+  std::vector<CarriedAttribute> out;
+  for (size_t i = 0; i < s.mesh_attribute_count(input); ++i) {
+    delone_attribute_info info{};
+    info.struct_size = sizeof info;
+    host.check(s.mesh_attribute_info(input, i, &info), "reading attribute info");
+    if (info.domain != DELONE_DOMAIN_VERTEX) continue;
+    CarriedAttribute a;
+    a.name = info.name;
+    if (a.name == "NORMAL" || std::find(except.begin(), except.end(), a.name) != except.end()) continue;
+    a.scalar = info.scalar, a.components = info.components;
+    void* data;
+    if (a.scalar == DELONE_SCALAR_FLOAT32)
+      a.f.resize(info.count * a.components), data = a.f.data();
+    else
+      a.u.resize(info.count * a.components), data = a.u.data();
+    host.check(s.mesh_get_attribute(input, a.name.c_str(), DELONE_DOMAIN_VERTEX, data, info.count * a.components * 4),
+               "reading attribute " + a.name);
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+TransferredMesh transfer_attributes(const Host& host, const std::vector<CarriedAttribute>& attributes,
+                                    const RepairedMesh& reference, const SurfaceMesh& output) {
+  TransferredMesh r;
+  r.mesh = output;
+  r.origin.resize(output.vertex_count());
+  for (uint32_t v = 0; v < r.origin.size(); ++v)
+    r.origin[v] = v;
+  if (attributes.empty() || reference.mesh.triangle_count() == 0 || output.vertex_count() == 0) return r;
+  const Charts charts = find_charts(attributes, reference);
+  r.charts = charts.count;
+  OwnedMesh surface(host, host.create(reference.mesh));
+  // Each output face's chart, from its centre.
+  const size_t nf = output.triangle_count(), nv = output.vertex_count();
+  std::vector<double> queries(3 * (nf + nv));
+  for (size_t t = 0; t < nf; ++t) {
+    const auto v = output.triangle(t);
+    for (int k = 0; k < 3; ++k)
+      queries[3 * t + k] = (output.positions[3 * v[0] + k] + output.positions[3 * v[1] + k] + output.positions[3 * v[2] + k]) / 3;
+  }
+  std::copy(output.positions.begin(), output.positions.end(), queries.begin() + 3 * nf);
+  const std::vector<delone_closest> hits = closest_points(host, surface.get(), queries);
+  std::vector<uint32_t> face_chart(nf);
+  for (size_t t = 0; t < nf; ++t)
+    face_chart[t] = charts.of_triangle[hits[t].triangle];
+  // One copy of a vertex per chart among its faces; the first keeps the vertex.
+  std::vector<uint32_t> vertex_chart(nv, kNoSource);
+  std::unordered_map<uint64_t, uint32_t> copies;
+  for (size_t c = 0; c < 3 * nf; ++c) {
+    const uint32_t v = output.triangles[c], chart = face_chart[c / 3];
+    if (vertex_chart[v] == kNoSource) vertex_chart[v] = chart;
+    if (vertex_chart[v] == chart) continue;
+    auto [it, added] = copies.try_emplace((uint64_t(v) << 32) | chart, static_cast<uint32_t>(r.origin.size()));
+    if (added) {
+      r.origin.push_back(v);
+      vertex_chart.push_back(chart);
+      for (int k = 0; k < 3; ++k)
+        r.mesh.positions.push_back(output.positions[3 * v + k]);
+    }
+    r.mesh.triangles[c] = it->second;
+  }
+  r.seam_copies = copies.size();
+  for (const CarriedAttribute& a : attributes) {
+    CarriedAttribute o = a;
+    o.f.assign(a.scalar == DELONE_SCALAR_FLOAT32 ? r.origin.size() * a.components : 0, 0.0f);
+    o.u.assign(a.scalar == DELONE_SCALAR_UINT32 ? r.origin.size() * a.components : 0, 0u);
+    r.attributes.push_back(std::move(o));
+  }
+  for (size_t v = 0; v < r.origin.size(); ++v) {
+    const uint32_t u = r.origin[v];
+    const delone_closest& hit = hits[nf + u];
+    const Vec3 p = output.vertex(u);
+    const uint32_t chart = vertex_chart[v] == kNoSource ? charts.of_triangle[hit.triangle] : vertex_chart[v];
+    interpolate(attributes, reference, nearest_in_chart(reference, charts, hit.triangle, chart, p), p, r.attributes, v);
+  }
+  return r;
+}
+
+TransferredMesh split_at_attribute_seams(const std::vector<CarriedAttribute>& attributes,
+                                         const RepairedMesh& repaired) {
+  TransferredMesh r;
+  r.mesh = repaired.mesh;
+  const size_t nv = repaired.mesh.vertex_count();
+  r.origin.resize(nv);
+  for (uint32_t v = 0; v < nv; ++v)
+    r.origin[v] = v;
+  // Per vertex copy, the input vertex its values come from.
+  std::vector<uint32_t> source = repaired.vertex_source;
+  std::vector<std::vector<uint32_t>> extra(nv); // further copies of each vertex
+  for (size_t c = 0; c < r.mesh.triangles.size(); ++c) {
+    const uint32_t v = repaired.mesh.triangles[c], s = repaired.corner_source[c];
+    if (same_values(attributes, source[v], s)) continue;
+    uint32_t copy = kNoSource;
+    for (uint32_t x : extra[v])
+      if (same_values(attributes, source[x], s)) copy = x;
+    if (copy == kNoSource) {
+      copy = static_cast<uint32_t>(r.origin.size());
+      r.origin.push_back(v);
+      source.push_back(s);
+      extra[v].push_back(copy);
+      for (int k = 0; k < 3; ++k)
+        r.mesh.positions.push_back(repaired.mesh.positions[3 * v + k]);
+    }
+    r.mesh.triangles[c] = copy;
+  }
+  r.seam_copies = r.origin.size() - nv;
+  for (const CarriedAttribute& a : attributes) {
+    CarriedAttribute o = a;
+    const size_t n = r.origin.size() * a.components;
+    o.f.assign(a.scalar == DELONE_SCALAR_FLOAT32 ? n : 0, 0.0f);
+    o.u.assign(a.scalar == DELONE_SCALAR_UINT32 ? n : 0, 0u);
+    for (size_t v = 0; v < r.origin.size(); ++v) {
+      if (source[v] == kNoSource) continue; // a hole fill's own vertex: zeros
+      for (uint32_t k = 0; k < a.components; ++k) {
+        if (a.scalar == DELONE_SCALAR_FLOAT32)
+          o.f[v * a.components + k] = a.f[source[v] * a.components + k];
+        else
+          o.u[v * a.components + k] = a.u[source[v] * a.components + k];
+      }
+    }
+    r.attributes.push_back(std::move(o));
+  }
+  return r;
+}
+
+void write_carried_attributes(const Host& host, delone_mesh mesh, const TransferredMesh& transferred) {
+  const delone_services& s = host.services();
+  for (const CarriedAttribute& a : transferred.attributes) {
+    const void* data = a.scalar == DELONE_SCALAR_FLOAT32 ? static_cast<const void*>(a.f.data()) : a.u.data();
+    host.check(s.mesh_set_attribute(mesh, a.name.c_str(), DELONE_DOMAIN_VERTEX, a.scalar, a.components, data,
+                                    transferred.origin.size()),
+               "writing attribute " + a.name);
+  }
+}
+
+} // namespace delone

@@ -1,0 +1,3 @@
+delone_add_plugin(mesh
+  src/mesh_plugin.cpp
+  src/repair_operation.cpp)

@@ -1,0 +1,127 @@
+// mesh.repair: weld, remove bad faces, split non-manifold parts, orient, fill small holes;
+// every vertex and face attribute of the input survives (seams stay split).
+#include "operations.hpp"
+
+#include <delone_common/attribute_transfer.hpp>
+#include <delone_common/mesh_repair.hpp>
+#include <delone_common/mesh_topology.hpp>
+#include <delone_common/plugin_host.hpp>
+
+#include <stdexcept>
+
+namespace delone::mesh {
+namespace {
+
+constexpr const char* kSchema = R"json({
+  "type": "object",
+  "title": "Repair mesh",
+  "properties": {
+    "weld": {"type": "boolean", "default": true, "title": "Weld vertices",
+      "description": "Vertices at one position (or within weld_tolerance) become one."},
+    "weld_tolerance": {"type": "number", "default": 0, "minimum": 0, "maximum": 0.01, "title": "Weld tolerance",
+      "description": "Largest distance welded, as a fraction of the bounding-box diagonal; 0: identical positions only."},
+    "remove_zero_area": {"type": "boolean", "default": true, "title": "Remove zero-area faces",
+      "description": "Faces with three collinear corners go; the face across their long edge is split at the middle corner, so the surface stays closed."},
+    "split_non_manifold": {"type": "boolean", "default": true, "title": "Split non-manifold parts",
+      "description": "Edges of three or more faces are cut (the best-matched pair stays joined); vertices joining several fans get one copy per fan."},
+    "orient": {"type": "boolean", "default": true, "title": "Orient faces",
+      "description": "Neighbours agree; closed components face outward, open ones keep the winding most of their faces had."},
+    "fill_holes": {"type": "integer", "default": 0, "minimum": 0, "maximum": 100000, "title": "Fill holes up to (edges)",
+      "description": "Boundary loops of at most this many edges are filled by a refined, faired triangulation; 0: none."},
+    "seams": {"type": "string", "enum": ["keep", "merge"], "default": "keep", "title": "Attribute seams",
+      "description": "keep: a welded vertex whose sides have different UVs, colours or normals stays one copy per side (positions are shared, every attribute survives); merge: one vertex, the first side's values."}
+  }
+})json";
+
+delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs, size_t,
+                  delone_mesh* output) {
+  return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& p) {
+    RepairOptions o;
+    o.weld = p.at("weld");
+    o.weld_tolerance = p.at("weld_tolerance");
+    o.remove_zero_area = p.at("remove_zero_area");
+    o.split_non_manifold = p.at("split_non_manifold");
+    o.orient = p.at("orient");
+    o.fill_holes = p.at("fill_holes");
+    const bool keep_seams = p.at("seams") == "keep";
+    host.progress(0, "read");
+    const SurfaceMesh input = host.read(inputs[0]);
+    if (input.triangle_count() == 0)
+      throw PluginError(DELONE_ERROR_BAD_INPUT, "mesh.repair needs a triangle mesh; the input has no triangles");
+    host.progress(0.05, "repair");
+    RepairedMesh r;
+    {
+      StageTimer timer(host, "repair");
+      r = repair_mesh(input, o);
+    }
+    if (r.mesh.triangle_count() == 0)
+      throw PluginError(DELONE_ERROR_OPERATION_FAILED, "mesh.repair: no triangle is left (every face was degenerate)");
+    host.progress(0.7, "attributes");
+    const Topology t = compute_topology(r.mesh);
+    std::vector<CarriedAttribute> attributes;
+    {
+      StageTimer timer(host, "attributes");
+      attributes = read_carried_attributes(host, inputs[0], {});
+      // NORMAL is carried here too: repair keeps the geometry, so the input's normals still hold.
+      std::vector<float> normals = host.read_float_attribute(inputs[0], "NORMAL", DELONE_DOMAIN_VERTEX, 3);
+      if (!normals.empty()) attributes.push_back({"NORMAL", DELONE_SCALAR_FLOAT32, 3, std::move(normals), {}});
+    }
+    RepairedMesh merged = r;
+    if (!keep_seams) merged.corner_source.assign(r.mesh.triangles.size(), kNoSource);
+    const TransferredMesh out = split_at_attribute_seams(attributes, keep_seams ? r : merged);
+    OwnedMesh result(host, host.create(out.mesh));
+    write_carried_attributes(host, result.get(), out);
+    // Face attributes follow each face's source (zeros on a hole's fill).
+    const delone_services& s = host.services();
+    for (size_t i = 0; i < s.mesh_attribute_count(inputs[0]); ++i) {
+      delone_attribute_info info{};
+      info.struct_size = sizeof info;
+      host.check(s.mesh_attribute_info(inputs[0], i, &info), "reading attribute info");
+      if (info.domain != DELONE_DOMAIN_FACE) continue;
+      const std::string name = info.name;
+      std::vector<uint32_t> raw(info.count * info.components), values(r.face_source.size() * info.components, 0);
+      host.check(s.mesh_get_attribute(inputs[0], name.c_str(), DELONE_DOMAIN_FACE, raw.data(), raw.size() * 4),
+                 "reading attribute " + name);
+      for (size_t f = 0; f < r.face_source.size(); ++f)
+        if (r.face_source[f] != kNoSource)
+          for (uint32_t k = 0; k < info.components; ++k)
+            values[f * info.components + k] = raw[r.face_source[f] * info.components + k];
+      host.check(s.mesh_set_attribute(result.get(), name.c_str(), DELONE_DOMAIN_FACE, info.scalar, info.components,
+                                      values.data(), r.face_source.size()),
+                 "writing attribute " + name);
+    }
+    nlohmann::json report = r.counts.to_json();
+    report["seam_vertices"] = out.seam_copies;
+    report["output"]["vertices"] = out.mesh.vertex_count();
+    report["topology"] = {{"manifold", t.manifold()},
+                          {"closed", t.closed()},
+                          {"components", t.components},
+                          {"boundary_loops", t.boundary_loops},
+                          {"genus", t.genus >= 0 ? nlohmann::json(t.genus) : nlohmann::json(nullptr)},
+                          {"consistently_oriented", t.consistently_oriented}};
+    host.report({{"repair", report}});
+    *output = result.release();
+    host.progress(1, "done");
+  });
+}
+
+} // namespace
+
+const delone_operation_desc repair_operation = {
+    sizeof(delone_operation_desc),
+    "mesh.repair",
+    "Repair mesh",
+    "Turns a triangle soup into an oriented 2-manifold: welds vertices by position (exactly, or within a "
+    "tolerance), removes faces with a repeated vertex, zero-area faces (splitting the neighbour across their "
+    "long edge) and duplicate faces, cuts non-manifold edges and splits non-manifold vertices, orients each "
+    "component consistently (outward when closed), drops unused vertices and optionally fills holes up to a "
+    "size (refined and faired, as CGAL PMP). Every vertex and face attribute is kept; vertices on an "
+    "attribute seam stay split so each side keeps its values. Reports each count and the topology "
+    "(components, boundary loops, genus) of the welded result.",
+    kSchema,
+    DELONE_OP_CONCURRENT | DELONE_OP_PRODUCES_MESH | DELONE_OP_NEEDS_TRIANGLES,
+    1,
+    1,
+    run};
+
+} // namespace delone::mesh
