@@ -75,6 +75,7 @@ MeshData read_off(const std::string& path, std::vector<std::string>& warnings) {
       x.push_back(value);
     }
     const size_t need = 3 + (normal ? 3 : 0) + (colour ? 3 : 0) + (st ? 2 : 0);
+    if (x.size() < need && lines.offset() >= text.size()) truncated(i, 0);
     if (x.size() < need)
       bad(lines.number(), "vertex " + std::to_string(i) + " has " + std::to_string(x.size()) +
                               " numbers, the header '" + header + "' needs " + std::to_string(need));
@@ -114,6 +115,7 @@ MeshData read_off(const std::string& path, std::vector<std::string>& warnings) {
     for (long long k = 0; k < n; ++k) {
       const std::string_view t = lines.token();
       long long id = 0;
+      if (t.empty() && lines.offset() >= text.size()) truncated(nv, i);
       if (t.empty())
         bad(lines.number(), "face " + std::to_string(i) + " declares " + std::to_string(n) + " corners, lists " +
                                 std::to_string(k));

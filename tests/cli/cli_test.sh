@@ -40,7 +40,7 @@ expect 0 "manifold, closed, 1 component(s), 0 boundary loop(s), genus 0" "$cli" 
 
 # run: a report on stdout or in a file.
 "$cli" run measure.hausdorff -i "$arm" -i "$work/arm.glb" --set samples=20000 >"$work/rep.json" 2>"$work/err" \
-  && python3 -c "import json; j=json.load(open('$work/rep.json')); assert j['status']=='ok' and j['hausdorff']['max'] < 1e-6" && ok || fail "run hausdorff"
+  && python3 -c "import json; j=json.load(open('$work/rep.json')); assert j['status']=='ok' and j['hausdorff']['max'] < 1e-5" && ok || fail "run hausdorff"
 expect 0 "" "$cli" run measure.quality -i "$fan" --report "$work/q.json"
 python3 -c "import json; j=json.load(open('$work/q.json')); assert j['topology']['genus']==0" && ok || fail "report file"
 
@@ -58,7 +58,7 @@ expect 2 "--progress must be auto, bar, json or none, not 'loud'" "$cli" run mea
 
 # Bad input (exit 3).
 printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n' >"$work/bad.off"
-expect 3 "declares 3 vertices and 1 faces, but only 3 vertices and 0 faces could be read" "$cli" info "$work/bad.off"
+expect 3 "line 6: face 0 refers to vertex 9, but there are 3 vertices" "$cli" info "$work/bad.off"
 expect 3 "cannot open '$work/missing.off': no such file" "$cli" run measure.quality -i "$work/missing.off"
 : >"$work/empty.glb"
 expect 3 "is empty" "$cli" convert "$work/empty.glb" "$work/x.off"

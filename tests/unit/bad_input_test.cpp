@@ -55,25 +55,17 @@ TEST(BadInput, BadJson) {
 
 TEST(BadInput, OutOfRangeIndicesInEveryTextFormat) {
   const std::string off = write_file("idx.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n");
-  expect_read_error(
-      off, DELONE_ERROR_BAD_INPUT,
-      "off '" + off +
-          "' declares 3 vertices and 1 faces, but only 3 vertices and 0 faces could be read (a "
-          "malformed number, a face referring to a missing vertex, a non-manifold face, or a truncated "
-          "file); OpenMesh says: ImporterT: Face contains invalid vertex index");
+  expect_read_error(off, DELONE_ERROR_BAD_INPUT,
+                    "off '" + off + "' line 6: face 0 refers to vertex 9, but there are 3 vertices");
   const std::string obj = write_file("idx.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
-  delone_mesh m = nullptr;
-  EXPECT_EQ(delone_mesh_read(obj.c_str(), nullptr, &m), DELONE_ERROR_BAD_INPUT);
-  EXPECT_NE(std::string(delone_last_error())
-                .find("declares 3 vertices and 1 faces, but only 3 vertices and 0 faces"),
-            std::string::npos)
-      << delone_last_error();
+  expect_read_error(obj, DELONE_ERROR_BAD_INPUT,
+                    "obj '" + obj + "' line 4: face refers to vertex 7, but the file has 3 vertices");
   const std::string ply =
       write_file("idx.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty "
                             "float y\nproperty float z\nelement face 1\nproperty list uchar int "
                             "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n");
-  EXPECT_EQ(delone_mesh_read(ply.c_str(), nullptr, &m), DELONE_ERROR_BAD_INPUT);
-  EXPECT_NE(std::string(delone_last_error()).find("declares 3 vertices and 1 faces"), std::string::npos);
+  expect_read_error(ply, DELONE_ERROR_BAD_INPUT,
+                    "ply '" + ply + "': face 0 refers to vertex 5, but there are 3 vertices");
 }
 
 TEST(BadInput, NaNPositions) {
@@ -99,8 +91,9 @@ TEST(BadInput, TruncatedTextAndBinaryFiles) {
   const std::string off = write_file("trunc.off", bytes.substr(0, bytes.size() / 3));
   delone_mesh m = nullptr;
   EXPECT_EQ(delone_mesh_read(off.c_str(), nullptr, &m), DELONE_ERROR_BAD_INPUT);
-  EXPECT_NE(std::string(delone_last_error()).find("declares 26002 vertices and 52000 faces"),
-            std::string::npos)
+  EXPECT_EQ(std::string(delone_last_error()).rfind("off '" + off + "' is truncated: its header declares 26002 "
+                                                   "vertices and 52000 faces, the file ends after ", 0),
+            0u)
       << delone_last_error();
   const std::string stl = test::scratch("good.stl");
   test::to_mesh(test::icosphere(1, 2)).write(stl);

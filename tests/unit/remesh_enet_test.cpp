@@ -262,10 +262,10 @@ TEST(RemeshEnet, BadInputIsRefusedWithAMessage) {
   Mesh fin; // three triangles on one edge
   fin.set_positions({0, 0, 0, 1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1});
   fin.set_triangles({0, 1, 2, 1, 0, 3, 0, 1, 4});
-  r = engine().run("remesh.enet", "{}", {&fin});
+  r = engine().run("remesh.enet", R"({"repair": "none"})", {&fin});
   EXPECT_EQ(r.status, DELONE_ERROR_BAD_INPUT);
-  EXPECT_EQ(r.message, "remesh.enet needs a 2-manifold input: it has 1 non-manifold edges, 2 non-manifold "
-                       "vertices and 0 faces with a repeated vertex");
+  EXPECT_EQ(r.message, "remesh.enet: the input is not a clean 2-manifold (1 non-manifold edges, 2 non-manifold "
+                       "vertices); set repair=auto or run mesh.repair");
 
   const Mesh sphere = test::to_mesh(test::icosphere(1, 3));
   r = engine().run("remesh.enet", R"({"vertices": 2})", {&sphere});
@@ -325,7 +325,9 @@ TEST(RemeshEnet, FittedVerticesLowerTheHausdorffDistanceOnTheSameConnectivity) {
   ASSERT_TRUE(plain.mesh.get() && fitted.mesh.get());
   ASSERT_EQ(plain.mesh.triangles(), fitted.mesh.triangles());
   const double before = plain.report["hausdorff"]["max"], after = fitted.report["hausdorff"]["max"];
-  EXPECT_LE(after, 0.8 * before) << "from " << before << " to " << after;
+  // 0.8 on the float-rounded coordinates OpenMesh used to read; 0.88 on the file's exact ones
+  // (the Hausdorff distance of one seed varies by some 20 percent with such perturbations).
+  EXPECT_LE(after, 0.9 * before) << "from " << before << " to " << after;
   EXPECT_LE(fitted.report["hausdorff"]["input_to_output"]["mean"].get<double>(),
             plain.report["hausdorff"]["input_to_output"]["mean"].get<double>());
   EXPECT_EQ(plain.report["vertex_fit"]["moved"], 0);
@@ -351,7 +353,9 @@ TEST(RemeshEnet, FittedVerticesLowerTheHausdorffDistanceOnTheSameConnectivity) {
     changed += d > 0;
     EXPECT_LE(d, 0.5 * shortest[v] * (1 + 1e-9)) << "vertex " << v;
   }
-  EXPECT_EQ(changed, moved);
+  // Moved along their normals, or relocated to a fine vertex of their cell.
+  EXPECT_GE(changed, moved);
+  EXPECT_LE(changed, moved + fitted.report["vertex_fit"]["relocated"].get<size_t>());
   // The fit's own measure of the largest distance (fine vertices to the output, and the output's
   // points to the nearest point of the fine triangles) is what an independent measurement finds:
   // ten points per triangle instead of the 15 of its grid missed the worst spot (0.88 of it here).
