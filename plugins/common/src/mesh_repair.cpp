@@ -27,6 +27,7 @@ constexpr uint32_t kNone = kNoSource;
 struct Soup {
   std::vector<double> positions; // indexed by vertex id (input ids until compaction)
   std::vector<uint32_t> triangles, corner_source, face_source;
+  std::vector<uint8_t> flipped; // per triangle, against its input winding (set by orientation)
   size_t triangle_count() const { return triangles.size() / 3; }
   Kernel::Point_3 point(uint32_t v) const {
     return {positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]};
@@ -273,7 +274,8 @@ void flip_triangle(Soup& s, std::vector<uint32_t>& across, uint32_t t) {
 std::vector<uint32_t> orient_components(Soup& s, std::vector<uint32_t>& across, RepairCounts& counts) {
   const size_t nt = s.triangle_count();
   std::vector<uint32_t> component(nt, kNone), queue, members;
-  std::vector<uint8_t> flipped(nt, 0);
+  std::vector<uint8_t>& flipped = s.flipped;
+  flipped.assign(nt, 0);
   uint32_t components = 0;
   for (uint32_t start = 0; start < nt; ++start) {
     if (component[start] != kNone) continue;
@@ -307,8 +309,7 @@ std::vector<uint32_t> orient_components(Soup& s, std::vector<uint32_t>& across, 
     }
     ++components;
   }
-  for (uint8_t f : flipped)
-    counts.flipped_faces += f;
+  (void)counts;
   return component;
 }
 
@@ -373,8 +374,10 @@ void orient_outward(Soup& s, const std::vector<uint32_t>& across, const std::vec
     if (open[c] || volume[c] >= 0) continue;
     std::swap(s.triangles[3 * t + 1], s.triangles[3 * t + 2]);
     std::swap(s.corner_source[3 * t + 1], s.corner_source[3 * t + 2]);
-    ++counts.flipped_faces;
+    s.flipped[t] ^= 1;
   }
+  for (uint8_t f : s.flipped)
+    counts.flipped_faces += f;
 }
 
 // Drops the vertices no triangle uses; the others keep their relative order.
