@@ -38,3 +38,6 @@ target_link_libraries(delone_bench_surface_implicit_cgal PRIVATE CGAL::CGAL)
 
 add_executable(delone_bench_loop_refine loop_refine.cpp)
 target_link_libraries(delone_bench_loop_refine PRIVATE CGAL::CGAL)
+
+add_executable(delone_bench_repair_cgal repair_peer_cgal.cpp)
+target_link_libraries(delone_bench_repair_cgal PRIVATE delone::delone delone_plugin_common CGAL::CGAL)

@@ -78,6 +78,8 @@ DELONE_API delone_status delone_run(delone_engine engine, const char* op_id, con
     if (options) ctx.options = *options;
     op = &find_operation(*engine, op_id);
     params = validate_params(op->schema, parse_params(params_json, op_id), op_id);
+    if (const auto limit = params.find("time_limit"); limit != params.end() && limit->is_number())
+      ctx.time_limit = limit->get<double>();
     if (input_count < op->desc.min_inputs || input_count > op->desc.max_inputs)
       fail(DELONE_ERROR_INVALID_ARGUMENT,
            "'" + std::string(op_id) + "' takes " + std::to_string(op->desc.min_inputs) +
@@ -107,6 +109,10 @@ DELONE_API delone_status delone_run(delone_engine engine, const char* op_id, con
       fail(DELONE_ERROR_INTERNAL, "operation '" + std::string(op_id) + "' (plugin '" + op->plugin +
                                       "') failed with an unknown exception");
     }
+    if (ctx.timed_out)
+      fail(DELONE_ERROR_OPERATION_FAILED, "operation '" + std::string(op_id) + "' stopped at its time limit of " +
+                                              nlohmann::json(ctx.time_limit).dump() + " s (in stage '" + ctx.stage +
+                                              "'); nothing was written; raise time_limit");
     if (ctx.cancelled || s == DELONE_ERROR_CANCELLED)
       fail(DELONE_ERROR_CANCELLED, "operation '" + std::string(op_id) + "' was cancelled");
     if (s != DELONE_OK)

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <mutex>
 #include <string>
 
@@ -23,6 +24,11 @@ struct delone_context_t {
   std::string error;
   delone_status error_status = DELONE_OK;
   double last_fraction = 0;
+  // An operation whose schema has `time_limit` stops at the first progress call past it.
+  double time_limit = 0; // seconds; 0: none
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  std::atomic<bool> timed_out{false};
+  std::string stage; // the last stage reported, for the time limit's message
 };
 
 struct delone_report_t {

@@ -25,6 +25,16 @@ int ctx_progress(delone_context* ctx, double fraction, const char* stage) {
   if (!ctx) return 0;
   if (ctx_cancelled(ctx)) return 1;
   fraction = std::clamp(fraction, 0.0, 1.0);
+  if (ctx->time_limit > 0 &&
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx->start).count() > ctx->time_limit) {
+    ctx->timed_out = true;
+    ctx->cancelled = true;
+    return 1;
+  }
+  {
+    std::lock_guard<std::mutex> lock(ctx->mutex);
+    ctx->stage = stage ? stage : "";
+  }
   if (ctx->options.progress) {
     std::lock_guard<std::mutex> lock(ctx->mutex);
     if (ctx->options.progress(ctx->options.user, fraction, stage ? stage : "")) ctx->cancelled = true;

@@ -31,7 +31,7 @@ bool operator==(const Corner& a, const Corner& b) {
 } // namespace
 
 MeshData read_obj(const std::string& path, std::vector<std::string>& warnings) {
-  const std::string text = read_whole_file(path);
+  const std::string text = as_ascii_text(read_whole_file(path));
   if (text.empty()) fail(DELONE_ERROR_BAD_INPUT, "obj '" + path + "' is empty");
   auto bad = [&](size_t line, const std::string& what) {
     fail(DELONE_ERROR_BAD_INPUT, "obj '" + path + "' line " + std::to_string(line) + ": " + what);

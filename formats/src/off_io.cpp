@@ -11,7 +11,7 @@
 namespace delone {
 
 MeshData read_off(const std::string& path, std::vector<std::string>& warnings) {
-  const std::string text = read_whole_file(path);
+  const std::string text = as_ascii_text(read_whole_file(path));
   if (text.empty()) fail(DELONE_ERROR_BAD_INPUT, "off '" + path + "' is empty");
   auto bad = [&](size_t line, const std::string& what) {
     fail(DELONE_ERROR_BAD_INPUT, "off '" + path + "' line " + std::to_string(line) + ": " + what);

@@ -200,7 +200,8 @@ MeshData read_ply(const std::string& path, std::vector<std::string>& warnings) {
       if (p.name.empty()) bad("a property has no name");
       elements.back().properties.push_back(std::move(p));
     } else {
-      bad("unknown header line '" + std::string(header.line()) + "'");
+      // Some exporters write free text without `comment` (Blender 2.4): skipped, as other readers do.
+      warnings.push_back("unknown header line '" + std::string(header.line()) + "' skipped");
     }
   }
   if (!has_format) bad("the header has no format line");

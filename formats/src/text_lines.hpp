@@ -26,6 +26,23 @@ inline std::string read_whole_file(const std::string& path) {
   return bytes;
 }
 
+// Text as the readers parse it: a UTF-8 byte-order mark dropped, UTF-16 (with its mark) narrowed
+// to its ASCII characters (the formats' syntax is ASCII; other characters only occur in names).
+inline std::string as_ascii_text(std::string bytes) {
+  if (bytes.size() >= 3 && bytes.compare(0, 3, "\xEF\xBB\xBF") == 0) return bytes.substr(3);
+  const bool be = bytes.size() >= 2 && bytes[0] == '\xFE' && bytes[1] == '\xFF';
+  const bool le = bytes.size() >= 2 && bytes[0] == '\xFF' && bytes[1] == '\xFE';
+  if (!be && !le) return bytes;
+  std::string out;
+  out.reserve(bytes.size() / 2);
+  for (size_t i = 2; i + 1 < bytes.size(); i += 2) {
+    const unsigned char hi = static_cast<unsigned char>(bytes[i + (be ? 0 : 1)]);
+    const unsigned char lo = static_cast<unsigned char>(bytes[i + (be ? 1 : 0)]);
+    out.push_back(hi == 0 && lo < 0x80 ? static_cast<char>(lo) : '?');
+  }
+  return out;
+}
+
 // Walks `text` line by line; `comment` (0: none) starts a comment running to the line's end.
 class TextLines {
 public:

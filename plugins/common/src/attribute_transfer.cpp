@@ -27,31 +27,52 @@ struct Charts {
   size_t count = 0;
 };
 
-Charts find_charts(const std::vector<CarriedAttribute>& attributes, const RepairedMesh& ref) {
-  const SurfaceMesh& m = ref.mesh;
+uint32_t next_corner(uint32_t c) {
+  return c - c % 3 + (c % 3 + 1) % 3;
+}
+
+// The corner-edge across each corner-edge (3t + k runs from corner k to k + 1) over manifold
+// edges; kNoSource on boundaries and non-manifold edges.
+std::vector<uint32_t> edges_across(const SurfaceMesh& m) {
   const size_t nt = m.triangle_count();
   std::vector<std::pair<uint64_t, uint32_t>> edges(3 * nt);
   for (uint32_t c = 0; c < 3 * nt; ++c) {
-    const uint32_t a = m.triangles[c], b = m.triangles[c - c % 3 + (c % 3 + 1) % 3];
+    const uint32_t a = m.triangles[c], b = m.triangles[next_corner(c)];
     edges[c] = {(uint64_t(std::min(a, b)) << 32) | std::max(a, b), c};
   }
   std::sort(edges.begin(), edges.end());
-  Charts charts;
-  charts.across.assign(3 * nt, kNoSource);
-  UnionFind sets(nt);
-  auto next = [](uint32_t c) { return c - c % 3 + (c % 3 + 1) % 3; };
+  std::vector<uint32_t> across(3 * nt, kNoSource);
   for (size_t i = 0; i + 1 < edges.size(); ++i) {
-    if (edges[i].first != edges[i + 1].first || (i + 2 < edges.size() && edges[i + 2].first == edges[i].first))
+    if (edges[i].first != edges[i + 1].first || (i + 2 < edges.size() && edges[i + 2].first == edges[i].first) ||
+        (i > 0 && edges[i - 1].first == edges[i].first))
       continue;
-    const uint32_t e = edges[i].second, o = edges[i + 1].second;
-    charts.across[e] = o, charts.across[o] = e;
+    across[edges[i].second] = edges[i + 1].second, across[edges[i + 1].second] = edges[i].second;
+  }
+  return across;
+}
+
+// Calls join(corner, corner) for the two pairs of corners at the ends of each shared edge.
+template <class Join> void for_corners_across(const SurfaceMesh& m, const std::vector<uint32_t>& across, Join join) {
+  for (uint32_t e = 0; e < across.size(); ++e) {
+    const uint32_t o = across[e];
+    if (o == kNoSource || o < e) continue;
     // Matching corners: e's start is o's end when the two run opposite ways.
     const bool opposite = m.triangles[e] != m.triangles[o];
-    const uint32_t e0 = e, e1 = next(e), o0 = opposite ? next(o) : o, o1 = opposite ? o : next(o);
+    join(e, opposite ? next_corner(o) : o, next_corner(e), opposite ? o : next_corner(o));
+  }
+}
+
+Charts find_charts(const std::vector<CarriedAttribute>& attributes, const RepairedMesh& ref) {
+  const SurfaceMesh& m = ref.mesh;
+  const size_t nt = m.triangle_count();
+  Charts charts;
+  charts.across = edges_across(m);
+  UnionFind sets(nt);
+  for_corners_across(m, charts.across, [&](uint32_t e0, uint32_t o0, uint32_t e1, uint32_t o1) {
     if (same_values(attributes, ref.corner_source[e0], ref.corner_source[o0]) &&
         same_values(attributes, ref.corner_source[e1], ref.corner_source[o1]))
-      sets.unite(e / 3, o / 3);
-  }
+      sets.unite(e0 / 3, o0 / 3);
+  });
   std::unordered_map<uint32_t, uint32_t> number;
   charts.of_triangle.resize(nt);
   for (uint32_t t = 0; t < nt; ++t)
@@ -182,14 +203,20 @@ TransferredMesh transfer_attributes(const Host& host, const std::vector<CarriedA
   std::vector<uint32_t> face_chart(nf);
   for (size_t t = 0; t < nf; ++t)
     face_chart[t] = charts.of_triangle[hits[t].triangle];
-  // One copy of a vertex per chart among its faces; the first keeps the vertex.
-  std::vector<uint32_t> vertex_chart(nv, kNoSource);
-  std::unordered_map<uint64_t, uint32_t> copies;
-  for (size_t c = 0; c < 3 * nf; ++c) {
-    const uint32_t v = output.triangles[c], chart = face_chart[c / 3];
-    if (vertex_chart[v] == kNoSource) vertex_chart[v] = chart;
-    if (vertex_chart[v] == chart) continue;
-    auto [it, added] = copies.try_emplace((uint64_t(v) << 32) | chart, static_cast<uint32_t>(r.origin.size()));
+  // One copy of a vertex per fan of faces of one chart around it (faces of a chart joined
+  // through edges); the first keeps the vertex. Fans, not charts, so that no copy joins two
+  // fans at a point and the output stays a 2-manifold in its own indexing.
+  UnionFind corners(3 * nf);
+  for_corners_across(output, edges_across(output), [&](uint32_t e0, uint32_t o0, uint32_t e1, uint32_t o1) {
+    if (face_chart[e0 / 3] == face_chart[o0 / 3]) corners.unite(e0, o0), corners.unite(e1, o1);
+  });
+  std::vector<uint32_t> vertex_chart(nv, kNoSource), vertex_group(nv, kNoSource);
+  std::unordered_map<uint32_t, uint32_t> copies;
+  for (uint32_t c = 0; c < 3 * nf; ++c) {
+    const uint32_t v = output.triangles[c], chart = face_chart[c / 3], group = corners.find(c);
+    if (vertex_group[v] == kNoSource) vertex_group[v] = group, vertex_chart[v] = chart;
+    if (vertex_group[v] == group) continue;
+    auto [it, added] = copies.try_emplace(group, static_cast<uint32_t>(r.origin.size()));
     if (added) {
       r.origin.push_back(v);
       vertex_chart.push_back(chart);
@@ -218,29 +245,39 @@ TransferredMesh transfer_attributes(const Host& host, const std::vector<CarriedA
 TransferredMesh split_at_attribute_seams(const std::vector<CarriedAttribute>& attributes,
                                          const RepairedMesh& repaired) {
   TransferredMesh r;
-  r.mesh = repaired.mesh;
-  const size_t nv = repaired.mesh.vertex_count();
+  const SurfaceMesh& m = repaired.mesh;
+  r.mesh = m;
+  const size_t nv = m.vertex_count(), nc = m.triangles.size();
   r.origin.resize(nv);
   for (uint32_t v = 0; v < nv; ++v)
     r.origin[v] = v;
-  // Per vertex copy, the input vertex its values come from.
-  std::vector<uint32_t> source = repaired.vertex_source;
-  std::vector<std::vector<uint32_t>> extra(nv); // further copies of each vertex
-  for (size_t c = 0; c < r.mesh.triangles.size(); ++c) {
-    const uint32_t v = repaired.mesh.triangles[c], s = repaired.corner_source[c];
-    if (same_values(attributes, source[v], s)) continue;
-    uint32_t copy = kNoSource;
-    for (uint32_t x : extra[v])
-      if (same_values(attributes, source[x], s)) copy = x;
-    if (copy == kNoSource) {
-      copy = static_cast<uint32_t>(r.origin.size());
-      r.origin.push_back(v);
-      source.push_back(s);
-      extra[v].push_back(copy);
-      for (int k = 0; k < 3; ++k)
-        r.mesh.positions.push_back(repaired.mesh.positions[3 * v + k]);
+  // Corners around a vertex stay together across edges whose two ends both agree: an edge is
+  // either shared or a seam at both ends, so each group is one fan and the copies keep the
+  // mesh a 2-manifold in its own indexing (a seam at one end only would pinch the other).
+  UnionFind corners(nc);
+  for_corners_across(m, edges_across(m), [&](uint32_t e0, uint32_t o0, uint32_t e1, uint32_t o1) {
+    if (same_values(attributes, repaired.corner_source[e0], repaired.corner_source[o0]) &&
+        same_values(attributes, repaired.corner_source[e1], repaired.corner_source[o1]))
+      corners.unite(e0, o0), corners.unite(e1, o1);
+  });
+  std::vector<uint32_t> source = repaired.vertex_source; // per copy, the input vertex of its values
+  std::vector<uint32_t> group_of_vertex(nv, kNoSource);
+  std::unordered_map<uint32_t, uint32_t> copy_of_group;
+  for (uint32_t c = 0; c < nc; ++c) {
+    const uint32_t v = m.triangles[c], group = corners.find(c);
+    if (group_of_vertex[v] == kNoSource) {
+      group_of_vertex[v] = group;
+      if (repaired.corner_source[group] != kNoSource) source[v] = repaired.corner_source[group];
     }
-    r.mesh.triangles[c] = copy;
+    if (group_of_vertex[v] == group) continue;
+    auto [it, added] = copy_of_group.try_emplace(group, static_cast<uint32_t>(r.origin.size()));
+    if (added) {
+      r.origin.push_back(v);
+      source.push_back(repaired.corner_source[group] != kNoSource ? repaired.corner_source[group] : source[v]);
+      for (int k = 0; k < 3; ++k)
+        r.mesh.positions.push_back(m.positions[3 * v + k]);
+    }
+    r.mesh.triangles[c] = it->second;
   }
   r.seam_copies = r.origin.size() - nv;
   for (const CarriedAttribute& a : attributes) {

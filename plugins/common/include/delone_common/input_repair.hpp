@@ -10,7 +10,8 @@
 
 namespace delone {
 
-// `schema` (an operation's JSON Schema) with the `repair` and `allow_partial` properties added.
+// `schema` (an operation's JSON Schema) with the `repair`, `allow_partial` and `time_limit`
+// properties added (the engine stops a run past its time_limit).
 std::string with_input_repair_parameters(const char* schema);
 
 // The input as the operation will use it. params: the run's (validated) parameters.
