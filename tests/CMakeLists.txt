@@ -103,6 +103,13 @@ add_test(NAME gltf.khronos_validator
           ${DELONE_MESHES} ${CMAKE_CURRENT_SOURCE_DIR}/validator ${DELONE_ASSIMP_GLTF})
 set_tests_properties(gltf.khronos_validator PROPERTIES TIMEOUT 600)
 
+# Every readable file of assimp's test models and CGAL's demo data through info, convert,
+# mesh.repair and every geometry operation with its defaults: no crash, no hang, every refusal
+# named, every exit 0 checked independently. Alone, since it runs two files at a time itself.
+add_test(NAME sweep.real_files
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/run_sweep.sh $<TARGET_FILE:delone_cli> ${DELONE_TEST_DATA}/data)
+set_tests_properties(sweep.real_files PROPERTIES TIMEOUT 2400 RUN_SERIAL TRUE)
+
 # Install into a scratch prefix; a third-party CMake project and a pkg-config build use it.
 add_test(NAME install.consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${PROJECT_BINARY_DIR}

@@ -37,5 +37,9 @@ files+=("$out/elephant_enet.glb" "$out/fandisk_enet.gltf")
 "$cli" run surface.mesh -o "$out/trefoil.gltf" --set domain=implicit --set surface=trefoil --progress none >/dev/null
 "$cli" run surface.mesh -o "$out/quartic.glb" --set domain=implicit --set 'expression=x^4 + y^4 + z^4 - 1' --progress none >/dev/null
 files+=("$out/elephant_rdt.glb" "$out/trefoil.gltf" "$out/quartic.glb")
+# mesh.repair's output (seams split, every attribute kept) and a textured box remeshed with its UVs.
+"$cli" run mesh.repair -i "$assimp/2CylinderEngine-glTF-Binary/2CylinderEngine.glb" -o "$out/engine_repaired.glb" --progress none >/dev/null
+"$cli" run remesh.enet -i "$assimp/BoxTextured-glTF-Binary/BoxTextured.glb" -o "$out/box_enet.gltf" --set vertices=800 --progress none >/dev/null
+files+=("$out/engine_repaired.glb" "$out/box_enet.gltf")
 node "$validator/validate.mjs" "${files[@]}"
 echo "gltf.khronos_validator: ${#files[@]} files, 0 errors, 0 warnings"

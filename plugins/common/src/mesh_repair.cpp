@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -25,12 +26,24 @@ constexpr uint32_t kNone = kNoSource;
 
 // The mesh between passes: triangles with, per corner, the input vertex it was.
 struct Soup {
-  std::vector<double> positions; // indexed by vertex id (input ids until compaction)
+  // Vertex ids below the input's count are input vertices (read in place, not copied: on a
+  // million-triangle soup the copy cost a quarter of the time); copies from splits follow.
+  const std::vector<double>* input_positions = nullptr;
+  std::vector<double> extra_positions;
+  size_t vertex_count() const { return input_positions->size() / 3 + extra_positions.size() / 3; }
+  double coordinate(uint32_t v, int k) const {
+    const size_t n = input_positions->size() / 3;
+    return v < n ? (*input_positions)[3 * size_t(v) + k] : extra_positions[3 * (size_t(v) - n) + k];
+  }
+  void add_copy(uint32_t v) {
+    const double c[3] = {coordinate(v, 0), coordinate(v, 1), coordinate(v, 2)};
+    extra_positions.insert(extra_positions.end(), c, c + 3);
+  }
   std::vector<uint32_t> triangles, corner_source, face_source;
   std::vector<uint8_t> flipped; // per triangle, against its input winding (set by orientation)
   size_t triangle_count() const { return triangles.size() / 3; }
   Kernel::Point_3 point(uint32_t v) const {
-    return {positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]};
+    return {coordinate(v, 0), coordinate(v, 1), coordinate(v, 2)};
   }
   // Keeps the triangles whose flag is 0.
   void erase_flagged(const std::vector<uint8_t>& flag) {
@@ -55,22 +68,41 @@ uint64_t edge_key(uint32_t a, uint32_t b) {
 // its group, so the result does not depend on the order of the input).
 std::vector<uint32_t> weld_exact(const SurfaceMesh& in) {
   const uint32_t n = static_cast<uint32_t>(in.vertex_count());
-  std::vector<uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
   const double* p = in.positions.data();
-  tbb::parallel_sort(order.begin(), order.end(), [p](uint32_t a, uint32_t b) {
-    for (int k = 0; k < 3; ++k)
-      if (p[3 * a + k] != p[3 * b + k]) return p[3 * a + k] < p[3 * b + k];
-    return a < b;
+  // Sorting (hash of the coordinates, index) pairs keeps the sort in cache; equal positions
+  // have equal hashes, and the few colliding ones are told apart by their coordinates.
+  std::vector<std::pair<uint64_t, uint32_t>> keys(n);
+  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, n, 16384), [&](const tbb::blocked_range<uint32_t>& r) {
+    for (uint32_t v = r.begin(); v != r.end(); ++v) {
+      uint64_t h = 0x9e3779b97f4a7c15ull;
+      for (int k = 0; k < 3; ++k) {
+        const double x = p[3 * size_t(v) + k];
+        const uint64_t b = x == 0 ? 0 : std::bit_cast<uint64_t>(x); // -0 and +0 weld
+        h = (h ^ b) * 0xff51afd7ed558ccdull;
+        h ^= h >> 32;
+      }
+      keys[v] = {h, v};
+    }
   });
+  tbb::parallel_sort(keys.begin(), keys.end());
+  auto same = [p](uint32_t a, uint32_t b) {
+    return p[3 * size_t(a)] == p[3 * size_t(b)] && p[3 * size_t(a) + 1] == p[3 * size_t(b) + 1] &&
+           p[3 * size_t(a) + 2] == p[3 * size_t(b) + 2];
+  };
   std::vector<uint32_t> rep(n);
   for (size_t i = 0; i < n;) {
     size_t j = i + 1;
-    while (j < n && p[3 * order[j]] == p[3 * order[i]] && p[3 * order[j] + 1] == p[3 * order[i] + 1] &&
-           p[3 * order[j] + 2] == p[3 * order[i] + 2])
+    while (j < n && keys[j].first == keys[i].first)
       ++j;
-    for (size_t k = i; k < j; ++k)
-      rep[order[k]] = order[i]; // the sort put the smallest index first
+    // Within one hash, each vertex joins the first (smallest index) at its position.
+    for (size_t a = i; a < j; ++a) {
+      rep[keys[a].second] = keys[a].second;
+      for (size_t b = i; b < a; ++b)
+        if (rep[keys[b].second] == keys[b].second && same(keys[a].second, keys[b].second)) {
+          rep[keys[a].second] = keys[b].second;
+          break;
+        }
+    }
     i = j;
   }
   return rep;
@@ -112,7 +144,7 @@ std::vector<uint32_t> weld_within(const SurfaceMesh& in, double tolerance) {
 
 Soup welded_soup(const SurfaceMesh& in, const RepairOptions& o, RepairCounts& counts) {
   Soup s;
-  s.positions = in.positions;
+  s.input_positions = &in.positions;
   s.triangles = in.triangles;
   s.corner_source = in.triangles;
   s.face_source.resize(in.triangle_count());
@@ -331,17 +363,16 @@ void split_fans(Soup& s, const std::vector<uint32_t>& across, RepairCounts& coun
       corners.unite(e_next, o);
     }
   }
-  const size_t nv = s.positions.size() / 3;
+  const size_t nv = s.vertex_count();
   std::vector<uint32_t> fan_of_vertex(nv, kNone);
   std::unordered_map<uint32_t, uint32_t> copy_of_fan;
   for (uint32_t c = 0; c < nc; ++c) {
     const uint32_t v = s.triangles[c], fan = corners.find(c);
     if (fan_of_vertex[v] == kNone) fan_of_vertex[v] = fan;
     if (fan_of_vertex[v] == fan) continue;
-    auto [it, added] = copy_of_fan.try_emplace(fan, static_cast<uint32_t>(s.positions.size() / 3));
+    auto [it, added] = copy_of_fan.try_emplace(fan, static_cast<uint32_t>(s.vertex_count()));
     if (added) {
-      for (int k = 0; k < 3; ++k)
-        s.positions.push_back(s.positions[3 * v + k]);
+      s.add_copy(v);
       ++counts.split_vertices;
     }
     s.triangles[c] = it->second;
@@ -363,7 +394,7 @@ void orient_outward(Soup& s, const std::vector<uint32_t>& across, const std::vec
       open[c] |= across[3 * t + k] == kNone;
     auto at = [&](int k) {
       const uint32_t v = s.triangles[3 * t + k];
-      return Vec3{s.positions[3 * v], s.positions[3 * v + 1], s.positions[3 * v + 2]};
+      return Vec3{s.coordinate(v, 0), s.coordinate(v, 1), s.coordinate(v, 2)};
     };
     // Volumes relative to a point of the component, so far-off models keep their digits.
     if (!has_origin[c]) origin[c] = at(0), has_origin[c] = 1;
@@ -383,7 +414,7 @@ void orient_outward(Soup& s, const std::vector<uint32_t>& across, const std::vec
 // Drops the vertices no triangle uses; the others keep their relative order.
 RepairedMesh compact(Soup& s, size_t input_vertices, RepairCounts& counts) {
   RepairedMesh r;
-  const size_t nv = s.positions.size() / 3;
+  const size_t nv = s.vertex_count();
   std::vector<uint32_t> id(nv, kNone);
   for (uint32_t v : s.triangles)
     id[v] = 0;
@@ -394,7 +425,7 @@ RepairedMesh compact(Soup& s, size_t input_vertices, RepairCounts& counts) {
   for (uint32_t v = 0; v < nv; ++v)
     if (id[v] != kNone)
       for (int k = 0; k < 3; ++k)
-        r.mesh.positions[3 * size_t(id[v]) + k] = s.positions[3 * size_t(v) + k];
+        r.mesh.positions[3 * size_t(id[v]) + k] = s.coordinate(v, k);
   r.vertex_source.assign(out, kNone);
   for (size_t c = 0; c < s.triangles.size(); ++c) {
     uint32_t& v = s.triangles[c];
@@ -502,7 +533,7 @@ RepairedMesh repair_mesh(const SurfaceMesh& input, const RepairOptions& o) {
   if (o.remove_zero_area) remove_zero_area_faces(s, counts);
   remove_duplicate_faces(s, counts);
   if (o.split_non_manifold || o.orient) {
-    std::vector<uint32_t> across = join_edges(s, s.positions.size() / 3, counts);
+    std::vector<uint32_t> across = join_edges(s, s.vertex_count(), counts);
     std::vector<uint32_t> component;
     if (o.orient) component = orient_components(s, across, counts);
     if (o.split_non_manifold) split_fans(s, across, counts);
