@@ -28,7 +28,6 @@ set(DELONE_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/delone/plugins)
 
 find_package(CGAL REQUIRED)
 find_package(embree 3 REQUIRED)
-find_package(OpenMesh REQUIRED CONFIG)
 find_package(TinyGLTF REQUIRED)
 find_package(TBB REQUIRED CONFIG)
 find_package(Eigen3 REQUIRED NO_MODULE)

@@ -25,3 +25,6 @@ bash "$here/bench/remesh_bench.sh" "$build"
 echo
 echo "## remesh.enet on large inputs"
 bash "$here/bench/remesh_large.sh" "$build"
+echo
+echo "## mesh.repair vs CGAL PMP soup repair"
+bash "$here/bench/repair_bench.sh" "$build"

@@ -10,7 +10,7 @@ SUDO=""
 packages=(
   build-essential cmake ninja-build pkg-config git
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev
-  libembree-dev libopenmesh-dev libosd-dev libtinygltf-dev
+  libembree-dev libosd-dev libtinygltf-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libnanoflann-dev abigail-tools
   libcgal-demo assimp-testmodels
