@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <chrono>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -187,6 +188,25 @@ TEST(RealFiles, AResultMissingItsGuaranteesFailsUnlessABestEffortIsAsked) {
   EXPECT_FALSE(report_of(r)["remesh"]["guarantees_hold"].get<bool>());
   ASSERT_FALSE(warnings.empty());
   EXPECT_NE(warnings.back().find("allow_partial: the output is written anyway"), std::string::npos);
+}
+
+} // namespace
+
+namespace {
+
+TEST(RealFiles, ARunPastItsTimeLimitStopsAndWritesNothing) {
+  const Mesh arm = Mesh::read(test::mesh_path("armadillo.off"));
+  const auto start = std::chrono::steady_clock::now();
+  RunResult r = engine().run("remesh.enet", R"({"vertices": 20000, "time_limit": 0.3})", {&arm});
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.status, DELONE_ERROR_OPERATION_FAILED);
+  EXPECT_FALSE(r.has_output);
+  EXPECT_EQ(r.message.rfind("operation 'remesh.enet' stopped at its time limit of 0.3 s (in stage '", 0), 0u)
+      << r.message;
+  EXPECT_LT(took, 2.0);
+  // Every geometry operation and mesh.repair offer the bound.
+  for (const char* op : {"remesh.enet", "surface.mesh", "normals.estimate", "mesh.repair", "measure.hausdorff"})
+    EXPECT_NE(engine().operation(op).schema_json.find("\"time_limit\""), std::string::npos) << op;
 }
 
 } // namespace

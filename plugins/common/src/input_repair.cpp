@@ -6,8 +6,20 @@
 
 namespace delone {
 
-std::string with_input_repair_parameters(const char* schema) {
+std::string with_time_limit_parameter(const char* schema) {
   nlohmann::json s = nlohmann::json::parse(schema);
+  s["properties"]["time_limit"] = {
+      {"type", "number"},
+      {"default", 0},
+      {"minimum", 0},
+      {"maximum", 1000000},
+      {"title", "Time limit (s)"},
+      {"description", "The run stops with an error past this many seconds, writing nothing; 0: none."}};
+  return s.dump();
+}
+
+std::string with_input_repair_parameters(const char* schema) {
+  nlohmann::json s = nlohmann::json::parse(with_time_limit_parameter(schema));
   s["properties"]["repair"] = {
       {"type", "string"},
       {"enum", {"auto", "none"}},
@@ -24,13 +36,6 @@ std::string with_input_repair_parameters(const char* schema) {
       {"description",
        "Write the output even where a guarantee in this help does not hold, saying what on stderr and in the "
        "report; off: fail (CLI exit 4) and write nothing."}};
-  s["properties"]["time_limit"] = {
-      {"type", "number"},
-      {"default", 0},
-      {"minimum", 0},
-      {"maximum", 1000000},
-      {"title", "Time limit (s)"},
-      {"description", "The run stops with an error past this many seconds, writing nothing; 0: none."}};
   return s.dump();
 }
 

@@ -4,6 +4,7 @@
 #include "operations.hpp"
 
 #include <delone_common/hausdorff_distance.hpp>
+#include <delone_common/input_repair.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -74,6 +75,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
 
 } // namespace
 
+const std::string kFullSchema = with_time_limit_parameter(kSchema);
+
 const delone_operation_desc hausdorff_operation = {
     sizeof(delone_operation_desc),
     "measure.hausdorff",
@@ -83,7 +86,7 @@ const delone_operation_desc hausdorff_operation = {
     "area-uniform samples, absolute and relative to B's bounding-box diagonal. Exact closest points "
     "on the other surface through the Embree oracle; the sampled maximum is a lower bound of the true "
     "one that converges as samples grow.",
-    kSchema,
+    kFullSchema.c_str(),
     DELONE_OP_CONCURRENT,
     1,
     2,

@@ -5,6 +5,7 @@
 #include <delone_common/attribute_transfer.hpp>
 #include <delone_common/mesh_repair.hpp>
 #include <delone_common/mesh_topology.hpp>
+#include <delone_common/input_repair.hpp>
 #include <delone_common/plugin_host.hpp>
 
 #include <stdexcept>
@@ -107,6 +108,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
 
 } // namespace
 
+const std::string kFullSchema = with_time_limit_parameter(kSchema);
+
 const delone_operation_desc repair_operation = {
     sizeof(delone_operation_desc),
     "mesh.repair",
@@ -118,7 +121,7 @@ const delone_operation_desc repair_operation = {
     "size (refined and faired, as CGAL PMP). Every vertex and face attribute is kept; vertices on an "
     "attribute seam stay split so each side keeps its values. Reports each count and the topology "
     "(components, boundary loops, genus) of the welded result.",
-    kSchema,
+    kFullSchema.c_str(),
     DELONE_OP_CONCURRENT | DELONE_OP_PRODUCES_MESH | DELONE_OP_NEEDS_TRIANGLES,
     1,
     1,

@@ -5,6 +5,7 @@
 #include <delone_common/mesh_topology.hpp>
 #include <delone_common/normal_estimation.hpp>
 #include <delone_common/normal_orientation.hpp>
+#include <delone_common/input_repair.hpp>
 #include <delone_common/plugin_host.hpp>
 #include <delone_common/vertex_normals.hpp>
 
@@ -234,6 +235,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
 
 } // namespace
 
+const std::string kFullSchema = with_time_limit_parameter(kSchema);
+
 const delone_operation_desc estimate_operation = {
     sizeof(delone_operation_desc),
     "normals.estimate",
@@ -244,7 +247,7 @@ const delone_operation_desc estimate_operation = {
     "spanning tree, towards a viewpoint, or outward of a closed mesh. Writes the NORMAL attribute; with a "
     "reference "
     "normal attribute in the input, reports the angular error and the orientation agreement.",
-    kSchema,
+    kFullSchema.c_str(),
     DELONE_OP_CONCURRENT | DELONE_OP_PRODUCES_MESH,
     1,
     1,

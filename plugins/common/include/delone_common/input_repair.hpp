@@ -13,6 +13,8 @@ namespace delone {
 // `schema` (an operation's JSON Schema) with the `repair`, `allow_partial` and `time_limit`
 // properties added (the engine stops a run past its time_limit).
 std::string with_input_repair_parameters(const char* schema);
+// `schema` with `time_limit` only (operations that take any input as it is).
+std::string with_time_limit_parameter(const char* schema);
 
 // The input as the operation will use it. params: the run's (validated) parameters.
 // repair=auto runs repair_mesh and logs what it changed; repair=none refuses a mesh with a
