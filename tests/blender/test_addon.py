@@ -138,6 +138,36 @@ def main():
     check("remeshed vertices in Blender", abs(len(arm.data.vertices) - 1500) <= 15, str(len(arm.data.vertices)))
     check("_EPSILON attribute", "_EPSILON" in arm.data.attributes, str(list(arm.data.attributes.keys())))
 
+    # A UV-mapped cube: Blender's exporter splits it at every seam; the engine welds it, remeshes
+    # it closed and carries the UVs back, seams split, so its texture still maps: each output
+    # face has the UV-to-area ratio of the cube face it lies on (the map is affine per face).
+    bpy.ops.mesh.primitive_cube_add(size=2.0)
+    cube = bpy.context.active_object
+    def uv_ratios(me):
+        uv = me.uv_layers.active.data
+        out = []
+        for poly in me.polygons:
+            loops = list(poly.loop_indices)
+            a, b, c = (me.vertices[me.loops[i].vertex_index].co for i in loops[:3])
+            ua, ub, uc = (uv[i].uv for i in loops[:3])
+            area3 = ((b - a).cross(c - a)).length / 2
+            area2 = abs((ub - ua).x * (uc - ua).y - (ub - ua).y * (uc - ua).x) / 2
+            centre = poly.center
+            axis = max(range(3), key=lambda k: abs(centre[k]))
+            out.append(((axis, centre[axis] > 0), area2 / max(area3, 1e-30), len(loops)))
+        return out
+    before = {key: ratio for key, ratio, _ in uv_ratios(cube.data)}
+    check("remesh.enet on a UV-mapped cube", bpy.ops.mesh.delone_remesh_enet(vertices=600) == {"FINISHED"})
+    rep = report_of(cube)
+    check("cube welded and remeshed closed", rep["input_repair"]["welded_vertices"] > 0 and
+          rep["remesh"]["topology_after"]["closed"] and rep["remesh"]["topology_after"]["components"] == 1,
+          json.dumps(rep["remesh"]["topology_after"]))
+    check("UVs came back", cube.data.uv_layers.active is not None and rep["remesh"]["attributes"]["carried"] >= 1,
+          json.dumps(rep["remesh"]["attributes"]))
+    after = uv_ratios(cube.data)
+    worst = max(abs(r / before[key] - 1) for key, r, _ in after)
+    check("texture still maps on every face", len(after) > 1000 and worst < 1e-3, f"{len(after)} faces, worst {worst:.2e}")
+
     # surface.mesh: an icosphere remeshed by restricted Delaunay refinement (mesh domain),
     # then the implicit torus and a user expression in place of it (the input is ignored).
     bpy.ops.mesh.primitive_ico_sphere_add(subdivisions=4, radius=1.0)

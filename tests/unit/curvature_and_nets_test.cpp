@@ -546,3 +546,29 @@ TEST(VertexFit, MovingTheWorstSpotsVerticesWithinTheirCellsLowersTheLargestError
   for (uint32_t s = 0; s < b.vertex_count(); ++s)
     EXPECT_LE(nearest[s], 0.5 * shortest[s] * (1 + 1e-9)) << "vertex " << s;
 }
+
+TEST(VoronoiDual, AStripOneCellWideMissesItsDualEdgesAndAsksForSites) {
+  // A 40 x 2 strip with sites on its centre line every 4 units: each cell spans the width, so
+  // neighbouring cells share Voronoi edges from boundary to boundary and no dual triangle.
+  SurfaceMesh strip;
+  const int nx = 40, ny = 2;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i)
+      strip.positions.insert(strip.positions.end(), {double(i), double(j), 0.0});
+  auto id = [&](int i, int j) { return uint32_t(j * (nx + 1) + i); };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      strip.triangles.insert(strip.triangles.end(),
+                             {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+  const std::vector<MetricTensor> metric(strip.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});
+  const MetricGraph g = build_metric_graph(strip, metric, {});
+  FarthestPointSampler s(g);
+  std::vector<uint32_t> sites;
+  for (int i = 2; i < nx; i += 4)
+    sites.push_back(id(i, 1));
+  s.reset(sites);
+  const VoronoiDual d = voronoi_dual(strip, g, s.owner(), s.distance(), s.sites());
+  EXPECT_TRUE(d.triangles.empty());
+  EXPECT_EQ(d.missing_dual_edges, sites.size() - 1);
+  EXPECT_FALSE(d.manifold());
+}

@@ -153,6 +153,18 @@ TEST(RealFiles, ATexturedGltfBoxRemeshesIntoOneClosedCubeKeepingItsTexture) {
   EXPECT_GT(checked, 1000u);
 }
 
+TEST(RealFiles, ManyPartsRemeshWithEachPartsTopology) {
+  // ClearCoatTest: 54 open parts once welded, some a strip one cell wide at 5000 vertices
+  // (where the dual used to miss a piece and split a part in two).
+  const Mesh coat = Mesh::read(test::assimp_gltf("ClearCoat-glTF/ClearCoatTest.gltf"));
+  RunResult r = engine().run("remesh.enet", "{}", {&coat});
+  ASSERT_EQ(r.status, DELONE_OK) << r.message;
+  const nlohmann::json rep = report_of(r)["remesh"];
+  EXPECT_EQ(rep["topology_after"]["components"], rep["topology_before"]["components"]);
+  EXPECT_EQ(rep["topology_after"]["boundary_loops"], rep["topology_before"]["boundary_loops"]);
+  EXPECT_TRUE(rep["guarantees_hold"].get<bool>());
+}
+
 TEST(RealFiles, ACadAssemblyIsRepairedOrRefusedWithWhatIsWrong) {
   const Mesh engine_glb = Mesh::read(test::assimp_gltf("2CylinderEngine-glTF-Binary/2CylinderEngine.glb"));
   RunResult r = engine().run("mesh.repair", "{}", {&engine_glb});
@@ -170,16 +182,17 @@ TEST(RealFiles, ACadAssemblyIsRepairedOrRefusedWithWhatIsWrong) {
 }
 
 TEST(RealFiles, AResultMissingItsGuaranteesFailsUnlessABestEffortIsAsked) {
-  // 144 components, some smaller than a Voronoi cell at 5000 vertices: the dual cannot keep
-  // the input's topology, so nothing is written; allow_partial writes it and says so.
-  const Mesh coat = Mesh::read(test::assimp_gltf("ClearCoat-glTF/ClearCoatTest.gltf"));
-  RunResult r = engine().run("remesh.enet", "{}", {&coat});
+  // 300 sites on the genus-3 elephant with the dual's repairs off: the dual cannot keep the
+  // input's topology, so nothing is written; allow_partial writes it and says so.
+  const Mesh elephant = Mesh::read(test::mesh_path("elephant.off"));
+  const std::string params = R"({"vertices": 300, "repair_rounds": 0)";
+  RunResult r = engine().run("remesh.enet", params + "}", {&elephant});
   EXPECT_EQ(r.status, DELONE_ERROR_OPERATION_FAILED);
   EXPECT_FALSE(r.has_output);
   EXPECT_NE(r.message.find("nothing was written (allow_partial=true writes it anyway)"), std::string::npos)
       << r.message;
   std::vector<std::string> warnings;
-  r = engine().run("remesh.enet", R"({"allow_partial": true})", {&coat}, {},
+  r = engine().run("remesh.enet", params + R"(, "allow_partial": true})", {&elephant}, {},
                    [&](delone_log_level level, const char* m) {
                      if (level == DELONE_LOG_WARNING) warnings.push_back(m);
                    });

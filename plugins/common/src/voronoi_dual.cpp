@@ -25,6 +25,7 @@ VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph,
   for (size_t v = 0; v < n; ++v)
     if (owner[v] < ns) ++euler[owner[v]];
   std::vector<uint64_t> boundary_dual; // dual edges along the fine mesh's boundary
+  std::vector<uint64_t> adjacent;      // pairs of cells sharing a fine edge (Voronoi edges)
   for (uint32_t a = 0; a < n; ++a)
     for (uint32_t e = graph.offset[a]; e < graph.offset[a + 1]; ++e) {
       const uint32_t b = graph.target[e];
@@ -32,12 +33,15 @@ VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph,
       if (owner[a] == owner[b] && owner[a] < ns) {
         pieces.unite(a, b);
         --euler[owner[a]];
-      } else if (graph.edge_boundary[e] && owner[a] < ns && owner[b] < ns) {
-        boundary_dual.push_back(key(owner[a], owner[b]));
+      } else if (owner[a] < ns && owner[b] < ns) {
+        adjacent.push_back(key(owner[a], owner[b]));
+        if (graph.edge_boundary[e]) boundary_dual.push_back(key(owner[a], owner[b]));
       }
     }
   std::sort(boundary_dual.begin(), boundary_dual.end());
   boundary_dual.erase(std::unique(boundary_dual.begin(), boundary_dual.end()), boundary_dual.end());
+  std::sort(adjacent.begin(), adjacent.end());
+  adjacent.erase(std::unique(adjacent.begin(), adjacent.end()), adjacent.end());
 
   std::vector<std::array<uint32_t, 3>> tris;
   for (size_t t = 0; t < nt; ++t) {
@@ -106,6 +110,22 @@ VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph,
       if (!bad_cell[a] && !bad_cell[b]) bad_cell[radius[a] >= radius[b] ? a : b] = 1;
     }
     i = j;
+  }
+
+  // Voronoi edges without a dual edge: a Voronoi edge ends at Voronoi vertices (dual
+  // triangles) unless it closes on itself or runs from boundary to boundary across a strip one
+  // cell wide; there the dual misses a piece of the surface and splits its component in two.
+  {
+    std::vector<uint64_t> dual_edges;
+    dual_edges.reserve(directed.size());
+    for (const auto& [k, sign] : directed)
+      if (dual_edges.empty() || dual_edges.back() != k) dual_edges.push_back(k);
+    for (const uint64_t k : adjacent) {
+      if (std::binary_search(dual_edges.begin(), dual_edges.end(), k)) continue;
+      ++d.missing_dual_edges;
+      const uint32_t a = uint32_t(k >> 32), b = uint32_t(k & 0xffffffffu);
+      if (!bad_cell[a] && !bad_cell[b]) bad_cell[radius[a] >= radius[b] ? a : b] = 1;
+    }
   }
 
   // Vertex links: the triangles around each site form one fan.
