@@ -10,8 +10,9 @@ _COMPONENT = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 51
 _COUNT = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
 
 
-def write_glb(path, positions, triangles):
-    """positions: (n, 3) float32 in world space; triangles: (m, 3) uint32 (m may be 0)."""
+def write_glb(path, positions, triangles, texcoords=None):
+    """positions: (n, 3) float32 in world space; triangles: (m, 3) uint32 (m may be 0);
+    texcoords: (n, 2) float32 in glTF's convention, or None."""
     positions = np.ascontiguousarray(positions, dtype=np.float32).reshape(-1, 3)
     triangles = np.ascontiguousarray(triangles, dtype=np.uint32).reshape(-1, 3)
     pos_bytes, idx_bytes = positions.tobytes(), triangles.tobytes()
@@ -20,11 +21,20 @@ def write_glb(path, positions, triangles):
                   "min": positions.min(axis=0).tolist() if len(positions) else [0, 0, 0],
                   "max": positions.max(axis=0).tolist() if len(positions) else [0, 0, 0]}]
     primitive = {"attributes": {"POSITION": 0}, "mode": 4 if len(triangles) else 0}
+    binary = pos_bytes
     if len(triangles):
-        views.append({"buffer": 0, "byteOffset": len(pos_bytes), "byteLength": len(idx_bytes), "target": 34963})
-        accessors.append({"bufferView": 1, "componentType": 5125, "count": triangles.size, "type": "SCALAR"})
-        primitive["indices"] = 1
-    binary = pos_bytes + idx_bytes
+        views.append({"buffer": 0, "byteOffset": len(binary), "byteLength": len(idx_bytes), "target": 34963})
+        accessors.append({"bufferView": len(views) - 1, "componentType": 5125, "count": triangles.size,
+                          "type": "SCALAR"})
+        primitive["indices"] = len(accessors) - 1
+        binary += idx_bytes
+    if texcoords is not None:
+        uv_bytes = np.ascontiguousarray(texcoords, dtype=np.float32).reshape(-1, 2).tobytes()
+        views.append({"buffer": 0, "byteOffset": len(binary), "byteLength": len(uv_bytes), "target": 34962})
+        accessors.append({"bufferView": len(views) - 1, "componentType": 5126, "count": len(positions),
+                          "type": "VEC2"})
+        primitive["attributes"]["TEXCOORD_0"] = len(accessors) - 1
+        binary += uv_bytes
     doc = {"asset": {"version": "2.0", "generator": "Delone for Blender"}, "buffers": [{"byteLength": len(binary)}],
            "bufferViews": views, "accessors": accessors, "meshes": [{"primitives": [primitive]}],
            "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}], "scene": 0}

@@ -72,7 +72,10 @@ class _DeloneRun:
         paths = []
         for i, o in enumerate(inputs):
             path = os.path.join(self._tmp, f"input{i}.glb")
-            gltf_exchange.write_glb(path, *mesh_io.evaluated_world_mesh(context, o))
+            # UVs go to the operations that carry attributes onto their output (those that
+            # repair their input, which welds the UV seams); the others see the mesh as it is.
+            carries = "repair" in op["schema"].get("properties", {})
+            gltf_exchange.write_glb(path, *mesh_io.evaluated_world_mesh(context, o, with_uvs=carries))
             paths.append(path)
         self._output = os.path.join(self._tmp, "output.glb") if op["produces_mesh"] else ""
         self._report = os.path.join(self._tmp, "report.json")

@@ -24,6 +24,7 @@ bool same_values(const std::vector<CarriedAttribute>& attributes, uint32_t a, ui
 struct Charts {
   std::vector<uint32_t> of_triangle;
   std::vector<uint32_t> across; // corner-edge -> corner-edge, kNoSource on boundaries
+  std::vector<uint8_t> joined;  // per corner-edge: not a seam (both ends agree)
   size_t count = 0;
 };
 
@@ -67,11 +68,14 @@ Charts find_charts(const std::vector<CarriedAttribute>& attributes, const Repair
   const size_t nt = m.triangle_count();
   Charts charts;
   charts.across = edges_across(m);
+  charts.joined.assign(charts.across.size(), 0);
   UnionFind sets(nt);
   for_corners_across(m, charts.across, [&](uint32_t e0, uint32_t o0, uint32_t e1, uint32_t o1) {
     if (same_values(attributes, ref.corner_source[e0], ref.corner_source[o0]) &&
-        same_values(attributes, ref.corner_source[e1], ref.corner_source[o1]))
+        same_values(attributes, ref.corner_source[e1], ref.corner_source[o1])) {
       sets.unite(e0 / 3, o0 / 3);
+      charts.joined[e0] = 1, charts.joined[charts.across[e0]] = 1;
+    }
   });
   std::unordered_map<uint32_t, uint32_t> number;
   charts.of_triangle.resize(nt);
@@ -101,24 +105,25 @@ Vec3 barycentric(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   return {1 - v - w, v, w};
 }
 
-// The triangle of `chart` nearest to p, searched outward from `start` over a few rings.
-uint32_t nearest_in_chart(const RepairedMesh& ref, const Charts& charts, uint32_t start, uint32_t chart,
-                          const Vec3& p) {
-  if (charts.of_triangle[start] == chart) return start;
+// The input triangle a face's corner takes its values from: the nearest to p among the few
+// rings reached from the face's own triangle without crossing a seam (a chart can touch
+// itself across one, as a cube's cross-shaped unwrap does). Ties (p on an edge between
+// faces) go to the triangle reached first, on the face's side.
+uint32_t nearest_on_this_side(const RepairedMesh& ref, const Charts& charts, uint32_t start, const Vec3& p,
+                              double tie) {
   std::vector<uint32_t> queue{start};
   std::unordered_map<uint32_t, bool> seen{{start, true}};
   uint32_t best = start;
   double best_d = 1e300;
-  for (size_t q = 0; q < queue.size() && queue.size() < 256; ++q) {
+  for (size_t q = 0; q < queue.size() && q < 64; ++q) {
     const uint32_t t = queue[q];
-    if (charts.of_triangle[t] == chart) {
-      const auto v = ref.mesh.triangle(t);
-      const double d = point_triangle_distance(p, ref.mesh.vertex(v[0]), ref.mesh.vertex(v[1]), ref.mesh.vertex(v[2]));
-      if (d < best_d) best_d = d, best = t;
-    }
+    const auto v = ref.mesh.triangle(t);
+    const double d = point_triangle_distance(p, ref.mesh.vertex(v[0]), ref.mesh.vertex(v[1]), ref.mesh.vertex(v[2]));
+    if (d < best_d - tie) best_d = d, best = t;
+    if (best_d <= tie) break; // on the surface, on this side
     for (int k = 0; k < 3; ++k) {
       const uint32_t o = charts.across[3 * t + k];
-      if (o != kNoSource && seen.try_emplace(o / 3, true).second) queue.push_back(o / 3);
+      if (o != kNoSource && charts.joined[3 * t + k] && seen.try_emplace(o / 3, true).second) queue.push_back(o / 3);
     }
   }
   return best;
@@ -190,7 +195,7 @@ TransferredMesh transfer_attributes(const Host& host, const std::vector<CarriedA
   const Charts charts = find_charts(attributes, reference);
   r.charts = charts.count;
   OwnedMesh surface(host, host.create(reference.mesh));
-  // Each output face's chart, from its centre.
+  // The input triangle nearest each output face's centre and each output vertex.
   const size_t nf = output.triangle_count(), nv = output.vertex_count();
   std::vector<double> queries(3 * (nf + nv));
   for (size_t t = 0; t < nf; ++t) {
@@ -200,44 +205,72 @@ TransferredMesh transfer_attributes(const Host& host, const std::vector<CarriedA
   }
   std::copy(output.positions.begin(), output.positions.end(), queries.begin() + 3 * nf);
   const std::vector<delone_closest> hits = closest_points(host, surface.get(), queries);
-  std::vector<uint32_t> face_chart(nf);
-  for (size_t t = 0; t < nf; ++t)
-    face_chart[t] = charts.of_triangle[hits[t].triangle];
-  // One copy of a vertex per fan of faces of one chart around it (faces of a chart joined
-  // through edges); the first keeps the vertex. Fans, not charts, so that no copy joins two
+  // Each corner's values, read on its face's side of any seam.
+  const double tie = 1e-9 * reference.mesh.diagonal();
+  std::vector<CarriedAttribute> corner_values;
+  for (const CarriedAttribute& a : attributes) {
+    CarriedAttribute o = a;
+    o.f.assign(a.scalar == DELONE_SCALAR_FLOAT32 ? 3 * nf * a.components : 0, 0.0f);
+    o.u.assign(a.scalar == DELONE_SCALAR_UINT32 ? 3 * nf * a.components : 0, 0u);
+    corner_values.push_back(std::move(o));
+  }
+  for (uint32_t c = 0; c < 3 * nf; ++c) {
+    const uint32_t v = output.triangles[c];
+    const Vec3 p = output.vertex(v);
+    interpolate(attributes, reference, nearest_on_this_side(reference, charts, hits[c / 3].triangle, p, tie), p,
+                corner_values, c);
+  }
+  auto agree = [&](uint32_t a, uint32_t b) {
+    for (const CarriedAttribute& x : corner_values)
+      for (uint32_t k = 0; k < x.components; ++k) {
+        if (x.scalar == DELONE_SCALAR_UINT32) {
+          if (x.u[a * x.components + k] != x.u[b * x.components + k]) return false;
+          continue;
+        }
+        const float u = x.f[a * x.components + k], w = x.f[b * x.components + k];
+        if (std::abs(u - w) > 1e-5f * (1 + std::max(std::abs(u), std::abs(w)))) return false;
+      }
+    return true;
+  };
+  // One copy of a vertex per fan of corners joined across edges whose two ends agree; the
+  // first keeps the vertex. An edge is shared or a seam at both ends, so no copy pinches two
   // fans at a point and the output stays a 2-manifold in its own indexing.
   UnionFind corners(3 * nf);
   for_corners_across(output, edges_across(output), [&](uint32_t e0, uint32_t o0, uint32_t e1, uint32_t o1) {
-    if (face_chart[e0 / 3] == face_chart[o0 / 3]) corners.unite(e0, o0), corners.unite(e1, o1);
+    if (agree(e0, o0) && agree(e1, o1)) corners.unite(e0, o0), corners.unite(e1, o1);
   });
-  std::vector<uint32_t> vertex_chart(nv, kNoSource), vertex_group(nv, kNoSource);
+  std::vector<uint32_t> vertex_group(nv, kNoSource), value_corner(nv, kNoSource);
   std::unordered_map<uint32_t, uint32_t> copies;
   for (uint32_t c = 0; c < 3 * nf; ++c) {
-    const uint32_t v = output.triangles[c], chart = face_chart[c / 3], group = corners.find(c);
-    if (vertex_group[v] == kNoSource) vertex_group[v] = group, vertex_chart[v] = chart;
+    const uint32_t v = output.triangles[c], group = corners.find(c);
+    if (vertex_group[v] == kNoSource) vertex_group[v] = group, value_corner[v] = group;
     if (vertex_group[v] == group) continue;
     auto [it, added] = copies.try_emplace(group, static_cast<uint32_t>(r.origin.size()));
     if (added) {
       r.origin.push_back(v);
-      vertex_chart.push_back(chart);
+      value_corner.push_back(group);
       for (int k = 0; k < 3; ++k)
         r.mesh.positions.push_back(output.positions[3 * v + k]);
     }
     r.mesh.triangles[c] = it->second;
   }
   r.seam_copies = copies.size();
-  for (const CarriedAttribute& a : attributes) {
+  for (const CarriedAttribute& a : corner_values) {
     CarriedAttribute o = a;
-    o.f.assign(a.scalar == DELONE_SCALAR_FLOAT32 ? r.origin.size() * a.components : 0, 0.0f);
-    o.u.assign(a.scalar == DELONE_SCALAR_UINT32 ? r.origin.size() * a.components : 0, 0u);
+    const size_t n = r.origin.size() * a.components;
+    o.f.assign(a.scalar == DELONE_SCALAR_FLOAT32 ? n : 0, 0.0f);
+    o.u.assign(a.scalar == DELONE_SCALAR_UINT32 ? n : 0, 0u);
+    for (size_t v = 0; v < r.origin.size(); ++v) {
+      const uint32_t c = value_corner[v];
+      if (c == kNoSource) continue; // a vertex no face uses
+      for (uint32_t k = 0; k < a.components; ++k) {
+        if (a.scalar == DELONE_SCALAR_FLOAT32)
+          o.f[v * a.components + k] = a.f[c * a.components + k];
+        else
+          o.u[v * a.components + k] = a.u[c * a.components + k];
+      }
+    }
     r.attributes.push_back(std::move(o));
-  }
-  for (size_t v = 0; v < r.origin.size(); ++v) {
-    const uint32_t u = r.origin[v];
-    const delone_closest& hit = hits[nf + u];
-    const Vec3 p = output.vertex(u);
-    const uint32_t chart = vertex_chart[v] == kNoSource ? charts.of_triangle[hit.triangle] : vertex_chart[v];
-    interpolate(attributes, reference, nearest_in_chart(reference, charts, hit.triangle, chart, p), p, r.attributes, v);
   }
   return r;
 }

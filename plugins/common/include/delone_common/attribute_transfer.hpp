@@ -1,10 +1,11 @@
 // Carrying an input's vertex attributes (TEXCOORD_0, COLOR_0, custom `_` ones) onto a new
-// mesh of the same surface: each output vertex takes the values at its closest input point
-// (the engine's oracle), interpolated in the input triangle there; uint32 labels take the
-// nearest corner's. Attribute seams (a welded input vertex whose sides differ, as glTF writes
-// UV seams) are kept: the input is cut into charts where its corners disagree, each output
-// face is given the chart of its centre, and an output vertex shared by faces of several
-// charts is split into one copy per chart, each with that chart's values.
+// mesh of the same surface: each output face corner takes the values at its vertex's closest
+// input point (the engine's oracle), interpolated in the input triangle there; uint32 labels
+// take the nearest corner's. Attribute seams (a welded input vertex whose sides differ, as
+// glTF writes UV seams) are kept: a corner reads its values on its own face's side of any
+// seam (searched from the input triangle nearest the face's centre without crossing one), and
+// an output vertex whose corners then disagree is split into one copy per fan of agreeing
+// corners.
 #pragma once
 
 #include <delone_common/mesh_repair.hpp>
