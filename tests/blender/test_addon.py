@@ -143,6 +143,14 @@ def main():
     # face has the UV-to-area ratio of the cube face it lies on (the map is affine per face).
     bpy.ops.mesh.primitive_cube_add(size=2.0)
     cube = bpy.context.active_object
+    textured = bpy.data.materials.new("checker")
+    textured.use_nodes = True
+    image = bpy.data.images.new("checker", 64, 64)
+    image.generated_type = "UV_GRID"
+    node = textured.node_tree.nodes.new("ShaderNodeTexImage")
+    node.image = image
+    textured.node_tree.links.new(node.outputs["Color"], textured.node_tree.nodes["Principled BSDF"].inputs["Base Color"])
+    cube.data.materials.append(textured)
     def uv_ratios(me):
         uv = me.uv_layers.active.data
         out = []
@@ -166,6 +174,8 @@ def main():
           json.dumps(rep["remesh"]["attributes"]))
     after = uv_ratios(cube.data)
     worst = max(abs(r / before[key] - 1) for key, r, _ in after)
+    check("the textured material stays", [m.name for m in cube.data.materials] == ["checker"],
+          str([m.name for m in cube.data.materials]))
     check("texture still maps on every face", len(after) > 1000 and worst < 1e-3, f"{len(after)} faces, worst {worst:.2e}")
 
     # surface.mesh: an icosphere remeshed by restricted Delaunay refinement (mesh domain),

@@ -114,6 +114,10 @@ class _DeloneRun:
             if self._output:
                 result = gltf_exchange.read_glb(self._output)
                 me = mesh_io.build_mesh(f"{obj.data.name}.{op['id'].split('.')[-1]}", result, obj.matrix_world)
+                # The input's materials stay on the result (a remeshed textured model still shows
+                # its texture, its UVs carried by the engine); every new face takes the first.
+                for material in obj.data.materials:
+                    me.materials.append(material)
                 prefs = preferences.get(context)
                 if prefs is not None and prefs.new_object:
                     target = bpy.data.objects.new(f"{obj.name} {op['title']}", me)
