@@ -4,6 +4,7 @@ add_library(delone_formats STATIC
   src/atomic_file.cpp
   src/gltf_reader.cpp
   src/gltf_writer.cpp
+  src/gltf_look.cpp
   src/obj_io.cpp
   src/off_io.cpp
   src/ply_io.cpp

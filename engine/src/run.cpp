@@ -121,6 +121,9 @@ DELONE_API delone_status delone_run(delone_engine engine, const char* op_id, con
     if (op->desc.flags & DELONE_OP_PRODUCES_MESH) {
       if (!produced) fail(DELONE_ERROR_INTERNAL, "operation '" + std::string(op_id) + "' returned no mesh");
       produced->data.validate("output of '" + std::string(op_id) + "'");
+      // A result of a glTF input keeps its look (materials, textures), so a remeshed textured
+      // model still shows its texture where its UVs were carried.
+      if (!produced->data.look && input_count > 0) produced->data.look = inputs[0]->data.look;
     }
   });
   const std::string message = status == DELONE_OK ? "" : delone_last_error();

@@ -3,6 +3,8 @@
 #include <delone_formats/error.hpp>
 #include <delone_formats/mesh_io.hpp>
 
+#include "gltf_look.hpp"
+
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
@@ -160,6 +162,8 @@ struct Collected {
   MeshData points;
   // Attributes are kept only if every primitive of the kind has them.
   bool first_tri = true, first_point = true;
+  int material = -1;            // of the first triangle primitive that has one
+  std::set<int> materials_used; // by triangle primitives
 };
 
 void append_primitive(const Reader& reader, const tinygltf::Primitive& prim, const Eigen::Matrix4d& transform,
@@ -214,6 +218,10 @@ void append_primitive(const Reader& reader, const tinygltf::Primitive& prim, con
     }
   }
 
+  if (is_tris && prim.material >= 0) {
+    if (out.material < 0) out.material = prim.material;
+    out.materials_used.insert(prim.material);
+  }
   MeshData& m = is_points ? out.points : out.tris;
   bool& first = is_points ? out.first_point : out.first_tri;
   const uint32_t base = static_cast<uint32_t>(m.vertex_count());
@@ -473,6 +481,7 @@ MeshData read_gltf(const std::string& path, bool binary, const ReadOptions& opti
   if (!out.tris.triangles.empty()) {
     if (out.points.vertex_count())
       warnings.push_back("POINTS primitives skipped: the file also has triangles");
+    out.tris.look = read_gltf_look(model, path, out.material, out.materials_used.size(), warnings);
     return std::move(out.tris);
   }
   if (out.points.vertex_count()) return std::move(out.points);

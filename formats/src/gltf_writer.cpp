@@ -3,6 +3,8 @@
 #include <delone_formats/error.hpp>
 #include <delone_formats/mesh_io.hpp>
 
+#include "gltf_look.hpp"
+
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
@@ -195,6 +197,21 @@ tinygltf::Model build(const MeshData& mesh) {
     prim.extras = tinygltf::Value(extras);
   }
 
+  if (mesh.look) {
+    // The look of the glTF the mesh came from: its materials, textures, samplers and images
+    // (bytes into this file's buffer), the primitive on the first triangle material.
+    const GltfLook& look = *mesh.look;
+    b.model.materials = look.materials;
+    b.model.textures = look.textures;
+    b.model.samplers = look.samplers;
+    for (size_t i = 0; i < look.images.size(); ++i) {
+      tinygltf::Image image = look.images[i];
+      if (!look.bytes[i].empty()) image.bufferView = b.add_view(look.bytes[i].data(), look.bytes[i].size(), 0);
+      b.model.images.push_back(std::move(image));
+    }
+    b.model.extensionsUsed = look.extensions_used;
+    prim.material = look.material;
+  }
   tinygltf::Mesh m;
   m.primitives.push_back(prim);
   b.model.meshes.push_back(m);

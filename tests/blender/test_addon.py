@@ -12,7 +12,7 @@ import addon_utils
 import bpy
 
 argv = sys.argv[sys.argv.index("--") + 1:]
-ZIP, ARMADILLO, TEST_PLUGINS = argv[0], argv[1], argv[2]
+ZIP, ARMADILLO, TEST_PLUGINS, REMESHED_TEXTURED_GLB = argv[0], argv[1], argv[2], argv[3]
 passed, failed = 0, 0
 
 
@@ -262,6 +262,18 @@ def main():
                  lambda: bpy.ops.mesh.delone_normals_estimate(method="faces", orientation="outward"),
                  "orientation 'outward' needs a closed triangle mesh; the input is open")
     check("failed run leaves the mesh", grid.data.name == before)
+
+    # A textured glTF remeshed by the CLI opens in Blender's own importer with its texture:
+    # the material, its image and the carried UVs.
+    import numpy
+    numpy.bool = bool  # Blender 3.4's importer on Debian's numpy 1.24 (HOSTS.md)
+    bpy.ops.import_scene.gltf(filepath=REMESHED_TEXTURED_GLB)
+    box = [o for o in bpy.context.selected_objects if o.type == "MESH"][0]
+    images = [n.image for m in box.data.materials if m and m.use_nodes for n in m.node_tree.nodes
+              if n.type == "TEX_IMAGE" and n.image is not None]
+    check("remeshed textured glTF imports with its texture", len(images) == 1 and images[0].size[0] > 0 and
+          box.data.uv_layers.active is not None and len(box.data.polygons) > 1000,
+          f"{len(images)} images, uv {box.data.uv_layers.active}, {len(box.data.polygons)} faces")
 
     # A missing engine: a clear error, and the operations go away until it is found again.
     prefs.engine_path = "/nonexistent/delone"

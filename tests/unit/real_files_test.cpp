@@ -223,3 +223,35 @@ TEST(RealFiles, ARunPastItsTimeLimitStopsAndWritesNothing) {
 }
 
 } // namespace
+
+namespace {
+
+// The JSON chunk and the bytes of the first image of a .glb.
+std::pair<nlohmann::json, std::string> glb_json_and_image(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  uint32_t json_len = 0;
+  std::memcpy(&json_len, bytes.data() + 12, 4);
+  const nlohmann::json doc = nlohmann::json::parse(bytes.substr(20, json_len));
+  const size_t bin = 20 + json_len + 8;
+  const auto& view = doc.at("bufferViews").at(doc.at("images").at(0).at("bufferView").get<size_t>());
+  return {doc, bytes.substr(bin + view.value("byteOffset", size_t(0)), view.at("byteLength").get<size_t>())};
+}
+
+TEST(RealFiles, AResultOfATexturedGltfKeepsItsMaterialAndImage) {
+  const std::string in = test::assimp_gltf("BoxTextured-glTF-Binary/BoxTextured.glb");
+  const Mesh box = Mesh::read(in);
+  RunResult r = engine().run("remesh.enet", R"({"vertices": 600})", {&box});
+  ASSERT_EQ(r.status, DELONE_OK) << r.message;
+  const std::string out = test::scratch("box_textured_enet.glb");
+  r.output.write(out);
+  const auto [doc_in, image_in] = glb_json_and_image(in);
+  const auto [doc, image] = glb_json_and_image(out);
+  EXPECT_EQ(doc.at("materials"), doc_in.at("materials"));
+  EXPECT_EQ(doc.at("meshes").at(0).at("primitives").at(0).at("material"), 0);
+  EXPECT_TRUE(doc.at("meshes").at(0).at("primitives").at(0).at("attributes").contains("TEXCOORD_0"));
+  EXPECT_EQ(image, image_in); // the PNG, byte for byte
+  EXPECT_EQ(image.substr(1, 3), "PNG");
+}
+
+} // namespace

@@ -219,7 +219,7 @@ TEST_F(Oracle, RaysWithinTheirRange) {
   EXPECT_NEAR(h[0].t, 1.0, 1e-3);
   EXPECT_NEAR(h[1].t, 2.0, 1e-3);
   EXPECT_EQ(h[2].triangle, UINT32_MAX);
-  const MeshData points{{0, 0, 0}, {}, {}};
+  const MeshData points{{0, 0, 0}, {}, {}, {}};
   EXPECT_THROW(SurfaceOracle(device, points), delone::Error);
 }
 

@@ -4,6 +4,7 @@
 #include <delone/delone.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,10 +21,16 @@ struct Attribute {
   size_t count() const { return (scalar == DELONE_SCALAR_FLOAT32 ? f.size() : u.size()) / components; }
 };
 
+// A glTF file's look (materials, textures, samplers, images) kept with a mesh read from it,
+// so that a glTF written from that mesh, or from a result computed from it, still shows its
+// texture. Opaque outside the glTF reader and writer.
+struct GltfLook;
+
 struct MeshData {
   std::vector<double> positions;   // 3 per vertex
   std::vector<uint32_t> triangles; // 3 per triangle
   std::vector<Attribute> attributes;
+  std::shared_ptr<const GltfLook> look; // null unless read from a glTF with a material
 
   size_t vertex_count() const { return positions.size() / 3; }
   size_t triangle_count() const { return triangles.size() / 3; }
