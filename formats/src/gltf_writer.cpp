@@ -200,16 +200,30 @@ tinygltf::Model build(const MeshData& mesh) {
   if (mesh.look) {
     // The look of the glTF the mesh came from: its materials, textures, samplers and images
     // (bytes into this file's buffer), the primitive on the first triangle material.
+    // Textures need texture coordinates: only TEXCOORD_0 travels, so every texture reads it;
+    // without it the materials keep their factors and lose their textures.
     const GltfLook& look = *mesh.look;
+    const bool uvs = prim.attributes.count("TEXCOORD_0") > 0;
     b.model.materials = look.materials;
-    b.model.textures = look.textures;
-    b.model.samplers = look.samplers;
-    for (size_t i = 0; i < look.images.size(); ++i) {
-      tinygltf::Image image = look.images[i];
-      if (!look.bytes[i].empty()) image.bufferView = b.add_view(look.bytes[i].data(), look.bytes[i].size(), 0);
-      b.model.images.push_back(std::move(image));
+    for (tinygltf::Material& material : b.model.materials) {
+      tinygltf::PbrMetallicRoughness& pbr = material.pbrMetallicRoughness;
+      for (auto* info : {&pbr.baseColorTexture, &pbr.metallicRoughnessTexture, &material.emissiveTexture})
+        uvs ? void(info->texCoord = 0) : void(*info = tinygltf::TextureInfo());
+      uvs ? void(material.normalTexture.texCoord = 0) : void(material.normalTexture = tinygltf::NormalTextureInfo());
+      uvs ? void(material.occlusionTexture.texCoord = 0)
+          : void(material.occlusionTexture = tinygltf::OcclusionTextureInfo());
+      if (!uvs) material.extensions.clear(); // their textures too
     }
-    b.model.extensionsUsed = look.extensions_used;
+    if (uvs) {
+      b.model.textures = look.textures;
+      b.model.samplers = look.samplers;
+      for (size_t i = 0; i < look.images.size(); ++i) {
+        tinygltf::Image image = look.images[i];
+        if (!look.bytes[i].empty()) image.bufferView = b.add_view(look.bytes[i].data(), look.bytes[i].size(), 0);
+        b.model.images.push_back(std::move(image));
+      }
+      b.model.extensionsUsed = look.extensions_used;
+    }
     prim.material = look.material;
   }
   tinygltf::Mesh m;

@@ -26,6 +26,7 @@ struct AngleRepairStats {
   size_t flips = 0, moves = 0, collapses = 0, splits = 0;
   size_t remaining = 0;     // triangles still under min_angle
   size_t corner_exempt = 0; // under it at a corner where two kept curves meet at a smaller angle
+  bool reverted = false;    // undone: it changed the mesh's topology (see build_enet)
 };
 
 // out: the mesh (its vertex s at fine vertex sites[s]); owner: the site index of each fine

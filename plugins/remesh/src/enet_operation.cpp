@@ -172,6 +172,10 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
                         std::to_string(r.repair_rounds) +
                         " repair rounds; raise vertices, resolution or repair_rounds");
 
+    if (r.angle_repair.reverted)
+      host.log(DELONE_LOG_WARNING, "remesh.enet: the small-angle repair was undone (it changed the topology, on parts "
+                                   "thinner than a cell); " + std::to_string(r.angle_repair.remaining) +
+                                   " triangles stay under min_angle");
     // The input's UVs, colours and custom attributes, seams split (the Embree oracle finds
     // each vertex's closest input point).
     const TransferredMesh carried =
@@ -211,7 +215,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
           {"collapses", r.angle_repair.collapses},
           {"splits", r.angle_repair.splits},
           {"remaining", r.angle_repair.remaining},
-          {"corner_exempt", r.angle_repair.corner_exempt}}},
+          {"corner_exempt", r.angle_repair.corner_exempt},
+          {"reverted", r.angle_repair.reverted}}},
         {"vertex_fit",
          {{"moved", r.fit.moved},
           {"relocated", r.fit.relocated},

@@ -511,7 +511,25 @@ EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_e
     stage("angles", 0);
     AngleRepairOptions ao;
     ao.min_angle = o.min_angle;
+    // The repair's local moves are checked one by one; its result is checked whole as well:
+    // on parts thinner than a cell (CAD assemblies) its collapses could pinch or join parts,
+    // and a smaller angle is a better answer than a surface of another topology.
+    const SurfaceMesh mesh_before = r.mesh;
+    const std::vector<uint32_t> sites_before = r.sites, owner_before = r.owner;
+    const Topology before = compute_topology(r.mesh);
     r.angle_repair = repair_small_angles(r.mesh, r.sites, r.owner, r.fine.mesh, r.graph, fixed, ao);
+    const Topology after = compute_topology(r.mesh);
+    if (after.manifold() != before.manifold() || after.components != before.components ||
+        after.boundary_loops != before.boundary_loops || after.euler != before.euler) {
+      r.mesh = mesh_before, r.sites = sites_before, r.owner = owner_before;
+      r.angle_repair = AngleRepairStats{};
+      r.angle_repair.reverted = true;
+      for (size_t t = 0; t < r.mesh.triangle_count(); ++t) {
+        const auto v = r.mesh.triangle(t);
+        const auto a = triangle_angles(r.mesh.vertex(v[0]), r.mesh.vertex(v[1]), r.mesh.vertex(v[2]));
+        r.angle_repair.remaining += *std::min_element(a.begin(), a.end()) < o.min_angle;
+      }
+    }
   }
   if (r.angle_repair.moves > 0 || r.angle_repair.collapses > 0) {
     // The exact cells again, for the radii reported: only those of sites that moved, are new
