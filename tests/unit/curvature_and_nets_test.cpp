@@ -572,3 +572,20 @@ TEST(VoronoiDual, AStripOneCellWideMissesItsDualEdgesAndAsksForSites) {
   EXPECT_EQ(d.missing_dual_edges, sites.size() - 1);
   EXPECT_FALSE(d.manifold());
 }
+
+TEST(VoronoiDual, ABoundaryLoopMetByFewerThanThreeCellsAsksForASite) {
+  // A square with one or two sites: the dual cannot keep its boundary (no triangle), and each
+  // round adds the loop's vertex farthest from its site; three sites meet it.
+  const SurfaceMesh square = to_surface(test::grid(12));
+  const std::vector<MetricTensor> metric(square.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});
+  const MetricGraph g = build_metric_graph(square, metric, {});
+  FarthestPointSampler s(g);
+  s.insert(0);
+  for (int round = 0; round < 2; ++round) {
+    const VoronoiDual d = voronoi_dual(square, g, s.owner(), s.distance(), s.sites());
+    EXPECT_EQ(d.thin_boundary_loops, 1u) << "round " << round;
+    ASSERT_FALSE(d.repairs.empty());
+    s.insert(d.repairs.back());
+  }
+  EXPECT_EQ(voronoi_dual(square, g, s.owner(), s.distance(), s.sites()).thin_boundary_loops, 0u);
+}

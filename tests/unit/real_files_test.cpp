@@ -175,6 +175,14 @@ TEST(RealFiles, ACadAssemblyIsRepairedOrRefusedWithWhatIsWrong) {
   EXPECT_TRUE(rep["topology"]["manifold"].get<bool>());
   EXPECT_TRUE(rep["topology"]["consistently_oriented"].get<bool>());
   EXPECT_EQ(r.output.triangle_count(), rep["output"]["triangles"].get<size_t>());
+  // Remeshed with the topology of its 96 parts: 962 boundary loops (holes smaller than a cell
+  // get three sites each) and genus 157.
+  r = engine().run("remesh.enet", "{}", {&engine_glb});
+  ASSERT_EQ(r.status, DELONE_OK) << r.message;
+  const nlohmann::json remeshed = report_of(r)["remesh"];
+  EXPECT_EQ(remeshed["topology_after"]["components"], 96);
+  EXPECT_EQ(remeshed["topology_after"]["boundary_loops"], 962);
+  EXPECT_EQ(remeshed["topology_after"]["genus"], remeshed["topology_before"]["genus"]);
   r = engine().run("remesh.enet", R"({"repair": "none"})", {&engine_glb});
   EXPECT_EQ(r.status, DELONE_ERROR_BAD_INPUT);
   EXPECT_EQ(r.message, "remesh.enet: the input is not a clean 2-manifold (11154 faces with a repeated vertex, "

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <numeric>
+#include <unordered_map>
 
 namespace delone {
 namespace {
@@ -126,6 +127,32 @@ VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph,
       const uint32_t a = uint32_t(k >> 32), b = uint32_t(k & 0xffffffffu);
       if (!bad_cell[a] && !bad_cell[b]) bad_cell[radius[a] >= radius[b] ? a : b] = 1;
     }
+  }
+
+  // Boundary loops met by fewer than three cells: the dual cannot keep such a hole (two sites
+  // on it make one dual edge, one site none), so its vertex farthest from its site is added.
+  {
+    UnionFind loops(n);
+    std::vector<uint8_t> on_boundary(n, 0);
+    for (uint32_t a = 0; a < n; ++a)
+      for (uint32_t e = graph.offset[a]; e < graph.offset[a + 1]; ++e)
+        if (graph.edge_boundary[e]) loops.unite(a, graph.target[e]), on_boundary[a] = on_boundary[graph.target[e]] = 1;
+    struct Loop {
+      uint32_t owners[3] = {0xffffffffu, 0xffffffffu, 0xffffffffu};
+      uint32_t count = 0, farthest = 0xffffffffu;
+    };
+    std::unordered_map<uint32_t, Loop> seen;
+    for (uint32_t v = 0; v < n; ++v) {
+      if (!on_boundary[v] || owner[v] >= ns) continue;
+      Loop& l = seen[loops.find(v)];
+      if (l.count < 3 && std::find(l.owners, l.owners + l.count, owner[v]) == l.owners + l.count) l.owners[l.count++] = owner[v];
+      if (l.farthest == 0xffffffffu || distance[v] > distance[l.farthest]) l.farthest = v;
+    }
+    for (const auto& [root, l] : seen)
+      if (l.count < 3 && l.farthest != 0xffffffffu && distance[l.farthest] > 0) {
+        ++d.thin_boundary_loops;
+        d.repairs.push_back(l.farthest);
+      }
   }
 
   // Vertex links: the triangles around each site form one fan.

@@ -1,8 +1,8 @@
 // The triangulation dual to a Voronoi diagram sampled on a fine mesh (each fine vertex
 // labelled with its nearest site), and the checks that make it a 2-manifold: orphans (cells
 // in several pieces), cells that are not disks, edges with other than two triangles (one on a
-// boundary), vertices whose triangles are not a single fan, and adjacent cells with no dual
-// edge between them.
+// boundary), vertices whose triangles are not a single fan, adjacent cells with no dual edge
+// between them, and boundary loops too few cells meet to keep the hole.
 #pragma once
 
 #include <delone_common/farthest_point_sampling.hpp>
@@ -20,6 +20,7 @@ struct VoronoiDual {
   size_t non_manifold_vertices = 0;
   size_t lonely_sites = 0; // sites with no triangle
   size_t missing_dual_edges = 0; // pairs of adjacent cells with no dual edge between them
+  size_t thin_boundary_loops = 0; // boundary loops met by fewer than three cells
   // Fine vertices whose insertion as sites repairs the above: for each offending cell (or
   // orphan piece) its farthest vertex from its site. Empty when the dual is a 2-manifold.
   std::vector<uint32_t> repairs;
