@@ -63,7 +63,8 @@ int main(int argc, char** argv) {
     CGAL::Surface_mesh<K::Point_3> mesh;
     PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
     std::vector<std::vector<CGAL::Surface_mesh<K::Point_3>::Vertex_index>> copies;
-    cgal_split = PMP::duplicate_non_manifold_vertices(mesh, CGAL::parameters::output_iterator(std::back_inserter(copies)));
+    cgal_split = PMP::duplicate_non_manifold_vertices(
+        mesh, CGAL::parameters::output_iterator(std::back_inserter(copies)));
     theirs.push_back(seconds(t0, now()));
     cgal_vertices = mesh.number_of_vertices(), cgal_faces = mesh.number_of_faces();
   }
@@ -72,14 +73,16 @@ int main(int argc, char** argv) {
   const double a = ours[ours.size() / 2], b = theirs[theirs.size() / 2];
   std::printf("input: %zu vertices, %zu triangles%s\n", soup.vertex_count(), soup.triangle_count(),
               make_soup ? " (soup)" : "");
-  std::printf("delone repair_mesh: %.3f s (median of %d); %zu vertices, %zu triangles; welded %zu, repeated %zu, "
-              "zero-area %zu, duplicates %zu, non-manifold edges %zu, split %zu, flipped %zu\n",
-              a, repeats, r.mesh.vertex_count(), r.mesh.triangle_count(), r.counts.welded_vertices,
-              r.counts.repeated_vertex_faces, r.counts.zero_area_faces, r.counts.duplicate_faces,
-              r.counts.non_manifold_edges, r.counts.split_vertices, r.counts.flipped_faces);
+  std::printf(
+      "delone repair_mesh: %.3f s (median of %d); %zu vertices, %zu triangles; welded %zu, repeated %zu, "
+      "zero-area %zu, duplicates %zu, non-manifold edges %zu, split %zu, flipped %zu\n",
+      a, repeats, r.mesh.vertex_count(), r.mesh.triangle_count(), r.counts.welded_vertices,
+      r.counts.repeated_vertex_faces, r.counts.zero_area_faces, r.counts.duplicate_faces,
+      r.counts.non_manifold_edges, r.counts.split_vertices, r.counts.flipped_faces);
   std::printf("cgal pmp soup repair: %.3f s (median of %d); %zu vertices, %zu triangles; oriented %s, "
               "non-manifold vertices duplicated %zu\n",
-              b, repeats, cgal_vertices, cgal_faces, cgal_oriented ? "yes" : "no (points duplicated)", cgal_split);
+              b, repeats, cgal_vertices, cgal_faces, cgal_oriented ? "yes" : "no (points duplicated)",
+              cgal_split);
   std::printf("ratio: delone is %.2fx faster\n", b / a);
   return 0;
 }

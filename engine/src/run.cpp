@@ -110,9 +110,10 @@ DELONE_API delone_status delone_run(delone_engine engine, const char* op_id, con
                                       "') failed with an unknown exception");
     }
     if (ctx.timed_out)
-      fail(DELONE_ERROR_OPERATION_FAILED, "operation '" + std::string(op_id) + "' stopped at its time limit of " +
-                                              nlohmann::json(ctx.time_limit).dump() + " s (in stage '" + ctx.stage +
-                                              "'); nothing was written; raise time_limit");
+      fail(DELONE_ERROR_OPERATION_FAILED, "operation '" + std::string(op_id) +
+                                              "' stopped at its time limit of " +
+                                              nlohmann::json(ctx.time_limit).dump() + " s (in stage '" +
+                                              ctx.stage + "'); nothing was written; raise time_limit");
     if (ctx.cancelled || s == DELONE_ERROR_CANCELLED)
       fail(DELONE_ERROR_CANCELLED, "operation '" + std::string(op_id) + "' was cancelled");
     if (s != DELONE_OK)

@@ -26,7 +26,8 @@ int ctx_progress(delone_context* ctx, double fraction, const char* stage) {
   if (ctx_cancelled(ctx)) return 1;
   fraction = std::clamp(fraction, 0.0, 1.0);
   if (ctx->time_limit > 0 &&
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx->start).count() > ctx->time_limit) {
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx->start).count() >
+          ctx->time_limit) {
     ctx->timed_out = true;
     ctx->cancelled = true;
     return 1;

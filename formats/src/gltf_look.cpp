@@ -36,8 +36,9 @@ void collect_extensions(const tinygltf::ExtensionMap& extensions, std::set<std::
 
 } // namespace
 
-std::shared_ptr<const GltfLook> read_gltf_look(const tinygltf::Model& model, const std::string& path, int material,
-                                               size_t materials_used, std::vector<std::string>& warnings) {
+std::shared_ptr<const GltfLook> read_gltf_look(const tinygltf::Model& model, const std::string& path,
+                                               int material, size_t materials_used,
+                                               std::vector<std::string>& warnings) {
   if (material < 0 || material >= static_cast<int>(model.materials.size())) return nullptr;
   auto look = std::make_shared<GltfLook>();
   look->materials = model.materials;
@@ -45,8 +46,9 @@ std::shared_ptr<const GltfLook> read_gltf_look(const tinygltf::Model& model, con
   look->samplers = model.samplers;
   look->material = material;
   if (materials_used > 1)
-    warnings.push_back("the file's triangles use " + std::to_string(materials_used) +
-                       " materials; results written as glTF take the first (per-face materials are not carried)");
+    warnings.push_back(
+        "the file's triangles use " + std::to_string(materials_used) +
+        " materials; results written as glTF take the first (per-face materials are not carried)");
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   for (const tinygltf::Image& source : model.images) {
     tinygltf::Image image;
@@ -67,7 +69,8 @@ std::shared_ptr<const GltfLook> read_gltf_look(const tinygltf::Model& model, con
       std::ifstream in(folder / uri_decoded(source.uri), std::ios::binary);
       if (in) bytes.assign(std::istreambuf_iterator<char>(in), {});
       if (image.mimeType.empty()) image.mimeType = mime_of(source.uri);
-      if (!in) warnings.push_back("image '" + source.uri + "' cannot be read; results written as glTF lack it");
+      if (!in)
+        warnings.push_back("image '" + source.uri + "' cannot be read; results written as glTF lack it");
     }
     look->images.push_back(std::move(image));
     look->bytes.push_back(std::move(bytes));
@@ -76,8 +79,9 @@ std::shared_ptr<const GltfLook> read_gltf_look(const tinygltf::Model& model, con
   for (const tinygltf::Material& m : model.materials) {
     collect_extensions(m.extensions, used);
     for (const tinygltf::ExtensionMap* e :
-         {&m.pbrMetallicRoughness.baseColorTexture.extensions, &m.pbrMetallicRoughness.metallicRoughnessTexture.extensions,
-          &m.normalTexture.extensions, &m.occlusionTexture.extensions, &m.emissiveTexture.extensions})
+         {&m.pbrMetallicRoughness.baseColorTexture.extensions,
+          &m.pbrMetallicRoughness.metallicRoughnessTexture.extensions, &m.normalTexture.extensions,
+          &m.occlusionTexture.extensions, &m.emissiveTexture.extensions})
       collect_extensions(*e, used);
   }
   for (const tinygltf::Texture& t : model.textures)

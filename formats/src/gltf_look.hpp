@@ -15,10 +15,10 @@ struct GltfLook {
   std::vector<tinygltf::Material> materials;
   std::vector<tinygltf::Texture> textures;
   std::vector<tinygltf::Sampler> samplers;
-  std::vector<tinygltf::Image> images;             // uri (data URIs only) or bytes below
-  std::vector<std::vector<unsigned char>> bytes;    // per image: encoded bytes, or empty
-  std::vector<std::string> extensions_used;         // those the materials and textures use
-  int material = 0;                                 // the one the written primitive takes
+  std::vector<tinygltf::Image> images;           // uri (data URIs only) or bytes below
+  std::vector<std::vector<unsigned char>> bytes; // per image: encoded bytes, or empty
+  std::vector<std::string> extensions_used;      // those the materials and textures use
+  int material = 0;                              // the one the written primitive takes
 };
 
 // The look of `model` (read from `path`), or null without materials. Image bytes are copied

@@ -209,7 +209,8 @@ tinygltf::Model build(const MeshData& mesh) {
       tinygltf::PbrMetallicRoughness& pbr = material.pbrMetallicRoughness;
       for (auto* info : {&pbr.baseColorTexture, &pbr.metallicRoughnessTexture, &material.emissiveTexture})
         uvs ? void(info->texCoord = 0) : void(*info = tinygltf::TextureInfo());
-      uvs ? void(material.normalTexture.texCoord = 0) : void(material.normalTexture = tinygltf::NormalTextureInfo());
+      uvs ? void(material.normalTexture.texCoord = 0)
+          : void(material.normalTexture = tinygltf::NormalTextureInfo());
       uvs ? void(material.occlusionTexture.texCoord = 0)
           : void(material.occlusionTexture = tinygltf::OcclusionTextureInfo());
       if (!uvs) material.extensions.clear(); // their textures too
@@ -219,7 +220,8 @@ tinygltf::Model build(const MeshData& mesh) {
       b.model.samplers = look.samplers;
       for (size_t i = 0; i < look.images.size(); ++i) {
         tinygltf::Image image = look.images[i];
-        if (!look.bytes[i].empty()) image.bufferView = b.add_view(look.bytes[i].data(), look.bytes[i].size(), 0);
+        if (!look.bytes[i].empty())
+          image.bufferView = b.add_view(look.bytes[i].data(), look.bytes[i].size(), 0);
         b.model.images.push_back(std::move(image));
       }
       b.model.extensionsUsed = look.extensions_used;

@@ -134,7 +134,8 @@ MeshData read_obj(const std::string& path, std::vector<std::string>& warnings) {
                         std::to_string(vn.size() / 3));
       any_vt |= c.vt >= 0, any_vn |= c.vn >= 0;
     }
-  if (skipped_lines) warnings.push_back(std::to_string(skipped_lines) + " line, point or curve elements skipped");
+  if (skipped_lines)
+    warnings.push_back(std::to_string(skipped_lines) + " line, point or curve elements skipped");
   if (short_faces)
     warnings.push_back(std::to_string(short_faces) + " faces with fewer than 3 corners skipped");
 
@@ -150,8 +151,7 @@ MeshData read_obj(const std::string& path, std::vector<std::string>& warnings) {
   auto vertex_of = [&](const Corner& c) -> uint32_t {
     Corner& first = first_use[c.v];
     auto assign = [&](uint32_t id) {
-      if (any_vt && c.vt >= 0)
-        out_vt[2 * id] = vt[2 * c.vt], out_vt[2 * id + 1] = vt[2 * c.vt + 1];
+      if (any_vt && c.vt >= 0) out_vt[2 * id] = vt[2 * c.vt], out_vt[2 * id + 1] = vt[2 * c.vt + 1];
       if (any_vn && c.vn >= 0)
         for (int k = 0; k < 3; ++k)
           out_vn[3 * id + k] = vn[3 * c.vn + k];
@@ -188,12 +188,7 @@ MeshData read_obj(const std::string& path, std::vector<std::string>& warnings) {
 }
 
 void write_obj(const MeshData& mesh, const std::string& path) {
-  const Attribute* colour = mesh.find("COLOR_0", DELONE_DOMAIN_VERTEX);
-  if (colour && !is_colour(*colour)) colour = nullptr;
-  const Attribute* uv = mesh.find("TEXCOORD_0", DELONE_DOMAIN_VERTEX);
-  if (!is_float_vector(uv, 2)) uv = nullptr;
-  const Attribute* normal = mesh.find("NORMAL", DELONE_DOMAIN_VERTEX);
-  if (!is_float_vector(normal, 3)) normal = nullptr;
+  const auto [colour, uv, normal] = writable_channels(mesh);
   std::string out = "# written by Delone\n";
   char buf[160];
   const size_t n = mesh.vertex_count();

@@ -56,9 +56,10 @@ MeshData read_off(const std::string& path, std::vector<std::string>& warnings) {
                                      std::to_string(nf) + " faces, more than its " +
                                      std::to_string(text.size()) + " bytes can hold");
   auto truncated = [&](long long v, long long f) {
-    fail(DELONE_ERROR_BAD_INPUT, "off '" + path + "' is truncated: its header declares " + std::to_string(nv) +
-                                     " vertices and " + std::to_string(nf) + " faces, the file ends after " +
-                                     std::to_string(v) + " vertices and " + std::to_string(f) + " faces");
+    fail(DELONE_ERROR_BAD_INPUT, "off '" + path + "' is truncated: its header declares " +
+                                     std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                                     " faces, the file ends after " + std::to_string(v) + " vertices and " +
+                                     std::to_string(f) + " faces");
   };
   MeshData m;
   m.positions.reserve(3 * nv);
@@ -80,7 +81,8 @@ MeshData read_off(const std::string& path, std::vector<std::string>& warnings) {
       bad(lines.number(), "vertex " + std::to_string(i) + " has " + std::to_string(x.size()) +
                               " numbers, the header '" + header + "' needs " + std::to_string(need));
     for (int k = 0; k < 3; ++k)
-      if (!std::isfinite(x[k])) bad(lines.number(), "vertex " + std::to_string(i) + " has a non-finite coordinate");
+      if (!std::isfinite(x[k]))
+        bad(lines.number(), "vertex " + std::to_string(i) + " has a non-finite coordinate");
     m.positions.insert(m.positions.end(), x.begin(), x.begin() + 3);
     size_t at = 3;
     if (normal) {
@@ -97,8 +99,7 @@ MeshData read_off(const std::string& path, std::vector<std::string>& warnings) {
       }
       at += c;
     }
-    if (st)
-      uvs.insert(uvs.end(), {static_cast<float>(x[at]), static_cast<float>(x[at + 1])});
+    if (st) uvs.insert(uvs.end(), {static_cast<float>(x[at]), static_cast<float>(x[at + 1])});
   }
   std::vector<uint32_t> polygon;
   std::vector<float> face_colours;
@@ -109,16 +110,16 @@ MeshData read_off(const std::string& path, std::vector<std::string>& warnings) {
     long long n = 0;
     const std::string_view first = lines.token();
     if (!parse_integer(first, n) || n < 0)
-      bad(lines.number(), "face " + std::to_string(i) + " starts with '" + std::string(first) +
-                              "', not a corner count");
+      bad(lines.number(),
+          "face " + std::to_string(i) + " starts with '" + std::string(first) + "', not a corner count");
     polygon.clear();
     for (long long k = 0; k < n; ++k) {
       const std::string_view t = lines.token();
       long long id = 0;
       if (t.empty() && lines.offset() >= text.size()) truncated(nv, i);
       if (t.empty())
-        bad(lines.number(), "face " + std::to_string(i) + " declares " + std::to_string(n) + " corners, lists " +
-                                std::to_string(k));
+        bad(lines.number(), "face " + std::to_string(i) + " declares " + std::to_string(n) +
+                                " corners, lists " + std::to_string(k));
       if (!parse_integer(t, id)) bad(lines.number(), "'" + std::string(t) + "' is not a vertex index");
       if (id < 0 || id >= nv)
         bad(lines.number(), "face " + std::to_string(i) + " refers to vertex " + std::to_string(id) +
@@ -142,12 +143,15 @@ MeshData read_off(const std::string& path, std::vector<std::string>& warnings) {
           face_colours.push_back(static_cast<float>(value));
         }
   }
-  if (short_faces) warnings.push_back(std::to_string(short_faces) + " faces with fewer than 3 corners skipped");
+  if (short_faces)
+    warnings.push_back(std::to_string(short_faces) + " faces with fewer than 3 corners skipped");
   // Colours written as bytes (0..255) or as floats (0..1), the file's choice; alpha defaults to opaque.
   auto finish_colours = [](std::vector<float>& c, bool bytes) {
     for (size_t i = 0; i < c.size(); ++i) {
-      if (c[i] < 0) c[i] = 1.0f;
-      else if (bytes) c[i] /= 255.0f;
+      if (c[i] < 0)
+        c[i] = 1.0f;
+      else if (bytes)
+        c[i] /= 255.0f;
     }
   };
   if (normal) m.set(float_attribute("NORMAL", DELONE_DOMAIN_VERTEX, 3, std::move(normals)));
@@ -165,12 +169,7 @@ MeshData read_off(const std::string& path, std::vector<std::string>& warnings) {
 }
 
 void write_off(const MeshData& mesh, const std::string& path) {
-  const Attribute* colour = mesh.find("COLOR_0", DELONE_DOMAIN_VERTEX);
-  if (colour && !is_colour(*colour)) colour = nullptr;
-  const Attribute* uv = mesh.find("TEXCOORD_0", DELONE_DOMAIN_VERTEX);
-  if (!is_float_vector(uv, 2)) uv = nullptr;
-  const Attribute* normal = mesh.find("NORMAL", DELONE_DOMAIN_VERTEX);
-  if (!is_float_vector(normal, 3)) normal = nullptr;
+  const auto [colour, uv, normal] = writable_channels(mesh);
   const Attribute* face_colour = mesh.find("COLOR_0", DELONE_DOMAIN_FACE);
   if (face_colour && !is_colour(*face_colour)) face_colour = nullptr;
   std::string out = std::string(uv ? "ST" : "") + (colour ? "C" : "") + (normal ? "N" : "") + "OFF\n";
@@ -180,8 +179,8 @@ void write_off(const MeshData& mesh, const std::string& path) {
     const double* p = &mesh.positions[3 * i];
     int len = std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g", p[0], p[1], p[2]);
     if (normal)
-      len += std::snprintf(buf + len, sizeof buf - len, " %.9g %.9g %.9g", normal->f[3 * i], normal->f[3 * i + 1],
-                           normal->f[3 * i + 2]);
+      len += std::snprintf(buf + len, sizeof buf - len, " %.9g %.9g %.9g", normal->f[3 * i],
+                           normal->f[3 * i + 1], normal->f[3 * i + 2]);
     if (colour) {
       const float* c = &colour->f[colour->components * i];
       len += std::snprintf(buf + len, sizeof buf - len, " %.9g %.9g %.9g %.9g", c[0], c[1], c[2],

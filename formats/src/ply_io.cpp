@@ -21,10 +21,12 @@ enum class Type { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
 
 bool type_of(std::string_view name, Type& t) {
   static const std::pair<const char*, Type> names[] = {
-      {"char", Type::Int8},     {"int8", Type::Int8},       {"uchar", Type::UInt8},     {"uint8", Type::UInt8},
-      {"short", Type::Int16},   {"int16", Type::Int16},     {"ushort", Type::UInt16},   {"uint16", Type::UInt16},
-      {"int", Type::Int32},     {"int32", Type::Int32},     {"uint", Type::UInt32},     {"uint32", Type::UInt32},
-      {"float", Type::Float32}, {"float32", Type::Float32}, {"double", Type::Float64}, {"float64", Type::Float64}};
+      {"char", Type::Int8},      {"int8", Type::Int8},       {"uchar", Type::UInt8},
+      {"uint8", Type::UInt8},    {"short", Type::Int16},     {"int16", Type::Int16},
+      {"ushort", Type::UInt16},  {"uint16", Type::UInt16},   {"int", Type::Int32},
+      {"int32", Type::Int32},    {"uint", Type::UInt32},     {"uint32", Type::UInt32},
+      {"float", Type::Float32},  {"float32", Type::Float32}, {"double", Type::Float64},
+      {"float64", Type::Float64}};
   for (const auto& [n, type] : names)
     if (name == n) return t = type, true;
   return false;
@@ -33,13 +35,17 @@ bool type_of(std::string_view name, Type& t) {
 size_t size_of(Type t) {
   switch (t) {
   case Type::Int8:
-  case Type::UInt8: return 1;
+  case Type::UInt8:
+    return 1;
   case Type::Int16:
-  case Type::UInt16: return 2;
+  case Type::UInt16:
+    return 2;
   case Type::Int32:
   case Type::UInt32:
-  case Type::Float32: return 4;
-  case Type::Float64: return 8;
+  case Type::Float32:
+    return 4;
+  case Type::Float64:
+    return 8;
   }
   return 0;
 }
@@ -79,8 +85,9 @@ public:
         if (!lines_.next()) return false;
       const std::string_view token = lines_.token();
       if (!parse_number(token, out))
-        fail(DELONE_ERROR_BAD_INPUT, "ply '" + path_ + "' line " + std::to_string(line_base_ + lines_.number()) +
-                                         ": '" + std::string(token) + "' is not a number");
+        fail(DELONE_ERROR_BAD_INPUT, "ply '" + path_ + "' line " +
+                                         std::to_string(line_base_ + lines_.number()) + ": '" +
+                                         std::string(token) + "' is not a number");
       return true;
     }
     const size_t n = size_of(t);
@@ -92,14 +99,30 @@ public:
       for (size_t i = 0; i < n / 2; ++i)
         std::swap(b[i], b[n - 1 - i]);
     switch (t) {
-    case Type::Int8: out = static_cast<int8_t>(b[0]); break;
-    case Type::UInt8: out = b[0]; break;
-    case Type::Int16: out = load<int16_t>(b); break;
-    case Type::UInt16: out = load<uint16_t>(b); break;
-    case Type::Int32: out = load<int32_t>(b); break;
-    case Type::UInt32: out = load<uint32_t>(b); break;
-    case Type::Float32: out = load<float>(b); break;
-    case Type::Float64: out = load<double>(b); break;
+    case Type::Int8:
+      out = static_cast<int8_t>(b[0]);
+      break;
+    case Type::UInt8:
+      out = b[0];
+      break;
+    case Type::Int16:
+      out = load<int16_t>(b);
+      break;
+    case Type::UInt16:
+      out = load<uint16_t>(b);
+      break;
+    case Type::Int32:
+      out = load<int32_t>(b);
+      break;
+    case Type::UInt32:
+      out = load<uint32_t>(b);
+      break;
+    case Type::Float32:
+      out = load<float>(b);
+      break;
+    case Type::Float64:
+      out = load<double>(b);
+      break;
     }
     return true;
   }
@@ -127,13 +150,27 @@ struct Channel {
 };
 
 std::map<std::string, std::pair<std::string, uint32_t>> known_vertex_properties() {
-  return {{"nx", {"NORMAL", 0}},       {"ny", {"NORMAL", 1}},         {"nz", {"NORMAL", 2}},
-          {"red", {"COLOR_0", 0}},     {"green", {"COLOR_0", 1}},     {"blue", {"COLOR_0", 2}},
-          {"alpha", {"COLOR_0", 3}},   {"r", {"COLOR_0", 0}},         {"g", {"COLOR_0", 1}},
-          {"b", {"COLOR_0", 2}},       {"a", {"COLOR_0", 3}},         {"diffuse_red", {"COLOR_0", 0}},
-          {"diffuse_green", {"COLOR_0", 1}}, {"diffuse_blue", {"COLOR_0", 2}}, {"s", {"TEXCOORD_0", 0}},
-          {"t", {"TEXCOORD_0", 1}},    {"u", {"TEXCOORD_0", 0}},      {"v", {"TEXCOORD_0", 1}},
-          {"texture_u", {"TEXCOORD_0", 0}}, {"texture_v", {"TEXCOORD_0", 1}}, {"texture_s", {"TEXCOORD_0", 0}},
+  return {{"nx", {"NORMAL", 0}},
+          {"ny", {"NORMAL", 1}},
+          {"nz", {"NORMAL", 2}},
+          {"red", {"COLOR_0", 0}},
+          {"green", {"COLOR_0", 1}},
+          {"blue", {"COLOR_0", 2}},
+          {"alpha", {"COLOR_0", 3}},
+          {"r", {"COLOR_0", 0}},
+          {"g", {"COLOR_0", 1}},
+          {"b", {"COLOR_0", 2}},
+          {"a", {"COLOR_0", 3}},
+          {"diffuse_red", {"COLOR_0", 0}},
+          {"diffuse_green", {"COLOR_0", 1}},
+          {"diffuse_blue", {"COLOR_0", 2}},
+          {"s", {"TEXCOORD_0", 0}},
+          {"t", {"TEXCOORD_0", 1}},
+          {"u", {"TEXCOORD_0", 0}},
+          {"v", {"TEXCOORD_0", 1}},
+          {"texture_u", {"TEXCOORD_0", 0}},
+          {"texture_v", {"TEXCOORD_0", 1}},
+          {"texture_s", {"TEXCOORD_0", 0}},
           {"texture_t", {"TEXCOORD_0", 1}}};
 }
 
@@ -175,10 +212,14 @@ MeshData read_ply(const std::string& path, std::vector<std::string>& warnings) {
     if (key == "ply" || key == "comment" || key == "obj_info") continue;
     if (key == "format") {
       const std::string_view f = header.token();
-      if (f == "ascii") encoding = Encoding::Ascii;
-      else if (f == "binary_little_endian") encoding = Encoding::Little;
-      else if (f == "binary_big_endian") encoding = Encoding::Big;
-      else bad("unknown format '" + std::string(f) + "'");
+      if (f == "ascii")
+        encoding = Encoding::Ascii;
+      else if (f == "binary_little_endian")
+        encoding = Encoding::Little;
+      else if (f == "binary_big_endian")
+        encoding = Encoding::Big;
+      else
+        bad("unknown format '" + std::string(f) + "'");
       has_format = true;
     } else if (key == "element") {
       Element e;
@@ -288,19 +329,22 @@ MeshData read_ply(const std::string& path, std::vector<std::string>& warnings) {
         if (p.list) {
           double count = 0;
           if (!reader.read(p.count_type, count)) truncated(e.name, i);
-          if (count < 0 || count > 1e6) bad(e.name + " " + std::to_string(i) + " has a list of " +
-                                            std::to_string(count) + " entries");
+          if (count < 0 || count > 1e6)
+            bad(e.name + " " + std::to_string(i) + " has a list of " + std::to_string(count) + " entries");
           const bool corners = is_face && !have_polygon && p.name.rfind("vertex_ind", 0) == 0;
           for (long long j = 0; j < static_cast<long long>(count); ++j) {
             if (!reader.read(p.type, value)) truncated(e.name, i);
             if (!corners) continue;
             if (value < 0 || value >= static_cast<double>(m.vertex_count()))
-              bad("face " + std::to_string(i) + " refers to vertex " + std::to_string(static_cast<long long>(value)) +
-                  ", but there are " + std::to_string(m.vertex_count()) + " vertices");
+              bad("face " + std::to_string(i) + " refers to vertex " +
+                  std::to_string(static_cast<long long>(value)) + ", but there are " +
+                  std::to_string(m.vertex_count()) + " vertices");
             polygon.push_back(static_cast<uint32_t>(value));
           }
-          if (corners) have_polygon = true;
-          else if (i == 0) ++skipped_lists;
+          if (corners)
+            have_polygon = true;
+          else if (i == 0)
+            ++skipped_lists;
           continue;
         }
         if (!reader.read(p.type, value)) truncated(e.name, i);
@@ -341,7 +385,8 @@ MeshData read_ply(const std::string& path, std::vector<std::string>& warnings) {
   if (!seen_vertices) bad("no vertex element");
   if (m.positions.empty()) fail(DELONE_ERROR_BAD_INPUT, "ply '" + path + "' has no vertices");
   if (skipped_lists) warnings.push_back(std::to_string(skipped_lists) + " list properties skipped");
-  if (short_faces) warnings.push_back(std::to_string(short_faces) + " faces with fewer than 3 corners skipped");
+  if (short_faces)
+    warnings.push_back(std::to_string(short_faces) + " faces with fewer than 3 corners skipped");
   for (Gathered* g : {&vertex_attrs, &face_attrs})
     for (const std::string& name : g->order) {
       Attribute& a = g->attributes[name];
@@ -392,20 +437,26 @@ void values(std::string& out, bool ascii, const std::vector<Column>& columns, si
       for (uint32_t k = 0; k < 4; ++k) {
         const float f = k < a.components ? a.f[a.components * i + k] : 1.0f;
         const auto byte = static_cast<unsigned char>(std::clamp(std::lround(f * 255.0f), 0l, 255l));
-        if (ascii) out.append(buf, std::snprintf(buf, sizeof buf, " %u", unsigned(byte)));
-        else out.push_back(static_cast<char>(byte));
+        if (ascii)
+          out.append(buf, std::snprintf(buf, sizeof buf, " %u", unsigned(byte)));
+        else
+          out.push_back(static_cast<char>(byte));
       }
       continue;
     }
     for (uint32_t k = 0; k < a.components; ++k) {
       if (a.scalar == DELONE_SCALAR_UINT32) {
         const uint32_t u = a.u[a.components * i + k];
-        if (ascii) out.append(buf, std::snprintf(buf, sizeof buf, " %u", u));
-        else put(out, u);
+        if (ascii)
+          out.append(buf, std::snprintf(buf, sizeof buf, " %u", u));
+        else
+          put(out, u);
       } else {
         const float f = a.f[a.components * i + k];
-        if (ascii) out.append(buf, std::snprintf(buf, sizeof buf, " %.9g", f));
-        else put(out, f);
+        if (ascii)
+          out.append(buf, std::snprintf(buf, sizeof buf, " %.9g", f));
+        else
+          put(out, f);
       }
     }
   }
@@ -433,22 +484,27 @@ void write_ply(const MeshData& mesh, const std::string& path, bool ascii) {
                     "\nproperty double x\nproperty double y\nproperty double z\n";
   property_lines(out, vertex_columns);
   if (mesh.triangle_count()) {
-    out += "element face " + std::to_string(mesh.triangle_count()) + "\nproperty list uchar uint vertex_indices\n";
+    out += "element face " + std::to_string(mesh.triangle_count()) +
+           "\nproperty list uchar uint vertex_indices\n";
     property_lines(out, face_columns);
   }
   out += "end_header\n";
   char buf[96];
   for (size_t i = 0; i < mesh.vertex_count(); ++i) {
     const double* p = &mesh.positions[3 * i];
-    if (ascii) out.append(buf, std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g", p[0], p[1], p[2]));
-    else put(out, p[0]), put(out, p[1]), put(out, p[2]);
+    if (ascii)
+      out.append(buf, std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g", p[0], p[1], p[2]));
+    else
+      put(out, p[0]), put(out, p[1]), put(out, p[2]);
     values(out, ascii, vertex_columns, i);
     if (ascii) out.push_back('\n');
   }
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
     const uint32_t* v = &mesh.triangles[3 * t];
-    if (ascii) out.append(buf, std::snprintf(buf, sizeof buf, "3 %u %u %u", v[0], v[1], v[2]));
-    else out.push_back(3), put(out, v[0]), put(out, v[1]), put(out, v[2]);
+    if (ascii)
+      out.append(buf, std::snprintf(buf, sizeof buf, "3 %u %u %u", v[0], v[1], v[2]));
+    else
+      out.push_back(3), put(out, v[0]), put(out, v[1]), put(out, v[2]);
     values(out, ascii, face_columns, t);
     if (ascii) out.push_back('\n');
   }

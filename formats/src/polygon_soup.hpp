@@ -41,4 +41,23 @@ inline bool is_float_vector(const Attribute* a, uint32_t components) {
   return a && a->scalar == DELONE_SCALAR_FLOAT32 && a->components == components;
 }
 
+// The vertex attributes the text writers (OBJ, OFF) can store, null where absent or of
+// another shape.
+struct WritableChannels {
+  const Attribute* colour = nullptr; // COLOR_0, 3 or 4 floats
+  const Attribute* uv = nullptr;     // TEXCOORD_0, 2 floats
+  const Attribute* normal = nullptr; // NORMAL, 3 floats
+};
+
+inline WritableChannels writable_channels(const MeshData& mesh) {
+  WritableChannels c;
+  c.colour = mesh.find("COLOR_0", DELONE_DOMAIN_VERTEX);
+  if (c.colour && !is_colour(*c.colour)) c.colour = nullptr;
+  c.uv = mesh.find("TEXCOORD_0", DELONE_DOMAIN_VERTEX);
+  if (!is_float_vector(c.uv, 2)) c.uv = nullptr;
+  c.normal = mesh.find("NORMAL", DELONE_DOMAIN_VERTEX);
+  if (!is_float_vector(c.normal, 3)) c.normal = nullptr;
+  return c;
+}
+
 } // namespace delone

@@ -72,7 +72,8 @@ MeshData read_stl(const std::string& path, std::vector<std::string>&) {
   if (!ascii) {
     if (bytes.size() < 84)
       fail(DELONE_ERROR_BAD_INPUT, "stl '" + path + "' is neither ASCII STL nor binary STL (" +
-                                       std::to_string(bytes.size()) + " bytes, shorter than a binary header)");
+                                       std::to_string(bytes.size()) +
+                                       " bytes, shorter than a binary header)");
     if (bytes.size() < 84ull + 50ull * declared)
       fail(DELONE_ERROR_BAD_INPUT, "stl '" + path + "' is truncated: its header declares " +
                                        std::to_string(declared) + " triangles (" +
@@ -151,7 +152,8 @@ void write_stl(const MeshData& mesh, const std::string& path, bool ascii) {
     const double* a = &mesh.positions[3 * mesh.triangles[3 * t]];
     const double* b = &mesh.positions[3 * mesh.triangles[3 * t + 1]];
     const double* c = &mesh.positions[3 * mesh.triangles[3 * t + 2]];
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+                 v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
     double x[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
     const double len = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
     for (int k = 0; k < 3; ++k)
@@ -165,7 +167,8 @@ void write_stl(const MeshData& mesh, const std::string& path, bool ascii) {
     for (size_t t = 0; t < nt; ++t) {
       float n[3];
       normal_of(t, n);
-      out.append(buf, std::snprintf(buf, sizeof buf, "facet normal %.9g %.9g %.9g\nouter loop\n", n[0], n[1], n[2]));
+      out.append(
+          buf, std::snprintf(buf, sizeof buf, "facet normal %.9g %.9g %.9g\nouter loop\n", n[0], n[1], n[2]));
       for (int c = 0; c < 3; ++c) {
         const double* p = &mesh.positions[3 * mesh.triangles[3 * t + c]];
         out.append(buf, std::snprintf(buf, sizeof buf, "vertex %.9g %.9g %.9g\n", p[0], p[1], p[2]));
@@ -174,7 +177,8 @@ void write_stl(const MeshData& mesh, const std::string& path, bool ascii) {
     }
     out += "endsolid delone\n";
   } else {
-    if (nt > 0xFFFFFFFFull) fail(DELONE_ERROR_UNSUPPORTED, "'" + path + "': too many triangles for binary STL");
+    if (nt > 0xFFFFFFFFull)
+      fail(DELONE_ERROR_UNSUPPORTED, "'" + path + "': too many triangles for binary STL");
     out.assign(80, '\0');
     std::memcpy(out.data(), "binary STL written by Delone", 28);
     const uint32_t count = static_cast<uint32_t>(nt);

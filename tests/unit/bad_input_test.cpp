@@ -91,8 +91,11 @@ TEST(BadInput, TruncatedTextAndBinaryFiles) {
   const std::string off = write_file("trunc.off", bytes.substr(0, bytes.size() / 3));
   delone_mesh m = nullptr;
   EXPECT_EQ(delone_mesh_read(off.c_str(), nullptr, &m), DELONE_ERROR_BAD_INPUT);
-  EXPECT_EQ(std::string(delone_last_error()).rfind("off '" + off + "' is truncated: its header declares 26002 "
-                                                   "vertices and 52000 faces, the file ends after ", 0),
+  EXPECT_EQ(std::string(delone_last_error())
+                .rfind("off '" + off +
+                           "' is truncated: its header declares 26002 "
+                           "vertices and 52000 faces, the file ends after ",
+                       0),
             0u)
       << delone_last_error();
   const std::string stl = test::scratch("good.stl");

@@ -558,8 +558,8 @@ TEST(VoronoiDual, AStripOneCellWideMissesItsDualEdgesAndAsksForSites) {
   auto id = [&](int i, int j) { return uint32_t(j * (nx + 1) + i); };
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
-      strip.triangles.insert(strip.triangles.end(),
-                             {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      strip.triangles.insert(strip.triangles.end(), {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j),
+                                                     id(i + 1, j + 1), id(i, j + 1)});
   const std::vector<MetricTensor> metric(strip.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});
   const MetricGraph g = build_metric_graph(strip, metric, {});
   FarthestPointSampler s(g);

@@ -85,8 +85,11 @@ TEST(MeshRepair, AZeroAreaCapIsRemovedBySplittingTheTriangleAcrossItsLongEdge) {
   // sliver (0, 4, 1) filling the gap on one side: a T-junction closed by a zero-area triangle.
   SurfaceMesh m;
   m.positions = {0, 0, 0, 2, 0, 0, 1, 2, 0, 1, 1, 2, 1, 0, 0};
-  m.triangles = {0, 2, 1, /* bottom, split below */ 0, 4, 3, 4, 1, 3, /* front, split at 4 */
-                 1, 2, 3, 2, 0, 3};
+  m.triangles = {0, 2, 1, /* bottom, split below */ 0,
+                 4, 3, 4, 1,
+                 3, /* front, split at 4 */
+                 1, 2, 3, 2,
+                 0, 3};
   // Bottom triangle (0, 2, 1) uses edge 1-0; the front uses 0-4-1: the sliver (0, 1, 4) joins them.
   m.triangles.insert(m.triangles.end(), {0, 1, 4});
   const RepairedMesh r = repair_mesh(m, {});
@@ -165,7 +168,8 @@ TEST(MeshRepair, FillsAHoleUpToTheSizeAskedAndCountsTheRest) {
   holed.triangles.clear();
   for (size_t t = 0; t < m.triangle_count(); ++t) {
     const auto f = m.triangle(t);
-    if (f[0] != 0 && f[1] != 0 && f[2] != 0) holed.triangles.insert(holed.triangles.end(), f.begin(), f.end());
+    if (f[0] != 0 && f[1] != 0 && f[2] != 0)
+      holed.triangles.insert(holed.triangles.end(), f.begin(), f.end());
   }
   RepairOptions o;
   RepairedMesh r = repair_mesh(holed, o);

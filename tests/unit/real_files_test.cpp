@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -63,8 +63,9 @@ TEST(RealFiles, ObjFilesWithNonManifoldFacesAreReadWhole) {
 
 TEST(RealFiles, OffWithCommentsBeforeItsHeaderIsRead) {
   const std::string p = test::scratch("commented.off");
-  std::ofstream(p) << "# exported by a CAD tool\n# units: mm\nOFF\n# counts\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
-                      "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+  std::ofstream(p)
+      << "# exported by a CAD tool\n# units: mm\nOFF\n# counts\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+         "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
   const Mesh m = Mesh::read(p);
   EXPECT_EQ(m.vertex_count(), 4u);
   EXPECT_EQ(m.triangle_count(), 4u);
@@ -74,7 +75,8 @@ TEST(RealFiles, Gltf1IsNamedAsSuch) {
   const std::string p = kModels + "glTF/BoxTextured-glTF/BoxTextured.gltf";
   delone_mesh m = nullptr;
   EXPECT_EQ(delone_mesh_read(p.c_str(), nullptr, &m), DELONE_ERROR_UNSUPPORTED);
-  EXPECT_EQ(std::string(delone_last_error()), "glTF '" + p + "' is not glTF 2.0 (asset.version must be \"2.0\")");
+  EXPECT_EQ(std::string(delone_last_error()),
+            "glTF '" + p + "' is not glTF 2.0 (asset.version must be \"2.0\")");
 }
 
 TEST(RealFiles, UvsAndColoursSurviveEveryFormatThatHoldsThem) {
@@ -185,8 +187,9 @@ TEST(RealFiles, ACadAssemblyIsRepairedOrRefusedWithWhatIsWrong) {
   EXPECT_EQ(remeshed["topology_after"]["genus"], remeshed["topology_before"]["genus"]);
   r = engine().run("remesh.enet", R"({"repair": "none"})", {&engine_glb});
   EXPECT_EQ(r.status, DELONE_ERROR_BAD_INPUT);
-  EXPECT_EQ(r.message, "remesh.enet: the input is not a clean 2-manifold (11154 faces with a repeated vertex, "
-                       "11160 zero-area faces, 55 non-manifold vertices); set repair=auto or run mesh.repair");
+  EXPECT_EQ(r.message,
+            "remesh.enet: the input is not a clean 2-manifold (11154 faces with a repeated vertex, "
+            "11160 zero-area faces, 55 non-manifold vertices); set repair=auto or run mesh.repair");
 }
 
 TEST(RealFiles, AResultMissingItsGuaranteesFailsUnlessABestEffortIsAsked) {
@@ -226,7 +229,8 @@ TEST(RealFiles, ARunPastItsTimeLimitStopsAndWritesNothing) {
       << r.message;
   EXPECT_LT(took, 2.0);
   // Every geometry operation and mesh.repair offer the bound.
-  for (const char* op : {"remesh.enet", "surface.mesh", "normals.estimate", "mesh.repair", "measure.hausdorff"})
+  for (const char* op :
+       {"remesh.enet", "surface.mesh", "normals.estimate", "mesh.repair", "measure.hausdorff"})
     EXPECT_NE(engine().operation(op).schema_json.find("\"time_limit\""), std::string::npos) << op;
 }
 

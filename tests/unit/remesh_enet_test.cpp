@@ -264,8 +264,9 @@ TEST(RemeshEnet, BadInputIsRefusedWithAMessage) {
   fin.set_triangles({0, 1, 2, 1, 0, 3, 0, 1, 4});
   r = engine().run("remesh.enet", R"({"repair": "none"})", {&fin});
   EXPECT_EQ(r.status, DELONE_ERROR_BAD_INPUT);
-  EXPECT_EQ(r.message, "remesh.enet: the input is not a clean 2-manifold (1 non-manifold edges, 2 non-manifold "
-                       "vertices); set repair=auto or run mesh.repair");
+  EXPECT_EQ(r.message,
+            "remesh.enet: the input is not a clean 2-manifold (1 non-manifold edges, 2 non-manifold "
+            "vertices); set repair=auto or run mesh.repair");
 
   const Mesh sphere = test::to_mesh(test::icosphere(1, 3));
   r = engine().run("remesh.enet", R"({"vertices": 2})", {&sphere});

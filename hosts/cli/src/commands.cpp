@@ -235,14 +235,16 @@ int command_info(const Engine& engine, const std::string& file, bool json) {
     const nlohmann::json volume = q.value("volume", nlohmann::json());
     const bool manifold = t.value("manifold", false), closed = t.value("closed", false);
     const std::string genus_text = genus.is_number() ? genus.dump() : "undefined (not a manifold)";
-    const std::string volume_text =
-        volume.is_number() ? volume.dump() : closed && manifold ? "undefined (inconsistent winding)" : "undefined (not closed)";
+    const std::string volume_text = volume.is_number()   ? volume.dump()
+                                    : closed && manifold ? "undefined (inconsistent winding)"
+                                                         : "undefined (not closed)";
     std::printf("  topology  %s, %s, %ld component(s), %ld boundary loop(s), genus %s, euler %ld\n",
                 manifold ? "manifold" : "NON-MANIFOLD", closed ? "closed" : "open", t.value("components", 0L),
                 t.value("boundary_loops", 0L), genus_text.c_str(), t.value("euler_characteristic", 0L));
     if (!manifold)
-      std::printf("            %ld non-manifold edge(s), %ld non-manifold vertex(es); mesh.repair fixes them\n",
-                  t.value("non_manifold_edges", 0L), t.value("non_manifold_vertices", 0L));
+      std::printf(
+          "            %ld non-manifold edge(s), %ld non-manifold vertex(es); mesh.repair fixes them\n",
+          t.value("non_manifold_edges", 0L), t.value("non_manifold_vertices", 0L));
     std::printf("  angles    min %.2f, max %.2f degrees; area %g; volume %s\n", q.value("min_angle", 0.0),
                 q.value("max_angle", 0.0), q.value("area", 0.0), volume_text.c_str());
   } else if (quality != j.end() && quality->is_string()) {

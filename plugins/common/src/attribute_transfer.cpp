@@ -14,8 +14,9 @@ bool same_values(const std::vector<CarriedAttribute>& attributes, uint32_t a, ui
   if (a == kNoSource || b == kNoSource) return true; // a hole fill belongs to its surroundings
   for (const CarriedAttribute& c : attributes)
     for (uint32_t k = 0; k < c.components; ++k) {
-      const bool equal = c.scalar == DELONE_SCALAR_FLOAT32 ? c.f[a * c.components + k] == c.f[b * c.components + k]
-                                                           : c.u[a * c.components + k] == c.u[b * c.components + k];
+      const bool equal = c.scalar == DELONE_SCALAR_FLOAT32
+                             ? c.f[a * c.components + k] == c.f[b * c.components + k]
+                             : c.u[a * c.components + k] == c.u[b * c.components + k];
       if (!equal) return false;
     }
   return true;
@@ -44,7 +45,8 @@ std::vector<uint32_t> edges_across(const SurfaceMesh& m) {
   std::sort(edges.begin(), edges.end());
   std::vector<uint32_t> across(3 * nt, kNoSource);
   for (size_t i = 0; i + 1 < edges.size(); ++i) {
-    if (edges[i].first != edges[i + 1].first || (i + 2 < edges.size() && edges[i + 2].first == edges[i].first) ||
+    if (edges[i].first != edges[i + 1].first ||
+        (i + 2 < edges.size() && edges[i + 2].first == edges[i].first) ||
         (i > 0 && edges[i - 1].first == edges[i].first))
       continue;
     across[edges[i].second] = edges[i + 1].second, across[edges[i + 1].second] = edges[i].second;
@@ -53,7 +55,8 @@ std::vector<uint32_t> edges_across(const SurfaceMesh& m) {
 }
 
 // Calls join(corner, corner) for the two pairs of corners at the ends of each shared edge.
-template <class Join> void for_corners_across(const SurfaceMesh& m, const std::vector<uint32_t>& across, Join join) {
+template <class Join>
+void for_corners_across(const SurfaceMesh& m, const std::vector<uint32_t>& across, Join join) {
   for (uint32_t e = 0; e < across.size(); ++e) {
     const uint32_t o = across[e];
     if (o == kNoSource || o < e) continue;
@@ -80,12 +83,39 @@ Charts find_charts(const std::vector<CarriedAttribute>& attributes, const Repair
   std::unordered_map<uint32_t, uint32_t> number;
   charts.of_triangle.resize(nt);
   for (uint32_t t = 0; t < nt; ++t)
-    charts.of_triangle[t] = number.try_emplace(sets.find(t), static_cast<uint32_t>(number.size())).first->second;
+    charts.of_triangle[t] =
+        number.try_emplace(sets.find(t), static_cast<uint32_t>(number.size())).first->second;
   charts.count = number.size();
   return charts;
 }
 
-std::vector<delone_closest> closest_points(const Host& host, delone_mesh surface, const std::vector<double>& points) {
+// Attributes of `element.size()` elements, element i taking the values of `from`'s element
+// `element[i]` (zeros for kNoSource).
+std::vector<CarriedAttribute> pick(const std::vector<CarriedAttribute>& from,
+                                   const std::vector<uint32_t>& element) {
+  std::vector<CarriedAttribute> out;
+  for (const CarriedAttribute& a : from) {
+    CarriedAttribute o;
+    o.name = a.name, o.scalar = a.scalar, o.components = a.components;
+    const size_t n = element.size() * a.components;
+    o.f.assign(a.scalar == DELONE_SCALAR_FLOAT32 ? n : 0, 0.0f);
+    o.u.assign(a.scalar == DELONE_SCALAR_UINT32 ? n : 0, 0u);
+    for (size_t i = 0; i < element.size(); ++i) {
+      if (element[i] == kNoSource) continue;
+      for (uint32_t k = 0; k < a.components; ++k) {
+        if (a.scalar == DELONE_SCALAR_FLOAT32)
+          o.f[i * a.components + k] = a.f[element[i] * a.components + k];
+        else
+          o.u[i * a.components + k] = a.u[element[i] * a.components + k];
+      }
+    }
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+std::vector<delone_closest> closest_points(const Host& host, delone_mesh surface,
+                                           const std::vector<double>& points) {
   const delone_services& s = host.services();
   delone_oracle* oracle = nullptr;
   host.check(s.oracle_acquire(host.context(), surface, &oracle), "building the surface oracle");
@@ -118,12 +148,14 @@ uint32_t nearest_on_this_side(const RepairedMesh& ref, const Charts& charts, uin
   for (size_t q = 0; q < queue.size() && q < 64; ++q) {
     const uint32_t t = queue[q];
     const auto v = ref.mesh.triangle(t);
-    const double d = point_triangle_distance(p, ref.mesh.vertex(v[0]), ref.mesh.vertex(v[1]), ref.mesh.vertex(v[2]));
+    const double d =
+        point_triangle_distance(p, ref.mesh.vertex(v[0]), ref.mesh.vertex(v[1]), ref.mesh.vertex(v[2]));
     if (d < best_d - tie) best_d = d, best = t;
     if (best_d <= tie) break; // on the surface, on this side
     for (int k = 0; k < 3; ++k) {
       const uint32_t o = charts.across[3 * t + k];
-      if (o != kNoSource && charts.joined[3 * t + k] && seen.try_emplace(o / 3, true).second) queue.push_back(o / 3);
+      if (o != kNoSource && charts.joined[3 * t + k] && seen.try_emplace(o / 3, true).second)
+        queue.push_back(o / 3);
     }
   }
   return best;
@@ -132,9 +164,9 @@ uint32_t nearest_on_this_side(const RepairedMesh& ref, const Charts& charts, uin
 void interpolate(const std::vector<CarriedAttribute>& in, const RepairedMesh& ref, uint32_t t, const Vec3& p,
                  std::vector<CarriedAttribute>& out, size_t vertex) {
   const auto v = ref.mesh.triangle(t);
-  const Vec3 w = barycentric(closest_point_on_triangle(p, ref.mesh.vertex(v[0]), ref.mesh.vertex(v[1]),
-                                                       ref.mesh.vertex(v[2])),
-                             ref.mesh.vertex(v[0]), ref.mesh.vertex(v[1]), ref.mesh.vertex(v[2]));
+  const Vec3 w = barycentric(
+      closest_point_on_triangle(p, ref.mesh.vertex(v[0]), ref.mesh.vertex(v[1]), ref.mesh.vertex(v[2])),
+      ref.mesh.vertex(v[0]), ref.mesh.vertex(v[1]), ref.mesh.vertex(v[2]));
   uint32_t src[3];
   for (int k = 0; k < 3; ++k) {
     src[k] = ref.corner_source[3 * t + k];
@@ -177,7 +209,8 @@ std::vector<CarriedAttribute> read_carried_attributes(const Host& host, delone_m
       a.f.resize(info.count * a.components), data = a.f.data();
     else
       a.u.resize(info.count * a.components), data = a.u.data();
-    host.check(s.mesh_get_attribute(input, a.name.c_str(), DELONE_DOMAIN_VERTEX, data, info.count * a.components * 4),
+    host.check(s.mesh_get_attribute(input, a.name.c_str(), DELONE_DOMAIN_VERTEX, data,
+                                    info.count * a.components * 4),
                "reading attribute " + a.name);
     out.push_back(std::move(a));
   }
@@ -201,24 +234,20 @@ TransferredMesh transfer_attributes(const Host& host, const std::vector<CarriedA
   for (size_t t = 0; t < nf; ++t) {
     const auto v = output.triangle(t);
     for (int k = 0; k < 3; ++k)
-      queries[3 * t + k] = (output.positions[3 * v[0] + k] + output.positions[3 * v[1] + k] + output.positions[3 * v[2] + k]) / 3;
+      queries[3 * t + k] =
+          (output.positions[3 * v[0] + k] + output.positions[3 * v[1] + k] + output.positions[3 * v[2] + k]) /
+          3;
   }
   std::copy(output.positions.begin(), output.positions.end(), queries.begin() + 3 * nf);
   const std::vector<delone_closest> hits = closest_points(host, surface.get(), queries);
   // Each corner's values, read on its face's side of any seam.
   const double tie = 1e-9 * reference.mesh.diagonal();
-  std::vector<CarriedAttribute> corner_values;
-  for (const CarriedAttribute& a : attributes) {
-    CarriedAttribute o = a;
-    o.f.assign(a.scalar == DELONE_SCALAR_FLOAT32 ? 3 * nf * a.components : 0, 0.0f);
-    o.u.assign(a.scalar == DELONE_SCALAR_UINT32 ? 3 * nf * a.components : 0, 0u);
-    corner_values.push_back(std::move(o));
-  }
+  std::vector<CarriedAttribute> corner_values = pick(attributes, std::vector<uint32_t>(3 * nf, kNoSource));
   for (uint32_t c = 0; c < 3 * nf; ++c) {
     const uint32_t v = output.triangles[c];
     const Vec3 p = output.vertex(v);
-    interpolate(attributes, reference, nearest_on_this_side(reference, charts, hits[c / 3].triangle, p, tie), p,
-                corner_values, c);
+    interpolate(attributes, reference, nearest_on_this_side(reference, charts, hits[c / 3].triangle, p, tie),
+                p, corner_values, c);
   }
   auto agree = [&](uint32_t a, uint32_t b) {
     for (const CarriedAttribute& x : corner_values)
@@ -255,23 +284,7 @@ TransferredMesh transfer_attributes(const Host& host, const std::vector<CarriedA
     r.mesh.triangles[c] = it->second;
   }
   r.seam_copies = copies.size();
-  for (const CarriedAttribute& a : corner_values) {
-    CarriedAttribute o = a;
-    const size_t n = r.origin.size() * a.components;
-    o.f.assign(a.scalar == DELONE_SCALAR_FLOAT32 ? n : 0, 0.0f);
-    o.u.assign(a.scalar == DELONE_SCALAR_UINT32 ? n : 0, 0u);
-    for (size_t v = 0; v < r.origin.size(); ++v) {
-      const uint32_t c = value_corner[v];
-      if (c == kNoSource) continue; // a vertex no face uses
-      for (uint32_t k = 0; k < a.components; ++k) {
-        if (a.scalar == DELONE_SCALAR_FLOAT32)
-          o.f[v * a.components + k] = a.f[c * a.components + k];
-        else
-          o.u[v * a.components + k] = a.u[c * a.components + k];
-      }
-    }
-    r.attributes.push_back(std::move(o));
-  }
+  r.attributes = pick(corner_values, value_corner); // a vertex no face uses: zeros
   return r;
 }
 
@@ -306,29 +319,15 @@ TransferredMesh split_at_attribute_seams(const std::vector<CarriedAttribute>& at
     auto [it, added] = copy_of_group.try_emplace(group, static_cast<uint32_t>(r.origin.size()));
     if (added) {
       r.origin.push_back(v);
-      source.push_back(repaired.corner_source[group] != kNoSource ? repaired.corner_source[group] : source[v]);
+      source.push_back(repaired.corner_source[group] != kNoSource ? repaired.corner_source[group]
+                                                                  : source[v]);
       for (int k = 0; k < 3; ++k)
         r.mesh.positions.push_back(m.positions[3 * v + k]);
     }
     r.mesh.triangles[c] = it->second;
   }
   r.seam_copies = r.origin.size() - nv;
-  for (const CarriedAttribute& a : attributes) {
-    CarriedAttribute o = a;
-    const size_t n = r.origin.size() * a.components;
-    o.f.assign(a.scalar == DELONE_SCALAR_FLOAT32 ? n : 0, 0.0f);
-    o.u.assign(a.scalar == DELONE_SCALAR_UINT32 ? n : 0, 0u);
-    for (size_t v = 0; v < r.origin.size(); ++v) {
-      if (source[v] == kNoSource) continue; // a hole fill's own vertex: zeros
-      for (uint32_t k = 0; k < a.components; ++k) {
-        if (a.scalar == DELONE_SCALAR_FLOAT32)
-          o.f[v * a.components + k] = a.f[source[v] * a.components + k];
-        else
-          o.u[v * a.components + k] = a.u[source[v] * a.components + k];
-      }
-    }
-    r.attributes.push_back(std::move(o));
-  }
+  r.attributes = pick(attributes, source); // a hole fill's own vertex: zeros
   return r;
 }
 

@@ -73,7 +73,8 @@ std::string summary(const RepairCounts& c) {
 
 } // namespace
 
-RepairedMesh prepare_surface(const Host& host, delone_mesh input, const nlohmann::json& params, const std::string& op) {
+RepairedMesh prepare_surface(const Host& host, delone_mesh input, const nlohmann::json& params,
+                             const std::string& op) {
   SurfaceMesh mesh = host.read(input);
   if (mesh.triangle_count() == 0)
     throw PluginError(DELONE_ERROR_BAD_INPUT, op + " needs a triangle mesh; the input has no triangles");
@@ -93,10 +94,11 @@ RepairedMesh prepare_surface(const Host& host, delone_mesh input, const nlohmann
     add(zero_area, "zero-area faces");
     add(t.non_manifold_edges, "non-manifold edges");
     add(t.non_manifold_vertices, "non-manifold vertices");
-    if (!t.consistently_oriented) problems += (problems.empty() ? "" : ", ") + std::string("inconsistent winding");
+    if (!t.consistently_oriented)
+      problems += (problems.empty() ? "" : ", ") + std::string("inconsistent winding");
     if (!problems.empty())
-      throw PluginError(DELONE_ERROR_BAD_INPUT,
-                        op + ": the input is not a clean 2-manifold (" + problems + "); set repair=auto or run mesh.repair");
+      throw PluginError(DELONE_ERROR_BAD_INPUT, op + ": the input is not a clean 2-manifold (" + problems +
+                                                    "); set repair=auto or run mesh.repair");
     return as_given(std::move(mesh));
   }
   RepairedMesh r = repair_mesh(mesh, RepairOptions{});
@@ -114,7 +116,8 @@ void check_guarantee(const Host& host, const nlohmann::json& params, bool holds,
     host.log(DELONE_LOG_WARNING, problem + " (allow_partial: the output is written anyway)");
     return;
   }
-  throw PluginError(DELONE_ERROR_OPERATION_FAILED, problem + "; nothing was written (allow_partial=true writes it anyway)");
+  throw PluginError(DELONE_ERROR_OPERATION_FAILED,
+                    problem + "; nothing was written (allow_partial=true writes it anyway)");
 }
 
 } // namespace delone

@@ -42,9 +42,7 @@ struct Soup {
   std::vector<uint32_t> triangles, corner_source, face_source;
   std::vector<uint8_t> flipped; // per triangle, against its input winding (set by orientation)
   size_t triangle_count() const { return triangles.size() / 3; }
-  Kernel::Point_3 point(uint32_t v) const {
-    return {coordinate(v, 0), coordinate(v, 1), coordinate(v, 2)};
-  }
+  Kernel::Point_3 point(uint32_t v) const { return {coordinate(v, 0), coordinate(v, 1), coordinate(v, 2)}; }
   // Keeps the triangles whose flag is 0.
   void erase_flagged(const std::vector<uint8_t>& flag) {
     size_t out = 0;
@@ -225,7 +223,8 @@ void remove_zero_area_faces(Soup& s, RepairCounts& counts) {
       const uint32_t sx = s.corner_source[3 * across + kx], sy = s.corner_source[3 * across + (kx + 1) % 3],
                      sd = s.corner_source[3 * across + (kx + 2) % 3], sm = s.corner_source[3 * t + mid];
       g[0] = x, g[1] = m, g[2] = d;
-      s.corner_source[3 * across] = sx, s.corner_source[3 * across + 1] = sm, s.corner_source[3 * across + 2] = sd;
+      s.corner_source[3 * across] = sx, s.corner_source[3 * across + 1] = sm,
+                          s.corner_source[3 * across + 2] = sd;
       s.triangles.insert(s.triangles.end(), {m, y, d});
       s.corner_source.insert(s.corner_source.end(), {sm, sy, sd});
       s.face_source.push_back(s.face_source[across]);
@@ -450,9 +449,11 @@ void fill_holes(RepairedMesh& r, size_t max_edges, RepairCounts& counts) {
   Mesh m;
   const size_t nv = r.mesh.vertex_count();
   for (size_t v = 0; v < nv; ++v)
-    m.add_vertex(Kernel::Point_3(r.mesh.positions[3 * v], r.mesh.positions[3 * v + 1], r.mesh.positions[3 * v + 2]));
+    m.add_vertex(
+        Kernel::Point_3(r.mesh.positions[3 * v], r.mesh.positions[3 * v + 1], r.mesh.positions[3 * v + 2]));
   for (size_t t = 0; t < r.mesh.triangle_count(); ++t)
-    if (m.add_face(Mesh::Vertex_index(r.mesh.triangles[3 * t]), Mesh::Vertex_index(r.mesh.triangles[3 * t + 1]),
+    if (m.add_face(Mesh::Vertex_index(r.mesh.triangles[3 * t]),
+                   Mesh::Vertex_index(r.mesh.triangles[3 * t + 1]),
                    Mesh::Vertex_index(r.mesh.triangles[3 * t + 2])) == Mesh::null_face())
       return; // cannot happen after the splits; leave the holes rather than guess
   std::vector<Mesh::Halfedge_index> holes;
@@ -488,7 +489,8 @@ void fill_holes(RepairedMesh& r, size_t max_edges, RepairCounts& counts) {
   }
   // Fairing moved the fill's own vertices only; faces past the input's are the fill's.
   for (size_t f = r.mesh.triangle_count(); f < m.number_of_faces(); ++f) {
-    for (Mesh::Vertex_index v : CGAL::vertices_around_face(m.halfedge(Mesh::Face_index(static_cast<uint32_t>(f))), m)) {
+    for (Mesh::Vertex_index v :
+         CGAL::vertices_around_face(m.halfedge(Mesh::Face_index(static_cast<uint32_t>(f))), m)) {
       r.mesh.triangles.push_back(v.idx());
       r.corner_source.push_back(kNone);
     }
@@ -499,8 +501,9 @@ void fill_holes(RepairedMesh& r, size_t max_edges, RepairCounts& counts) {
 } // namespace
 
 bool RepairCounts::changed() const {
-  return welded_vertices || repeated_vertex_faces || zero_area_faces || duplicate_faces || non_manifold_edges ||
-         non_orientable_cuts || split_vertices || flipped_faces || unused_vertices || holes_filled;
+  return welded_vertices || repeated_vertex_faces || zero_area_faces || duplicate_faces ||
+         non_manifold_edges || non_orientable_cuts || split_vertices || flipped_faces || unused_vertices ||
+         holes_filled;
 }
 
 nlohmann::json RepairCounts::to_json() const {

@@ -136,7 +136,8 @@ VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph,
     std::vector<uint8_t> on_boundary(n, 0);
     for (uint32_t a = 0; a < n; ++a)
       for (uint32_t e = graph.offset[a]; e < graph.offset[a + 1]; ++e)
-        if (graph.edge_boundary[e]) loops.unite(a, graph.target[e]), on_boundary[a] = on_boundary[graph.target[e]] = 1;
+        if (graph.edge_boundary[e])
+          loops.unite(a, graph.target[e]), on_boundary[a] = on_boundary[graph.target[e]] = 1;
     struct Loop {
       uint32_t owners[3] = {0xffffffffu, 0xffffffffu, 0xffffffffu};
       uint32_t count = 0, farthest = 0xffffffffu;
@@ -145,7 +146,8 @@ VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph,
     for (uint32_t v = 0; v < n; ++v) {
       if (!on_boundary[v] || owner[v] >= ns) continue;
       Loop& l = seen[loops.find(v)];
-      if (l.count < 3 && std::find(l.owners, l.owners + l.count, owner[v]) == l.owners + l.count) l.owners[l.count++] = owner[v];
+      if (l.count < 3 && std::find(l.owners, l.owners + l.count, owner[v]) == l.owners + l.count)
+        l.owners[l.count++] = owner[v];
       if (l.farthest == 0xffffffffu || distance[v] > distance[l.farthest]) l.farthest = v;
     }
     for (const auto& [root, l] : seen)

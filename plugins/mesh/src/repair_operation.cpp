@@ -3,9 +3,9 @@
 #include "operations.hpp"
 
 #include <delone_common/attribute_transfer.hpp>
+#include <delone_common/input_repair.hpp>
 #include <delone_common/mesh_repair.hpp>
 #include <delone_common/mesh_topology.hpp>
-#include <delone_common/input_repair.hpp>
 #include <delone_common/plugin_host.hpp>
 
 #include <stdexcept>
@@ -48,7 +48,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     host.progress(0, "read");
     const SurfaceMesh input = host.read(inputs[0]);
     if (input.triangle_count() == 0)
-      throw PluginError(DELONE_ERROR_BAD_INPUT, "mesh.repair needs a triangle mesh; the input has no triangles");
+      throw PluginError(DELONE_ERROR_BAD_INPUT,
+                        "mesh.repair needs a triangle mesh; the input has no triangles");
     host.progress(0.05, "repair");
     RepairedMesh r;
     {
@@ -56,7 +57,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       r = repair_mesh(input, o);
     }
     if (r.mesh.triangle_count() == 0)
-      throw PluginError(DELONE_ERROR_OPERATION_FAILED, "mesh.repair: no triangle is left (every face was degenerate)");
+      throw PluginError(DELONE_ERROR_OPERATION_FAILED,
+                        "mesh.repair: no triangle is left (every face was degenerate)");
     host.progress(0.7, "attributes");
     const Topology t = compute_topology(r.mesh);
     std::vector<CarriedAttribute> attributes;
@@ -65,7 +67,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       attributes = read_carried_attributes(host, inputs[0], {});
       // NORMAL is carried here too: repair keeps the geometry, so the input's normals still hold.
       std::vector<float> normals = host.read_float_attribute(inputs[0], "NORMAL", DELONE_DOMAIN_VERTEX, 3);
-      if (!normals.empty()) attributes.push_back({"NORMAL", DELONE_SCALAR_FLOAT32, 3, std::move(normals), {}});
+      if (!normals.empty())
+        attributes.push_back({"NORMAL", DELONE_SCALAR_FLOAT32, 3, std::move(normals), {}});
     }
     RepairedMesh merged = r;
     if (!keep_seams) merged.corner_source.assign(r.mesh.triangles.size(), kNoSource);
@@ -80,15 +83,17 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       host.check(s.mesh_attribute_info(inputs[0], i, &info), "reading attribute info");
       if (info.domain != DELONE_DOMAIN_FACE) continue;
       const std::string name = info.name;
-      std::vector<uint32_t> raw(info.count * info.components), values(r.face_source.size() * info.components, 0);
-      host.check(s.mesh_get_attribute(inputs[0], name.c_str(), DELONE_DOMAIN_FACE, raw.data(), raw.size() * 4),
-                 "reading attribute " + name);
+      std::vector<uint32_t> raw(info.count * info.components),
+          values(r.face_source.size() * info.components, 0);
+      host.check(
+          s.mesh_get_attribute(inputs[0], name.c_str(), DELONE_DOMAIN_FACE, raw.data(), raw.size() * 4),
+          "reading attribute " + name);
       for (size_t f = 0; f < r.face_source.size(); ++f)
         if (r.face_source[f] != kNoSource)
           for (uint32_t k = 0; k < info.components; ++k)
             values[f * info.components + k] = raw[r.face_source[f] * info.components + k];
-      host.check(s.mesh_set_attribute(result.get(), name.c_str(), DELONE_DOMAIN_FACE, info.scalar, info.components,
-                                      values.data(), r.face_source.size()),
+      host.check(s.mesh_set_attribute(result.get(), name.c_str(), DELONE_DOMAIN_FACE, info.scalar,
+                                      info.components, values.data(), r.face_source.size()),
                  "writing attribute " + name);
     }
     nlohmann::json report = r.counts.to_json();

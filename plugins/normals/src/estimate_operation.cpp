@@ -2,10 +2,10 @@
 // and mesh vertices) or from the faces (meshes), then a consistent orientation.
 #include "operations.hpp"
 
+#include <delone_common/input_repair.hpp>
 #include <delone_common/mesh_topology.hpp>
 #include <delone_common/normal_estimation.hpp>
 #include <delone_common/normal_orientation.hpp>
-#include <delone_common/input_repair.hpp>
 #include <delone_common/plugin_host.hpp>
 #include <delone_common/vertex_normals.hpp>
 

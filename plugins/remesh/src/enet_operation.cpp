@@ -173,9 +173,10 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
                         " repair rounds; raise vertices, resolution or repair_rounds");
 
     if (r.angle_repair.reverted)
-      host.log(DELONE_LOG_WARNING, "remesh.enet: the small-angle repair was undone (it changed the topology, on parts "
-                                   "thinner than a cell); " + std::to_string(r.angle_repair.remaining) +
-                                   " triangles stay under min_angle");
+      host.log(DELONE_LOG_WARNING,
+               "remesh.enet: the small-angle repair was undone (it changed the topology, on parts "
+               "thinner than a cell); " +
+                   std::to_string(r.angle_repair.remaining) + " triangles stay under min_angle");
     // The input's UVs, colours and custom attributes, seams split (the Embree oracle finds
     // each vertex's closest input point).
     const TransferredMesh carried =
@@ -239,7 +240,9 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         {"topology_preserved", topology_kept},
         {"guarantees_hold", r.repaired && topology_kept},
         {"attributes",
-         {{"carried", carried.attributes.size()}, {"charts", carried.charts}, {"seam_vertices", carried.seam_copies}}},
+         {{"carried", carried.attributes.size()},
+          {"charts", carried.charts},
+          {"seam_vertices", carried.seam_copies}}},
         {"min_angle", q.min_angle},
         {"mean_min_angle", q.mean_min_angle},
         {"angle_histogram", q.angle_histogram},

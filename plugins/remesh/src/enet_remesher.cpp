@@ -375,9 +375,8 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
     for (size_t round = 0; !dual.manifold() && round < o.repair_rounds; ++round, ++r.repair_rounds) {
       r.orphans_repaired += dual.orphan_pieces;
       r.non_disk_repaired += dual.non_disk_cells;
-      r.non_manifold_repaired +=
-          dual.non_manifold_edges + dual.non_manifold_vertices + dual.lonely_sites + dual.missing_dual_edges +
-                                  dual.thin_boundary_loops;
+      r.non_manifold_repaired += dual.non_manifold_edges + dual.non_manifold_vertices + dual.lonely_sites +
+                                 dual.missing_dual_edges + dual.thin_boundary_loops;
       for (uint32_t v : dual.repairs)
         if (insert(*sampler, v)) ++r.repair_sites;
       stage("repair", double(round + 1) / double(o.repair_rounds));

@@ -178,8 +178,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
             std::vector<double> normals = oriented_normals(host, inputs[0], in.positions, report);
             implicit = point_set_implicit(in.positions, std::move(normals), p.at("k").get<size_t>());
           } else {
-            const size_t k =
-                std::max<size_t>(1, size_t(std::ceil(p.at("mass").get<double>() * double(in.vertex_count()))));
+            const size_t k = std::max<size_t>(
+                1, size_t(std::ceil(p.at("mass").get<double>() * double(in.vertex_count()))));
             report["k"] = k;
             double level = p.at("level").get<double>() * scale;
             if (level == 0) level = 2 * median_distance_to_measure(in.positions, k);
@@ -265,13 +265,17 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     const bool holds = r.converged && t.closed() && t.manifold();
     report["guarantees_hold"] = holds;
     check_guarantee(host, p, holds,
-                    "surface.mesh: " + std::string(!r.converged ? "refinement did not converge" : "the output is not a closed 2-manifold") +
-                        " (" + std::to_string(t.boundary_edges) + " boundary edges, " + std::to_string(t.non_manifold_edges) +
-                        " non-manifold edges, " + std::to_string(t.non_manifold_vertices) + " non-manifold vertices, minimum angle " +
+                    "surface.mesh: " +
+                        std::string(!r.converged ? "refinement did not converge"
+                                                 : "the output is not a closed 2-manifold") +
+                        " (" + std::to_string(t.boundary_edges) + " boundary edges, " +
+                        std::to_string(t.non_manifold_edges) + " non-manifold edges, " +
+                        std::to_string(t.non_manifold_vertices) + " non-manifold vertices, minimum angle " +
                         std::to_string(q.min_angle) + ")");
     TransferredMesh carried;
     carried.mesh = r.mesh;
-    if (kind == "mesh") carried = transfer_attributes(host, read_carried_attributes(host, inputs[0], {}), prepared, r.mesh);
+    if (kind == "mesh")
+      carried = transfer_attributes(host, read_carried_attributes(host, inputs[0], {}), prepared, r.mesh);
     OwnedMesh out(host, host.create(carried.mesh));
     write_carried_attributes(host, out.get(), carried);
     const size_t hausdorff_samples = p.at("hausdorff_samples");

@@ -30,8 +30,8 @@ std::vector<CarriedAttribute> read_carried_attributes(const Host& host, delone_m
                                                       const std::vector<std::string>& except);
 
 struct TransferredMesh {
-  SurfaceMesh mesh;                        // the output, seam vertices split
-  std::vector<uint32_t> origin;            // per vertex, the vertex of the output it copies
+  SurfaceMesh mesh;                         // the output, seam vertices split
+  std::vector<uint32_t> origin;             // per vertex, the vertex of the output it copies
   std::vector<CarriedAttribute> attributes; // per vertex of `mesh`
   size_t charts = 0, seam_copies = 0;
 };
@@ -53,7 +53,8 @@ void write_carried_attributes(const Host& host, delone_mesh mesh, const Transfer
 
 // Per-vertex values of the unsplit output, copied to the split one.
 template <class T>
-std::vector<T> follow_origin(const std::vector<T>& values, const std::vector<uint32_t>& origin, size_t per = 1) {
+std::vector<T> follow_origin(const std::vector<T>& values, const std::vector<uint32_t>& origin,
+                             size_t per = 1) {
   std::vector<T> out(origin.size() * per);
   for (size_t i = 0; i < origin.size(); ++i)
     for (size_t k = 0; k < per; ++k)

@@ -20,7 +20,8 @@ std::string with_time_limit_parameter(const char* schema);
 // repair=auto runs repair_mesh and logs what it changed; repair=none refuses a mesh with a
 // repeated-vertex or zero-area face, a non-manifold edge or vertex, or inconsistent winding,
 // naming each count. Both refuse a mesh with no triangles (left).
-RepairedMesh prepare_surface(const Host& host, delone_mesh input, const nlohmann::json& params, const std::string& op);
+RepairedMesh prepare_surface(const Host& host, delone_mesh input, const nlohmann::json& params,
+                             const std::string& op);
 
 // Where a guarantee the operation promises does not hold: with allow_partial the result is
 // kept and `problem` logged as a warning (the caller also puts it in its report); otherwise

@@ -18,8 +18,8 @@ struct VoronoiDual {
   size_t non_disk_cells = 0;       // one piece, but Euler characteristic != 1
   size_t non_manifold_edges = 0;   // dual edges with a wrong number or orientation of triangles
   size_t non_manifold_vertices = 0;
-  size_t lonely_sites = 0; // sites with no triangle
-  size_t missing_dual_edges = 0; // pairs of adjacent cells with no dual edge between them
+  size_t lonely_sites = 0;        // sites with no triangle
+  size_t missing_dual_edges = 0;  // pairs of adjacent cells with no dual edge between them
   size_t thin_boundary_loops = 0; // boundary loops met by fewer than three cells
   // Fine vertices whose insertion as sites repairs the above: for each offending cell (or
   // orphan piece) its farthest vertex from its site. Empty when the dual is a 2-manifold.
