@@ -67,6 +67,7 @@ add_executable(delone_internal_tests
   unit/surface_oracle_test.cpp
   unit/mesh_topology_test.cpp
   unit/mesh_repair_test.cpp
+  unit/plugin_host_test.cpp
   unit/curvature_and_nets_test.cpp)
 delone_strict(delone_internal_tests)
 target_link_libraries(delone_internal_tests PRIVATE delone_internal delone_plugin_common delone_remesh_core

@@ -149,6 +149,7 @@ delone_services make_services() {
   s.oracle_rays = oracle_rays;
   s.oracle_closest = oracle_closest;
   s.oracle_inside = oracle_inside;
+  s.last_error = delone_last_error;
   return s;
 }
 

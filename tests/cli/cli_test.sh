@@ -96,7 +96,7 @@ expect 2 "produces a report, not a mesh" "$cli" run measure.quality -i "$fan" -o
 # Plugins: a missing folder and a wrong-ABI plugin.
 expect 6 "plugin path '/nonexistent/plugins' does not exist" "$cli" --plugin-dir /nonexistent/plugins ops
 expect 6 "no operations: no plugin was loaded" "$cli" --no-default-plugins --plugin-dir "$test_plugins/wrong_abi" ops
-grep -qF "was built for Delone ABI 2.3, but this engine implements ABI 1.0" "$work/err" && ok || fail "wrong ABI message: $(cat "$work/err")"
+grep -qF "was built for Delone ABI 2.3, but this engine implements ABI 1.1" "$work/err" && ok || fail "wrong ABI message: $(cat "$work/err")"
 
 # DELONE_PLUGIN_PATH adds folders (colon-separated) to the default plugins.
 DELONE_PLUGIN_PATH="/nonexistent:$test_plugins/misbehaving" "$cli" ops >"$work/ops.txt" 2>&1

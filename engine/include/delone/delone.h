@@ -37,7 +37,7 @@ extern "C" {
 /* ---- versions -------------------------------------------------------------------------- */
 
 #define DELONE_ABI_MAJOR 1
-#define DELONE_ABI_MINOR 0
+#define DELONE_ABI_MINOR 1
 #define DELONE_ABI_VERSION ((DELONE_ABI_MAJOR << 16) | DELONE_ABI_MINOR)
 
 /* The ABI the loaded library implements, as (major << 16) | minor. A host compiled against

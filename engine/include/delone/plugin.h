@@ -96,7 +96,17 @@ typedef struct delone_services {
   /* 1 inside, 0 outside, for a closed mesh (parity of crossings along three rays, the
    * majority deciding, which copes with rays grazing edges). */
   delone_status (*oracle_inside)(delone_oracle* oracle, const double* points, size_t n, uint8_t* inside);
+
+  /* ---- ABI 1.1 ---- appended: check struct_size >= DELONE_SERVICES_SIZE_1_1 before use */
+  /* The message of the last failing service call on the calling thread ("" if none), so a
+   * plugin's error can name the engine's cause. Valid until that thread's next failing call. */
+  const char* (*last_error)(void);
 } delone_services;
+
+/* The size of delone_services as each ABI minor published it: a plugin requires the size of
+ * the minor whose entries it uses, so it keeps working with every later engine. */
+#define DELONE_SERVICES_SIZE_1_0 offsetof(delone_services, last_error)
+#define DELONE_SERVICES_SIZE_1_1 (offsetof(delone_services, last_error) + sizeof(void*))
 
 /* Runs one operation. `params_json` has been validated and normalized (defaults filled).
  * On success with DELONE_OP_PRODUCES_MESH, *output is a mesh made with services->mesh_create. */

@@ -16,8 +16,12 @@ double SurfaceMesh::diagonal() const {
 }
 
 void Host::check(delone_status status, const std::string& what) const {
-  if (status != DELONE_OK)
-    throw PluginError(status, what + " failed (status " + std::to_string(status) + ")");
+  if (status == DELONE_OK) return;
+  // The engine's own message names the cause (ABI 1.1); an older engine gives the status.
+  const char* cause =
+      s_->struct_size >= DELONE_SERVICES_SIZE_1_1 && s_->last_error ? s_->last_error() : nullptr;
+  if (cause && *cause) throw PluginError(status, what + " failed: " + cause);
+  throw PluginError(status, what + " failed (status " + std::to_string(status) + ")");
 }
 
 SurfaceMesh Host::read(delone_mesh mesh) const {

@@ -6,7 +6,7 @@ const delone_services* services = nullptr;
 } // namespace delone::surface
 
 extern "C" DELONE_PLUGIN_EXPORT const delone_plugin_desc* delone_plugin_entry(const delone_services* s) {
-  if (!s || s->abi_major != DELONE_ABI_MAJOR || s->struct_size < sizeof(delone_services)) return nullptr;
+  if (!s || s->abi_major != DELONE_ABI_MAJOR || s->struct_size < DELONE_SERVICES_SIZE_1_0) return nullptr;
   delone::surface::services = s;
   static const delone_operation_desc operations[] = {delone::surface::mesh_operation};
   static const delone_plugin_desc desc = {
