@@ -141,11 +141,15 @@ Vec3 barycentric(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
 // faces) go to the triangle reached first, on the face's side.
 uint32_t nearest_on_this_side(const RepairedMesh& ref, const Charts& charts, uint32_t start, const Vec3& p,
                               double tie) {
-  std::vector<uint32_t> queue{start};
-  std::unordered_map<uint32_t, bool> seen{{start, true}};
+  // The queue is also the visited set: it never holds more than a few dozen triangles, and
+  // this runs once per output corner, so no hash set is allocated.
+  constexpr size_t kReach = 64;
+  uint32_t queue[kReach + 3] = {start};
+  size_t queued = 1;
+  auto visited = [&](uint32_t t) { return std::find(queue, queue + queued, t) != queue + queued; };
   uint32_t best = start;
   double best_d = 1e300;
-  for (size_t q = 0; q < queue.size() && q < 64; ++q) {
+  for (size_t q = 0; q < queued && q < kReach; ++q) {
     const uint32_t t = queue[q];
     const auto v = ref.mesh.triangle(t);
     const double d =
@@ -154,8 +158,8 @@ uint32_t nearest_on_this_side(const RepairedMesh& ref, const Charts& charts, uin
     if (best_d <= tie) break; // on the surface, on this side
     for (int k = 0; k < 3; ++k) {
       const uint32_t o = charts.across[3 * t + k];
-      if (o != kNoSource && charts.joined[3 * t + k] && seen.try_emplace(o / 3, true).second)
-        queue.push_back(o / 3);
+      if (o != kNoSource && charts.joined[3 * t + k] && queued < kReach + 3 && !visited(o / 3))
+        queue[queued++] = o / 3;
     }
   }
   return best;
