@@ -6,11 +6,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <set>
 
 using namespace delone;
 using delone::test::engine;
@@ -47,6 +49,16 @@ TEST(RealFiles, StlKeepsItsFacetNormalsAndInventsNoUvsOrColours) {
       std::memcpy(&f, bytes.data() + 84 + 50 * t + 4 * k, 4);
       ASSERT_EQ(normals[3 * t + k], f) << "triangle " << t;
     }
+  // mesh.repair keeps face attributes, each face with its source face's values.
+  RunResult repaired = engine().run("mesh.repair", "{}", {&m});
+  ASSERT_EQ(repaired.status, DELONE_OK) << repaired.message;
+  const auto kept = repaired.output.attribute<float>("NORMAL", DELONE_DOMAIN_FACE);
+  ASSERT_EQ(kept.size(), 3 * repaired.output.triangle_count());
+  std::set<std::array<float, 3>> given;
+  for (size_t t = 0; t < m.triangle_count(); ++t)
+    given.insert({normals[3 * t], normals[3 * t + 1], normals[3 * t + 2]});
+  for (size_t t = 0; t < repaired.output.triangle_count(); ++t)
+    EXPECT_TRUE(given.count({kept[3 * t], kept[3 * t + 1], kept[3 * t + 2]})) << "face " << t;
   const std::string back = test::scratch("wuson_back.stl");
   m.write(back);
   EXPECT_EQ(Mesh::read(back).attribute<float>("NORMAL", DELONE_DOMAIN_FACE), normals);

@@ -56,23 +56,24 @@ delone_mesh Host::create(const SurfaceMesh& m) const {
   return out;
 }
 
-void Host::copy_vertex_attributes(delone_mesh from, delone_mesh to, const std::vector<uint32_t>& source,
-                                  const std::string& except) const {
+void Host::copy_attributes(delone_mesh from, delone_mesh to, delone_domain domain,
+                           const std::vector<uint32_t>& source, const std::string& except) const {
   const size_t count = s_->mesh_attribute_count(from);
   for (size_t a = 0; a < count; ++a) {
     delone_attribute_info info{};
     info.struct_size = sizeof info;
     check(s_->mesh_attribute_info(from, a, &info), "reading attribute info");
-    if (info.domain != DELONE_DOMAIN_VERTEX || except == info.name) continue;
+    if (info.domain != domain || except == info.name) continue;
     const std::string name = info.name; // the info's pointer dies with the next mutation
-    std::vector<uint32_t> raw(info.count * info.components), out(source.size() * info.components);
-    check(s_->mesh_get_attribute(from, name.c_str(), DELONE_DOMAIN_VERTEX, raw.data(), raw.size() * 4),
+    std::vector<uint32_t> raw(info.count * info.components), out(source.size() * info.components, 0);
+    check(s_->mesh_get_attribute(from, name.c_str(), domain, raw.data(), raw.size() * 4),
           "reading attribute " + name);
     for (size_t i = 0; i < source.size(); ++i)
-      for (uint32_t c = 0; c < info.components; ++c)
-        out[i * info.components + c] = raw[source[i] * info.components + c];
-    check(s_->mesh_set_attribute(to, name.c_str(), DELONE_DOMAIN_VERTEX, info.scalar, info.components,
-                                 out.data(), source.size()),
+      if (source[i] != UINT32_MAX)
+        for (uint32_t c = 0; c < info.components; ++c)
+          out[i * info.components + c] = raw[source[i] * info.components + c];
+    check(s_->mesh_set_attribute(to, name.c_str(), domain, info.scalar, info.components, out.data(),
+                                 source.size()),
           "writing attribute " + name);
   }
 }

@@ -76,26 +76,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     OwnedMesh result(host, host.create(out.mesh));
     write_carried_attributes(host, result.get(), out);
     // Face attributes follow each face's source (zeros on a hole's fill).
-    const delone_services& s = host.services();
-    for (size_t i = 0; i < s.mesh_attribute_count(inputs[0]); ++i) {
-      delone_attribute_info info{};
-      info.struct_size = sizeof info;
-      host.check(s.mesh_attribute_info(inputs[0], i, &info), "reading attribute info");
-      if (info.domain != DELONE_DOMAIN_FACE) continue;
-      const std::string name = info.name;
-      std::vector<uint32_t> raw(info.count * info.components),
-          values(r.face_source.size() * info.components, 0);
-      host.check(
-          s.mesh_get_attribute(inputs[0], name.c_str(), DELONE_DOMAIN_FACE, raw.data(), raw.size() * 4),
-          "reading attribute " + name);
-      for (size_t f = 0; f < r.face_source.size(); ++f)
-        if (r.face_source[f] != kNoSource)
-          for (uint32_t k = 0; k < info.components; ++k)
-            values[f * info.components + k] = raw[r.face_source[f] * info.components + k];
-      host.check(s.mesh_set_attribute(result.get(), name.c_str(), DELONE_DOMAIN_FACE, info.scalar,
-                                      info.components, values.data(), r.face_source.size()),
-                 "writing attribute " + name);
-    }
+    host.copy_attributes(inputs[0], result.get(), DELONE_DOMAIN_FACE, r.face_source);
     nlohmann::json report = r.counts.to_json();
     report["seam_vertices"] = out.seam_copies;
     report["output"]["vertices"] = out.mesh.vertex_count();

@@ -221,7 +221,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
 
     delone_mesh out = host.create(out_mesh);
     try {
-      host.copy_vertex_attributes(inputs[0], out, source, "NORMAL");
+      host.copy_attributes(inputs[0], out, DELONE_DOMAIN_VERTEX, source, "NORMAL");
       host.set_attribute(out, "NORMAL", DELONE_DOMAIN_VERTEX, 3, to_float(normals));
     } catch (...) {
       services->mesh_destroy(out);

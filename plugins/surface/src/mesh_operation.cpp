@@ -144,7 +144,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         if (prepared.counts.changed()) {
           // The oracle and a size attribute work on the repaired mesh.
           repaired_input.reset(host.create(input));
-          host.copy_vertex_attributes(inputs[0], repaired_input.get(), prepared.vertex_source);
+          host.copy_attributes(inputs[0], repaired_input.get(), DELONE_DOMAIN_VERTEX, prepared.vertex_source);
         }
         reference = repaired_input.get() ? repaired_input.get() : inputs[0];
         scale = input.diagonal();

@@ -36,10 +36,11 @@ public:
   std::vector<float> read_float_attribute(delone_mesh mesh, const char* name, delone_domain domain,
                                           uint32_t components) const;
   delone_mesh create(const SurfaceMesh& mesh) const;
-  // Copies every vertex attribute of `from` onto `to`, vertex i of `to` taking the values of
-  // vertex source[i] of `from` (skipping `except`).
-  void copy_vertex_attributes(delone_mesh from, delone_mesh to, const std::vector<uint32_t>& source,
-                              const std::string& except = "") const;
+  // Copies every attribute of `from` on `domain` onto `to`, element i of `to` taking the
+  // values of element source[i] of `from` (zeros where source[i] is UINT32_MAX), skipping
+  // `except`.
+  void copy_attributes(delone_mesh from, delone_mesh to, delone_domain domain,
+                       const std::vector<uint32_t>& source, const std::string& except = "") const;
   void set_attribute(delone_mesh mesh, const char* name, delone_domain domain, uint32_t components,
                      const std::vector<float>& values) const;
   void check(delone_status status, const std::string& what) const;
