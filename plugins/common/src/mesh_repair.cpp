@@ -180,7 +180,7 @@ void remove_zero_area_faces(Soup& s, RepairCounts& counts) {
                                   s.point(s.triangles[3 * t + 2]));
     });
     std::unordered_map<uint64_t, std::vector<uint32_t>> wanted; // long edge -> triangles on it
-    std::vector<std::array<uint32_t, 2>> long_edge(nt);
+    std::vector<uint8_t> middle_corner(nt); // of each flat triangle: the corner between the others
     for (uint32_t t = 0; t < nt; ++t) {
       if (!flat[t]) continue;
       // The middle corner is the one strictly between the other two.
@@ -190,7 +190,7 @@ void remove_zero_area_faces(Soup& s, RepairCounts& counts) {
         if (CGAL::collinear_are_strictly_ordered_along_line(s.point(v[(k + 1) % 3]), s.point(v[k]),
                                                             s.point(v[(k + 2) % 3])))
           middle = k;
-      long_edge[t] = {static_cast<uint32_t>(middle), 0};
+      middle_corner[t] = static_cast<uint8_t>(middle);
       wanted[edge_key(v[(middle + 1) % 3], v[(middle + 2) % 3])];
     }
     if (wanted.empty()) return;
@@ -204,7 +204,7 @@ void remove_zero_area_faces(Soup& s, RepairCounts& counts) {
     for (uint32_t t = 0; t < nt; ++t) {
       if (!flat[t] || touched[t]) continue;
       const uint32_t* v = &s.triangles[3 * t];
-      const int mid = static_cast<int>(long_edge[t][0]);
+      const int mid = middle_corner[t];
       const uint32_t m = v[mid], a = v[(mid + 1) % 3], b = v[(mid + 2) % 3];
       uint32_t across = kNone;
       for (uint32_t g : wanted[edge_key(a, b)])
@@ -340,7 +340,6 @@ std::vector<uint32_t> orient_components(Soup& s, std::vector<uint32_t>& across, 
     }
     ++components;
   }
-  (void)counts;
   return component;
 }
 
