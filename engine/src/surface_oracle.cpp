@@ -212,9 +212,13 @@ delone_hit SurfaceOracle::first_hit(const double o[3], const double d[3], double
   if (std::abs(denom) > 1e-300) {
     // For a grazing ray the plane intersection is ill-conditioned and can land far from the
     // hit; keep Embree's parameter then, so the point stays on the surface.
+    // The tolerance is a distance: Embree's float hit is within a few float steps of the
+    // coordinates, whatever the segment's length (a short segment's parameter errs more).
     const double exact = dot(n, a - org) / denom;
-    const double tolerance = 1e-4 * std::max(1.0, std::abs(double(rh.ray.tfar)));
-    if (std::isfinite(exact) && std::abs(exact - rh.ray.tfar) <= tolerance)
+    const double length = std::sqrt(dot(dir, dir));
+    const double tolerance =
+        std::max(1e-4 * length * std::max(1.0, std::abs(double(rh.ray.tfar))), 10 * float_pad_);
+    if (std::isfinite(exact) && std::abs(exact - rh.ray.tfar) * length <= tolerance)
       tt = std::clamp(exact, t_min, t_max);
   }
   hit.t = tt;
@@ -245,25 +249,53 @@ delone_closest SurfaceOracle::closest_point(const double p[3]) const {
 }
 
 bool SurfaceOracle::is_inside(const double p[3]) const {
-  // Parity of crossings along three generic directions; the majority decides, so a ray that
-  // grazes an edge or a vertex (and double-counts) is outvoted.
+  // The winding number along three generic directions (each crossing counts +1 or -1 by the
+  // side of the triangle it enters from); the majority decides, so a ray that grazes an edge
+  // or a vertex (and double-counts) is outvoted. Non-zero is inside: for a closed mesh that
+  // does not intersect itself this is the parity of crossings, and where the input's parts
+  // overlap (an animal's leg pushed into its body, a CAD assembly's touching parts) it is the
+  // union they bound, not the parity's alternating layers.
+  // One ray settles it unless it passed near an edge or a vertex of a triangle it crossed, or
+  // met one at a grazing angle: then all three vote (two thirds of the rays saved).
   static const double dirs[3][3] = {{0.5773502691896258, 0.5773502691896258, 0.5773502691896258},
                                     {-0.26726124191242440, 0.5345224838248488, 0.8017837257372732},
                                     {0.8164965809277260, -0.4082482904638630, 0.4082482904638630}};
   const double step = 1e-7 * diagonal_;
-  int votes = 0;
-  for (const auto& d : dirs) {
-    int crossings = 0;
+  auto vtx = [&](uint32_t i) { return V3{positions_[3 * i], positions_[3 * i + 1], positions_[3 * i + 2]}; };
+  auto vote = [&](const double* d, bool& doubtful) {
+    int winding = 0;
     double t = 0;
+    const V3 dir{d[0], d[1], d[2]};
+    uint32_t last = UINT32_MAX;
     for (int guard = 0; guard < 100000; ++guard) {
       const delone_hit h = first_hit(p, d, t, INFINITY);
       if (h.triangle == UINT32_MAX) break;
-      ++crossings;
+      if (h.triangle == last) { // the same plane again (t refined below Embree's float hit)
+        t = h.t + 16 * step;
+        doubtful = true;
+        continue;
+      }
+      last = h.triangle;
+      const uint32_t* tri = &triangles_[3 * size_t(h.triangle)];
+      const V3 a = vtx(tri[0]), b = vtx(tri[1]), c = vtx(tri[2]);
+      const V3 n = cross(b - a, c - a);
+      const double area = std::sqrt(dot(n, n));
+      const double facing = dot(n, dir);
+      winding += facing > 0 ? 1 : -1;
+      // Barycentric coordinates of the hit (in double), the smallest one near 0: near an edge.
+      const V3 q{h.point[0], h.point[1], h.point[2]};
+      const double wa = dot(cross(b - q, c - q), n), wb = dot(cross(c - q, a - q), n),
+                   wc = dot(cross(a - q, b - q), n);
+      if (!(area > 0) || std::min({wa, wb, wc}) < 1e-6 * area * area || std::abs(facing) < 1e-3 * area)
+        doubtful = true;
       t = h.t + step;
     }
-    votes += crossings & 1;
-  }
-  return votes >= 2;
+    return winding != 0 ? 1 : 0;
+  };
+  bool doubtful = false;
+  const int first = vote(dirs[0], doubtful);
+  if (!doubtful) return first != 0;
+  return first + vote(dirs[1], doubtful) + vote(dirs[2], doubtful) >= 2;
 }
 
 // Small batches run on the calling thread: a task launch costs more than a few queries.

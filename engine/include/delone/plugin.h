@@ -93,8 +93,10 @@ typedef struct delone_services {
                                delone_hit* hits);
   /* Closest point on the surface to each of n points (3 doubles each). */
   delone_status (*oracle_closest)(delone_oracle* oracle, const double* points, size_t n, delone_closest* out);
-  /* 1 inside, 0 outside, for a closed mesh (parity of crossings along three rays, the
-   * majority deciding, which copes with rays grazing edges). */
+  /* 1 inside, 0 outside, for a closed, consistently oriented mesh: a non-zero winding number
+   * along three rays, the majority deciding (which copes with rays grazing edges). Where the
+   * mesh's parts overlap, inside is their union. (Before 1.1's later builds: the parity of
+   * crossings, the same answer for meshes that do not intersect themselves.) */
   delone_status (*oracle_inside)(delone_oracle* oracle, const double* points, size_t n, uint8_t* inside);
 
   /* ---- ABI 1.1 ---- appended: check struct_size >= DELONE_SERVICES_SIZE_1_1 before use */

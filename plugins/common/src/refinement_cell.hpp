@@ -12,6 +12,7 @@
 namespace delone {
 
 inline constexpr uint32_t kNoFacetEval = UINT32_MAX;
+inline constexpr int8_t kSideUnknown = -1, kSidePending = -2;
 
 template <typename Gt, typename Cb = CGAL::Delaunay_triangulation_cell_base_3<Gt>>
 class RefinementCell : public Cb {
@@ -41,14 +42,17 @@ public:
   }
   void set_vertex(int i, Vertex_handle v) {
     has_circumcenter_ = false;
+    side = kSideUnknown;
     Cb::set_vertex(i, v);
   }
   void set_vertices() {
     has_circumcenter_ = false;
+    side = kSideUnknown;
     Cb::set_vertices();
   }
   void set_vertices(Vertex_handle v0, Vertex_handle v1, Vertex_handle v2, Vertex_handle v3) {
     has_circumcenter_ = false;
+    side = kSideUnknown;
     Cb::set_vertices(v0, v1, v2, v3);
   }
 
@@ -58,6 +62,10 @@ public:
   std::array<uint32_t, 4> facet_eval{kNoFacetEval, kNoFacetEval, kNoFacetEval, kNoFacetEval};
   // Marks cells created in the current batch of insertions.
   uint32_t mark = 0;
+  // For two-sided domains: whether the circumcentre is inside (1), outside (0), not asked yet
+  // (kSideUnknown), asked in the current batch (kSidePending). Asked only for cells with a
+  // facet whose dual edge meets the surface.
+  int8_t side = kSideUnknown;
 
 private:
   mutable Point circumcenter_;

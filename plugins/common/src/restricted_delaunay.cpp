@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <queue>
 
 namespace delone {
@@ -65,7 +66,11 @@ public:
   // The facet's dual Voronoi edge, clipped to the domain's ball; false when it misses the ball.
   // `far`: an end was more than a thousand ball radii away (a nearly flat cell), where the
   // computed circumcentre may not be the Voronoi vertex; see empty_ball().
-  bool dual_segment(const Dt::Facet& f, Vec3& a, Vec3& b, bool* far = nullptr) const {
+  // `ends`: the cells whose circumcentres a and b are (null: the infinite cell); `clipped`: bit
+  // e set where end e was moved onto the ball (that cell's circumcentre lies outside it).
+  bool dual_segment(const Dt::Facet& f, Vec3& a, Vec3& b, bool* far = nullptr, Ch* ends = nullptr,
+                    uint8_t* clipped = nullptr) const {
+    if (clipped) *clipped = 0;
     const Ch c = f.first;
     const int i = f.second;
     const Dt::Facet m = dt_.mirror_facet(f);
@@ -80,8 +85,10 @@ public:
       if (dot(sub(a, domain_.centre()), sub(a, domain_.centre())) <= R2 &&
           dot(sub(b, domain_.centre()), sub(b, domain_.centre())) <= R2) {
         if (far) *far = false;
+        if (ends) ends[0] = c, ends[1] = m.first;
         return true;
       }
+      if (ends) ends[0] = c, ends[1] = m.first;
     } else {
       // A hull facet: its dual is a ray from the finite cell's circumcentre, away from the
       // cell; clip it at the domain's ball.
@@ -95,6 +102,8 @@ public:
       const double l = norm(n);
       if (!(l > 0)) return false;
       a = v3(dt_.dual(fin));
+      if (ends) ends[0] = fin, ends[1] = Ch();
+      if (clipped) *clipped = 2;
       const double reach = norm(sub(a, domain_.centre())) + 2 * domain_.radius();
       b = add(a, scale(reach / l, n));
     }
@@ -108,12 +117,22 @@ public:
     {
       const Point q0 = f.first->vertex((i + 1) & 3)->point(), q1 = f.first->vertex((i + 2) & 3)->point(),
                   q2 = f.first->vertex((i + 3) & 3)->point();
-      const Vec3 cc = v3(CGAL::circumcenter(q0, q1, q2));
       const Vec3 d = sub(b, a);
       Vec3 n = v3(CGAL::ORIGIN + CGAL::cross_product(q1 - q0, q2 - q0));
       const double ln = norm(n);
-      if (!(ln > 0) || !std::isfinite(ln)) return false;
-      n = scale((dot(n, d) < 0 ? -1.0 : 1.0) / ln, n); // along a -> b
+      Vec3 cc;
+      if (ln > 0 && std::isfinite(ln)) {
+        cc = v3(CGAL::circumcenter(q0, q1, q2));
+        n = scale((dot(n, d) < 0 ? -1.0 : 1.0) / ln, n); // along a -> b
+      } else {
+        // Collinear vertices (samples on a line of a flat face, common on axis-aligned CAD
+        // parts): no circumcentre, but the two cells' circumcentres still bound the dual edge,
+        // and the facet must stay visible to be refined away.
+        const double ld = norm(d);
+        if (!(ld > 0) || !std::isfinite(ld)) return false;
+        cc = a;
+        n = scale(1 / ld, d);
+      }
       const double sa = dot(sub(a, cc), n), sb = dot(sub(b, cc), n);
       if (far) *far = std::abs(sa) > 1e3 * domain_.radius() || std::abs(sb) > 1e3 * domain_.radius();
       const Vec3 c = domain_.centre();
@@ -127,6 +146,7 @@ public:
       if (!(s0 <= s1)) return false;
       const Vec3 a2 = s0 == sa ? a : add(cc, scale(s0, n)), b2 = s1 == sb ? b : add(cc, scale(s1, n));
       a = a2, b = b2;
+      if (clipped) *clipped = uint8_t((s0 != sa ? 1 : 0) | (s1 != sb ? 2 : 0));
     }
     return true;
   }
@@ -241,11 +261,14 @@ public:
       }
     canon_.resize(n);
     ends_.resize(2 * n);
+    end_cells_.resize(2 * n);
+    clipped_.resize(n);
     flags_.resize(n);
     auto segment = [&](size_t k) {
       canon_[k] = canonical(facets[k]);
       bool far = false;
-      const bool ok = dual_segment(canon_[k], ends_[2 * k], ends_[2 * k + 1], &far);
+      const bool ok =
+          dual_segment(canon_[k], ends_[2 * k], ends_[2 * k + 1], &far, &end_cells_[2 * k], &clipped_[k]);
       flags_[k] = uint8_t(ok) | uint8_t(far << 1);
     };
     for_each_index(n, segment);
@@ -255,10 +278,14 @@ public:
       if (flags_[k] & 1) {
         ends_[2 * kept] = ends_[2 * k];
         ends_[2 * kept + 1] = ends_[2 * k + 1];
+        end_cells_[2 * kept] = end_cells_[2 * k];
+        end_cells_[2 * kept + 1] = end_cells_[2 * k + 1];
+        clipped_[kept] = clipped_[k];
         ++kept;
       }
     ends_.resize(2 * kept);
     domain_.intersect_all(ends_, crosses_, hits_);
+    if (domain_.two_sided()) keep_two_sided(kept);
     // Shapes in parallel too; then, in order, the rare checks that walk the triangulation, the
     // sizing field (its evaluator may not be thread-safe), the slots and the queue.
     at_.resize(n);
@@ -288,14 +315,135 @@ public:
     }
   }
 
+  // Two-sided domains: of the dual edges that meet the surface, keeps those whose ends lie on
+  // opposite sides, with the first hit from the outside end (on the boundary of the solid even
+  // where the input's sheets overlap). The sides are asked once per cell, only for cells with
+  // such a facet (most facets' dual edges miss the surface); a clipped end is outside (on the
+  // domain's ball).
+  void keep_two_sided(size_t kept) {
+    side_cells_.clear();
+    side_points_.clear();
+    for (size_t k = 0; k < kept; ++k)
+      for (int e = 0; e < 2; ++e) {
+        const Ch c = end_cells_[2 * k + e];
+        if (c == Ch()) {
+          continue;
+        } else if (clipped_[k] & (1 << e)) {
+          c->side = 0; // a circumcentre outside the ball is outside the surface
+        } else if (crosses_[k] && c->side == kSideUnknown) {
+          c->side = kSidePending;
+          side_cells_.push_back(c);
+          side_points_.push_back(ends_[2 * k + e]);
+        }
+      }
+    domain_.inside_all(side_points_, sides_);
+    for (size_t j = 0; j < side_cells_.size(); ++j)
+      side_cells_[j]->side = int8_t(sides_[j] ? 1 : 0);
+    reversed_.clear();
+    reversed_at_.clear();
+    bisected_.clear();
+    bisected_at_.clear();
+    for (size_t k = 0; k < kept; ++k) {
+      const Ch ca = end_cells_[2 * k], cb = end_cells_[2 * k + 1];
+      const int sa = ca != Ch() && !(clipped_[k] & 1) ? ca->side : 0,
+                sb = cb != Ch() && !(clipped_[k] & 2) ? cb->side : 0;
+      if (!crosses_[k]) {
+        // The oracle's float rays missed a crossing that the sides (known from other facets)
+        // show, as where a dual edge runs in the plane of a flat input face: found by
+        // bisection on the inside test, so the boundary between the sides stays closed.
+        if (sa >= 0 && sb >= 0 && sa != sb) {
+          bisected_.push_back(ends_[2 * k + (sa == 1)]);
+          bisected_.push_back(ends_[2 * k + (sa != 1)]);
+          bisected_at_.push_back(uint32_t(k));
+        }
+        continue;
+      }
+      if (sa == sb) {
+        crosses_[k] = 0;
+      } else if (sa == 1) {
+        reversed_.push_back(ends_[2 * k + 1]);
+        reversed_.push_back(ends_[2 * k]);
+        reversed_at_.push_back(uint32_t(k));
+      }
+    }
+    if (!reversed_.empty()) {
+      domain_.intersect_all(reversed_, reversed_crosses_, reversed_hits_);
+      for (size_t j = 0; j < reversed_at_.size(); ++j)
+        if (reversed_crosses_[j]) hits_[reversed_at_[j]] = reversed_hits_[j];
+    }
+    if (!bisected_.empty()) {
+      bisect(bisected_, reversed_hits_);
+      for (size_t j = 0; j < bisected_at_.size(); ++j) {
+        crosses_[bisected_at_[j]] = 1;
+        hits_[bisected_at_[j]] = reversed_hits_[j];
+      }
+    }
+  }
+
+  // For segments from an outside to an inside end (pairs in `ends`), a point where the side
+  // changes, to 1e-10 of the domain's radius: all segments' midpoints at once per step.
+  void bisect(const std::vector<Vec3>& ends, std::vector<Vec3>& out) const {
+    const size_t n = ends.size() / 2;
+    std::vector<double> lo(n, 0), hi(n, 1);
+    std::vector<Vec3> mid(n);
+    std::vector<uint8_t> in;
+    double longest = 0;
+    for (size_t k = 0; k < n; ++k)
+      longest = std::max(longest, norm(sub(ends[2 * k + 1], ends[2 * k])));
+    for (double width = 1; width * longest > 1e-10 * domain_.radius() && width > 1e-17; width /= 2) {
+      for (size_t k = 0; k < n; ++k)
+        mid[k] = add(ends[2 * k], scale(0.5 * (lo[k] + hi[k]), sub(ends[2 * k + 1], ends[2 * k])));
+      domain_.inside_all(mid, in);
+      for (size_t k = 0; k < n; ++k)
+        (in[k] ? hi[k] : lo[k]) = 0.5 * (lo[k] + hi[k]);
+    }
+    out.resize(n);
+    for (size_t k = 0; k < n; ++k)
+      out[k] = add(ends[2 * k], scale(0.5 * (lo[k] + hi[k]), sub(ends[2 * k + 1], ends[2 * k])));
+  }
+
+  // The ball centre moved by 1e-4 of the ball's radius along the surface, in a direction drawn
+  // from its coordinates (so the same facet always gets the same point). On flat, axis-aligned
+  // faces (CAD parts) exact centres land on the midpoints of right triangles' hypotenuses:
+  // samples on lines and circles, collinear facets without a dual edge and flat cells, and the
+  // manifold phase then cascaded (CGAL's corner.off, the cubes); the nudge keeps such points in
+  // general position. The nudged point is the oracle's hit of a short segment along the facet's
+  // normal through the centre moved in the facet's plane, so it is on the surface as exactly
+  // as the centre; where that segment misses, the centre itself.
+  Vec3 nudged(const Vec3& centre, const Dt::Facet& facet) const {
+    const Ch c = facet.first;
+    const int i = facet.second;
+    const Vec3 a = v3(c->vertex((i + 1) & 3)->point()), b = v3(c->vertex((i + 2) & 3)->point()),
+               d = v3(c->vertex((i + 3) & 3)->point());
+    const Vec3 n = cross(sub(b, a), sub(d, a));
+    const double ln = norm(n), lab = norm(sub(b, a));
+    if (!(ln > 0) || !(lab > 0)) return centre;
+    const Vec3 e1 = scale(1 / lab, sub(b, a)), e2 = scale(1 / ln, cross(n, e1)), normal = scale(1 / ln, n);
+    uint64_t h = 0x9e3779b97f4a7c15ULL;
+    for (double x : centre) {
+      uint64_t bits;
+      std::memcpy(&bits, &x, sizeof bits);
+      h = (h ^ bits) * 0xff51afd7ed558ccdULL;
+      h ^= h >> 33;
+    }
+    const double t = double(h & 0xffff) * (2 * M_PI / 65536.0), r = norm(sub(centre, a));
+    const Vec3 moved = add(centre, add(scale(1e-4 * r * std::cos(t), e1), scale(1e-4 * r * std::sin(t), e2)));
+    Vec3 hit;
+    if (domain_.intersect(add(moved, scale(-0.02 * r, normal)), add(moved, scale(0.02 * r, normal)), hit) &&
+        norm(sub(hit, moved)) < 1e-2 * r)
+      return hit;
+    return centre;
+  }
+
   // Inserts p, the ball centre of `facet`: the cells in conflict go (their facets' evaluations
   // and those of the facets across the hole's boundary are released, since those facets' dual
   // edges change) and the new cells are marked and collected for evaluate_created(). Returns
-  // false if p was a vertex already (then nothing changes). p lies on the facet's dual edge,
+  // false if p was a vertex already (then nothing changes). p lies (to the nudge) on the dual edge,
   // so it is in conflict with one of the facet's two cells (the balls through the facet's
   // vertices centred on its dual edge between the two circumcentres lie in the union of the
   // two cells' circumballs): no point location is needed.
-  bool insert(const Vec3& p, const Dt::Facet& facet) {
+  bool insert(const Vec3& centre, const Dt::Facet& facet) {
+    const Vec3 p = nudged(centre, facet);
     const Point q = pt(p);
     Ch c = facet.first;
     if (dt_.side_of_sphere(c, q, true) != CGAL::ON_BOUNDED_SIDE) {
@@ -414,7 +562,8 @@ public:
     const size_t before_manifold = dt_.number_of_vertices();
     std::vector<uint32_t> facets; // evaluations of the restricted facets
     bool facets_current = false;  // the last round inserted nothing: its facets are the output's
-    for (int round = 0; criteria_.manifold && r.converged && round < 50; ++round) {
+    bool manifold_done = !criteria_.manifold;
+    for (int round = 0; criteria_.manifold && r.converged && round < 200; ++round) {
       if (r.manifold_steps > before_manifold) {
         r.converged = false;
         break;
@@ -453,6 +602,14 @@ public:
       std::vector<size_t> chosen;
       for (size_t n = 0; n < largest.size(); ++n)
         if (n == 0 || largest[n].first != largest[n - 1].first) chosen.push_back(largest[n].second);
+      // Every edge manifold: pinched vertices (a link of several cycles) next; per such vertex
+      // its facet with the largest ball.
+      if (chosen.empty()) chosen = pinched_vertex_facets(facets);
+      if (chosen.empty()) {
+        facets_current = true;
+        manifold_done = true;
+        break;
+      }
       std::sort(chosen.begin(), chosen.end());
       chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
       std::sort(chosen.begin(), chosen.end(), [&](size_t x, size_t y) {
@@ -484,6 +641,9 @@ public:
       r.manifold_steps += added;
       refine_queue(r.steps);
     }
+
+    // Out of rounds, or every bad facet's centre was a vertex already: not a closed 2-manifold.
+    if (!manifold_done) r.converged = false;
 
     // The output: restricted facets, oriented so the normal points to the outer side.
     r.min_angle = 180;
@@ -560,6 +720,58 @@ public:
       if (balance[component[f]] < 0) std::swap(mesh.triangles[3 * f + 1], mesh.triangles[3 * f + 2]);
   }
 
+  // Indices into `facets` (restricted, every edge in two of them) of the facet with the largest
+  // ball at each vertex whose facets form more than one cycle around it (a pinched vertex).
+  std::vector<size_t> pinched_vertex_facets(const std::vector<uint32_t>& facets) const {
+    std::vector<std::pair<const void*, uint32_t>> incident; // vertex, facet index
+    incident.reserve(3 * facets.size());
+    for (size_t n = 0; n < facets.size(); ++n) {
+      const Dt::Facet f = facet(facets[n]);
+      for (int k = 1; k <= 3; ++k)
+        incident.emplace_back(&*f.first->vertex((f.second + k) & 3), uint32_t(n));
+    }
+    std::sort(incident.begin(), incident.end());
+    std::vector<size_t> out;
+    std::vector<uint32_t> parent;
+    std::vector<std::pair<const void*, uint32_t>> link; // other vertex, position in the group
+    for (size_t lo = 0, hi; lo < incident.size(); lo = hi) {
+      hi = lo;
+      while (hi < incident.size() && incident[hi].first == incident[lo].first)
+        ++hi;
+      const size_t m = hi - lo;
+      parent.resize(m);
+      for (size_t j = 0; j < m; ++j)
+        parent[j] = uint32_t(j);
+      auto find = [&](uint32_t x) {
+        while (parent[x] != x)
+          x = parent[x] = parent[parent[x]];
+        return x;
+      };
+      link.clear();
+      for (size_t j = 0; j < m; ++j) {
+        const Dt::Facet f = facet(facets[incident[lo + j].second]);
+        for (int k = 1; k <= 3; ++k) {
+          const void* v = &*f.first->vertex((f.second + k) & 3);
+          if (v != incident[lo].first) link.emplace_back(v, uint32_t(j));
+        }
+      }
+      std::sort(link.begin(), link.end());
+      size_t cycles = m;
+      for (size_t j = 1; j < link.size(); ++j)
+        if (link[j].first == link[j - 1].first) {
+          const uint32_t x = find(link[j].second), y = find(link[j - 1].second);
+          if (x != y) parent[x] = y, --cycles;
+        }
+      if (cycles < 2) continue;
+      size_t best = incident[lo].second;
+      for (size_t j = lo; j < hi; ++j)
+        if (evals_[facets[incident[j].second]].radius > evals_[facets[best]].radius)
+          best = incident[j].second;
+      out.push_back(best);
+    }
+    return out;
+  }
+
   // The evaluations of every restricted facet: the slots of the cells on their canonical sides.
   std::vector<uint32_t> restricted_facets() const {
     std::vector<uint32_t> out;
@@ -588,6 +800,12 @@ private:
   std::vector<std::pair<Ch, int>> outside_;
   std::vector<Vec3> ends_, hits_;
   std::vector<uint8_t> flags_, crosses_;
+  std::vector<Ch> end_cells_, side_cells_;
+  std::vector<uint8_t> clipped_;
+  std::vector<Vec3> side_points_, reversed_, reversed_hits_;
+  std::vector<uint8_t> sides_, reversed_crosses_;
+  std::vector<uint32_t> reversed_at_, bisected_at_;
+  std::vector<Vec3> bisected_;
 };
 
 } // namespace

@@ -78,6 +78,7 @@ public:
     services->oracle_inside(oracle_, p.data(), 1, &in);
     return in != 0;
   }
+  bool two_sided() const override { return true; }
   std::vector<Vec3> initial_points() const override { return initial_; }
   Vec3 centre() const override { return centre_; }
   double radius() const override { return radius_; }

@@ -42,6 +42,13 @@ public:
     for (size_t k = 0; k < points.size(); ++k)
       in[k] = inside(points[k]);
   }
+  // Whether a dual edge counts as crossing only when its ends lie on opposite sides
+  // (inside() differs), as the bipolar test of Exercise 7.13 and CGAL's Mesh_3 have it: the
+  // restricted facets are then the boundary between the inside and outside Delaunay cells,
+  // closed by construction, and a self-intersecting mesh is meshed as the boundary of the
+  // solid it bounds, its inner sheets ignored. intersect() then only finds the first hit from
+  // the outside end. Domains whose intersect() is bipolar already (implicit) say false.
+  virtual bool two_sided() const { return false; }
   // A local bound on the surface Delaunay ball radius at a surface point (a sizing field),
   // combined with RefinementCriteria::size by taking the smaller.
   virtual double sizing(const Vec3&) const { return std::numeric_limits<double>::infinity(); }
