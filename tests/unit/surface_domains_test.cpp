@@ -364,4 +364,27 @@ TEST(Points, TooFewPointsAreRefused) {
   EXPECT_EQ(r.message, "surface.mesh with domain 'points' needs a point set of at least 4 points as input");
 }
 
+// Flat sets bound no solid and end at once; a tiny set in general position ends by its
+// refinement's limits with a message that says why, and writes nothing.
+TEST(Points, FlatAndTinyPointSetsEndWithTheReason) {
+  Mesh plane, line, cube;
+  plane.set_positions({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0.5, 0.5, 0});
+  line.set_positions({0, 0, 0, 1, 0, 0, 2, 0, 0, 3, 0, 0, 4, 0, 0});
+  cube.set_positions({0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 0, 1, 0, 1, 0, 1, 1, 1, 1, 1});
+  RunResult r = engine().run("surface.mesh", R"({"domain": "points"})", {&plane});
+  EXPECT_EQ(r.status, DELONE_ERROR_BAD_INPUT);
+  EXPECT_EQ(
+      r.message,
+      "surface.mesh with domain 'points': the 5 input points lie in a plane; they bound no closed surface");
+  r = engine().run("surface.mesh", R"({"domain": "points"})", {&line});
+  EXPECT_EQ(r.status, DELONE_ERROR_BAD_INPUT);
+  EXPECT_EQ(r.message,
+            "surface.mesh with domain 'points': the 5 input points lie on a line; they bound no surface");
+  r = engine().run("surface.mesh", R"({"domain": "points"})", {&cube});
+  EXPECT_EQ(r.status, DELONE_ERROR_OPERATION_FAILED);
+  EXPECT_NE(r.message.find("the implicit surface of 8 points need not be closed"), std::string::npos)
+      << r.message;
+  EXPECT_FALSE(r.has_output);
+}
+
 } // namespace

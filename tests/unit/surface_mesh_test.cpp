@@ -166,6 +166,51 @@ TEST(MeshDomain, FewVertexMeshesAreMeshed) {
   }
 }
 
+// An axis-aligned box as 12 outward triangles.
+void add_box(std::vector<double>& xyz, std::vector<uint32_t>& tris, const double lo[3], const double hi[3]) {
+  const uint32_t base = uint32_t(xyz.size() / 3);
+  for (int i = 0; i < 8; ++i)
+    xyz.insert(xyz.end(), {i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]});
+  const uint32_t quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads)
+    tris.insert(tris.end(), {base + q[0], base + q[1], base + q[2], base + q[0], base + q[2], base + q[3]});
+}
+
+// Two boxes pushed into each other (a CAD export's touching parts, an animal's leg in its
+// body): the input intersects itself. Its solid is the union, a box with a bar sticking out
+// (volume 8 + 1); the inside test's winding number finds it where the parity of crossings
+// would hollow out the overlap and leave non-manifold curves where the walls cross. The
+// faces are axis-aligned, the case the nudge of the ball centres is for.
+TEST(MeshDomain, OverlappingPartsAreMeshedAsTheirUnion) {
+  std::vector<double> xyz;
+  std::vector<uint32_t> tris;
+  const double a_lo[3] = {0, 0, 0}, a_hi[3] = {2, 2, 2}, b_lo[3] = {1, 0.5, 0.5}, b_hi[3] = {3, 1.5, 1.5};
+  add_box(xyz, tris, a_lo, a_hi);
+  add_box(xyz, tris, b_lo, b_hi);
+  Mesh boxes;
+  boxes.set_positions(xyz);
+  boxes.set_triangles(tris);
+  const Meshed m = mesh_surface(R"({"size": 0.01, "distance": 0.001})", {&boxes});
+  expect_closed_manifold(m, 0);
+  EXPECT_EQ(m.report["guarantees_hold"], true);
+  EXPECT_GE(m.quality["quality"]["min_angle"].get<double>(), 30.0 - 1e-9);
+  EXPECT_NEAR(m.quality["quality"]["volume"].get<double>(), 9.0, 0.09);
+}
+
+// CGAL's corner.off, an L-shaped block with integer coordinates: before the nudge, ball
+// centres on the midpoints of right triangles put samples on lines of its faces, and the
+// manifold phase cascaded to 50k points without closing.
+TEST(MeshDomain, AxisAlignedBlockConvergesClosed) {
+  const Mesh input = Mesh::read(test::mesh_path("corner.off"));
+  const Meshed m = mesh_surface(R"({"angle": 30, "size": 0.01, "distance": 0.001})", {&input});
+  expect_closed_manifold(m, 0);
+  // Its reflex crease is not protected (issue 18, item 2): a few facets there are exempt.
+  EXPECT_GE(m.report["min_angle_enforced"].get<double>(), 30.0 - 1e-9);
+  EXPECT_LE(m.report["angle_exempt_facets"].get<double>(), 0.01 * m.report["triangles"].get<double>());
+  EXPECT_LT(m.quality["quality"]["vertices"].get<int>(), 30000);
+}
+
 TEST(MeshDomainErrors, OpenMeshesAndMissingInputsAreRefused) {
   const Mesh grid = test::to_mesh(test::grid(4));
   RunResult r = engine().run("surface.mesh", "{}", {&grid});

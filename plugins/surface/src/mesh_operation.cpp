@@ -12,6 +12,8 @@
 #include <delone_common/surface_sampling.hpp>
 #include <delone_common/triangle_quality.hpp>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -108,6 +110,31 @@ std::vector<double> oriented_normals(Host& host, delone_mesh input, const std::v
   return normals;
 }
 
+// Points on a line or in a plane bound no solid: refused before any refinement, which would
+// only grow an open sheet until its limits.
+void refuse_flat_point_set(const std::vector<double>& xyz, double diagonal) {
+  const size_t n = xyz.size() / 3;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < n; ++i)
+    mean += Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+  mean /= double(n);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d d = Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]) - mean;
+    cov += d * d.transpose();
+  }
+  const Eigen::Vector3d spread =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov / double(n)).eigenvalues();
+  const double thin = std::sqrt(std::max(0.0, spread[0])), second = std::sqrt(std::max(0.0, spread[1]));
+  if (second <= 1e-9 * diagonal)
+    throw PluginError(DELONE_ERROR_BAD_INPUT, "surface.mesh with domain 'points': the " + std::to_string(n) +
+                                                  " input points lie on a line; they bound no surface");
+  if (thin <= 1e-9 * diagonal)
+    throw PluginError(DELONE_ERROR_BAD_INPUT,
+                      "surface.mesh with domain 'points': the " + std::to_string(n) +
+                          " input points lie in a plane; they bound no closed surface");
+}
+
 delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs, size_t input_count,
                   delone_mesh* output) {
   return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& p) {
@@ -148,7 +175,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         }
         reference = repaired_input.get() ? repaired_input.get() : inputs[0];
         scale = input.diagonal();
-        domain = make_mesh_domain(host, reference, input, 24, p.at("size_attribute"), size_field);
+        domain = make_mesh_domain(host, reference, input, 64, p.at("size_attribute"), size_field);
       } else {
         if (kind == "implicit") {
           const std::string expression = p.at("expression");
@@ -171,6 +198,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
           const SurfaceMesh in = host.read(inputs[0]);
           scale = in.diagonal();
           if (!(scale > 0)) throw PluginError(DELONE_ERROR_BAD_INPUT, "the input points all coincide");
+          refuse_flat_point_set(in.positions, scale);
           const std::string method = p.at("method");
           report["method"] = method;
           report["points"] = in.vertex_count();
@@ -264,6 +292,12 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     // vertices included: compute_topology checks each vertex's fan).
     const bool holds = r.converged && t.closed() && t.manifold();
     report["guarantees_hold"] = holds;
+    // Few points often define no closed surface in their bounding ball: say so.
+    const std::string hint =
+        kind == "points" && services->mesh_vertex_count(inputs[0]) < 1000
+            ? "; the implicit surface of " + std::to_string(services->mesh_vertex_count(inputs[0])) +
+                  " points need not be closed: more points, or method=distance_to_measure"
+            : "";
     check_guarantee(host, p, holds,
                     "surface.mesh: " +
                         std::string(!r.converged ? "refinement did not converge"
@@ -271,7 +305,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
                         " (" + std::to_string(t.boundary_edges) + " boundary edges, " +
                         std::to_string(t.non_manifold_edges) + " non-manifold edges, " +
                         std::to_string(t.non_manifold_vertices) + " non-manifold vertices, minimum angle " +
-                        std::to_string(q.min_angle) + ")");
+                        std::to_string(q.min_angle) + ")" + hint);
     TransferredMesh carried;
     carried.mesh = r.mesh;
     if (kind == "mesh")
