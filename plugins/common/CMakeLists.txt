@@ -20,6 +20,7 @@ add_library(delone_plugin_common STATIC
   src/metric_refinement.cpp
   src/farthest_point_sampling.cpp
   src/voronoi_dual.cpp
+  src/feature_curves.cpp
   src/feature_edges.cpp
   src/hausdorff_distance.cpp
   src/triangle_distance.cpp

@@ -185,7 +185,7 @@ def main():
     check("surface.mesh on an icosphere", bpy.ops.mesh.delone_surface_mesh(size=0.05) == {"FINISHED"})
     rep = report_of(ico)["surface"]
     check("surface.mesh report", rep["closed"] and rep["manifold"] and rep["genus"] == 0 and
-          rep["min_angle_enforced"] >= 30 - 1e-9, json.dumps(rep)[:300])
+          rep["min_angle"] >= 30 - 1e-9 and rep["bad_facets"] == 0, json.dumps(rep)[:300])
     check("surface.mesh vertices in Blender", len(ico.data.vertices) == rep["vertices"], str(len(ico.data.vertices)))
     check("surface.mesh implicit torus",
           bpy.ops.mesh.delone_surface_mesh(domain="implicit", surface="torus") == {"FINISHED"})

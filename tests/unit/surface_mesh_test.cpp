@@ -10,7 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -90,12 +93,9 @@ TEST_P(MeshDomain, RealMeshesKeepTheirTopologyAndStayClose) {
   const Mesh input = Mesh::read(test::mesh_path(name));
   const Meshed m = mesh_surface(R"({"size": 0.02, "distance": 0.002})", {&input});
   expect_closed_manifold(m, genus);
-  // Facets whose ball is below a tenth of the size bound are exempt from the angle bound on
-  // mesh inputs (crease cascades); every other facet meets it, and the exempt ones are few.
-  // (Which small facets occur varies between runs: Embree's parallel BVH build answers to the
-  // last bits differently.) measure.quality sees the same minimum as the report.
-  EXPECT_GE(m.report["min_angle_enforced"].get<double>(), 30.0 - 1e-9);
-  EXPECT_LE(m.report["angle_exempt_facets"].get<double>(), 0.01 * m.report["triangles"].get<double>());
+  // Every facet meets the angle bound (no facet is exempt, creases included), as
+  // measure.quality sees it.
+  EXPECT_GE(m.quality["quality"]["min_angle"].get<double>(), 30.0 - 1e-9);
   EXPECT_NEAR(m.quality["quality"]["min_angle"].get<double>(), m.report["min_angle"].get<double>(), 1e-6);
   // Hausdorff distance both ways, measured by measure.hausdorff: within the size bound (the
   // Frechet bound of Theorem 7.2 is phi0 rch(S); the ball radius is the practical proxy).
@@ -134,7 +134,7 @@ TEST_P(MeshDomainFine, SizesBelowTheInputsEdgeLengthsConverge) {
   const Meshed m = mesh_surface(R"({"size": 0.005, "distance": 0.0005})", {&input});
   expect_closed_manifold(m, genus);
   EXPECT_LE(m.report["manifold_steps"].get<int>(), 10);
-  EXPECT_EQ(m.report["angle_exempt_facets"], 0);
+  EXPECT_EQ(m.report["bad_facets"], 0);
   EXPECT_GE(m.quality["quality"]["min_angle"].get<double>(), 30.0 - 1e-9);
   EXPECT_LE(m.report["max_ball_radius"].get<double>(), m.report["size_bound"].get<double>());
 }
@@ -205,10 +205,105 @@ TEST(MeshDomain, AxisAlignedBlockConvergesClosed) {
   const Mesh input = Mesh::read(test::mesh_path("corner.off"));
   const Meshed m = mesh_surface(R"({"angle": 30, "size": 0.01, "distance": 0.001})", {&input});
   expect_closed_manifold(m, 0);
-  // Its reflex crease is not protected (issue 18, item 2): a few facets there are exempt.
-  EXPECT_GE(m.report["min_angle_enforced"].get<double>(), 30.0 - 1e-9);
-  EXPECT_LE(m.report["angle_exempt_facets"].get<double>(), 0.01 * m.report["triangles"].get<double>());
+  EXPECT_GE(m.quality["quality"]["min_angle"].get<double>(), 30.0 - 1e-9);
   EXPECT_LT(m.quality["quality"]["vertices"].get<int>(), 30000);
+}
+
+// The input's creases, found here on their own: edges whose faces' normals differ by more
+// than 60 degrees, as segments (6 coordinates each).
+std::vector<double> crease_segments(const Mesh& m, double degrees) {
+  const std::vector<double> p = m.positions();
+  const std::vector<uint32_t> t = m.triangles();
+  auto normal = [&](size_t f) {
+    double a[3], b[3], n[3];
+    for (int k = 0; k < 3; ++k)
+      a[k] = p[3 * t[3 * f + 1] + k] - p[3 * t[3 * f] + k],
+      b[k] = p[3 * t[3 * f + 2] + k] - p[3 * t[3 * f] + k];
+    n[0] = a[1] * b[2] - a[2] * b[1], n[1] = a[2] * b[0] - a[0] * b[2], n[2] = a[0] * b[1] - a[1] * b[0];
+    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    return std::array<double, 3>{n[0] / l, n[1] / l, n[2] / l};
+  };
+  std::map<std::pair<uint32_t, uint32_t>, std::vector<size_t>> faces;
+  for (size_t f = 0; f < t.size() / 3; ++f)
+    for (int k = 0; k < 3; ++k)
+      faces[std::minmax(t[3 * f + k], t[3 * f + (k + 1) % 3])].push_back(f);
+  std::vector<double> out;
+  for (const auto& [e, fs] : faces) {
+    if (fs.size() != 2) continue;
+    const auto n0 = normal(fs[0]), n1 = normal(fs[1]);
+    if (n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2] < std::cos(degrees * M_PI / 180))
+      out.insert(out.end(), {p[3 * e.first], p[3 * e.first + 1], p[3 * e.first + 2], p[3 * e.second],
+                             p[3 * e.second + 1], p[3 * e.second + 2]});
+  }
+  return out;
+}
+
+double point_segment_distance(const double* x, const double* s) {
+  double d[3], w[3], dd = 0, dw = 0;
+  for (int k = 0; k < 3; ++k)
+    d[k] = s[3 + k] - s[k], w[k] = x[k] - s[k], dd += d[k] * d[k], dw += d[k] * w[k];
+  const double t = dd > 0 ? std::clamp(dw / dd, 0.0, 1.0) : 0.0;
+  double r = 0;
+  for (int k = 0; k < 3; ++k)
+    r += (w[k] - t * d[k]) * (w[k] - t * d[k]);
+  return std::sqrt(r);
+}
+
+// fandisk's creases and corners are protected: output edges run along all of them (issue 18),
+// and the angle bound holds on every facet, next to them too.
+TEST(MeshDomain, FandiskCreasesAreCoveredByOutputEdges) {
+  const Mesh input = Mesh::read(test::mesh_path("fandisk.off"));
+  const std::vector<double> creases = crease_segments(input, 60);
+  double crease_length = 0;
+  for (size_t i = 0; i < creases.size(); i += 6)
+    crease_length += std::hypot(creases[i + 3] - creases[i], creases[i + 4] - creases[i + 1],
+                                creases[i + 5] - creases[i + 2]);
+  ASSERT_GT(creases.size(), 6u * 100);
+  const Meshed m =
+      mesh_surface(R"({"angle": 30, "size": 0.01, "distance": 0.001, "feature_angle": 60})", {&input});
+  expect_closed_manifold(m, 0);
+  EXPECT_GE(m.quality["quality"]["min_angle"].get<double>(), 30.0 - 1e-9);
+  EXPECT_GT(m.report["features"]["curves"].get<int>(), 10);
+  const std::vector<double> p = m.mesh.positions();
+  const std::vector<uint32_t> t = m.mesh.triangles();
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (size_t i = 0; i < p.size(); ++i)
+    lo[i % 3] = std::min(lo[i % 3], p[i]), hi[i % 3] = std::max(hi[i % 3], p[i]);
+  const double diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]), tol = 1e-7 * diagonal;
+  std::set<std::pair<uint32_t, uint32_t>> edges;
+  for (size_t f = 0; f < t.size(); f += 3)
+    for (int k = 0; k < 3; ++k)
+      edges.insert(std::minmax(t[f + k], t[f + (k + 1) % 3]));
+  auto on_crease = [&](const double* x, double within) {
+    for (size_t i = 0; i < creases.size(); i += 6)
+      if (point_segment_distance(x, &creases[i]) <= within) return true;
+    return false;
+  };
+  // The output edges with both ends on a crease; a point of a crease is covered when one of
+  // them passes within the distance bound of it (a chord of a curved crease). The input's
+  // creases, sampled every 1/50 of their segments, must be covered but for 0.2 percent of the
+  // diagonal in all.
+  std::vector<double> chords;
+  for (const auto& [a, b] : edges)
+    if (on_crease(&p[3 * a], tol) && on_crease(&p[3 * b], tol))
+      chords.insert(chords.end(),
+                    {p[3 * a], p[3 * a + 1], p[3 * a + 2], p[3 * b], p[3 * b + 1], p[3 * b + 2]});
+  ASSERT_GT(chords.size(), 6u * 100);
+  double uncovered = 0;
+  for (size_t i = 0; i < creases.size(); i += 6) {
+    const double length = std::hypot(creases[i + 3] - creases[i], creases[i + 4] - creases[i + 1],
+                                     creases[i + 5] - creases[i + 2]);
+    for (int k = 0; k < 50; ++k) {
+      const double t = (k + 0.5) / 50, x[3] = {creases[i] + t * (creases[i + 3] - creases[i]),
+                                               creases[i + 1] + t * (creases[i + 4] - creases[i + 1]),
+                                               creases[i + 2] + t * (creases[i + 5] - creases[i + 2])};
+      bool covered = false;
+      for (size_t j = 0; j < chords.size() && !covered; j += 6)
+        covered = point_segment_distance(x, &chords[j]) <= m.report["distance_bound"].get<double>();
+      if (!covered) uncovered += length / 50;
+    }
+  }
+  EXPECT_LE(uncovered, 0.002 * diagonal) << "of " << crease_length;
 }
 
 TEST(MeshDomainErrors, OpenMeshesAndMissingInputsAreRefused) {

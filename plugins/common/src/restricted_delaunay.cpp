@@ -13,7 +13,10 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <queue>
+#include <tuple>
+#include <unordered_map>
 
 namespace delone {
 namespace {
@@ -206,10 +209,10 @@ public:
   // How bad a restricted facet is: > 1 means it must be refined.
   double badness(const FacetEval& e) const {
     double b = 0;
-    // The angle bound terminates on smooth surfaces (Exercise 7.12); at the creases of a
-    // piecewise-linear input it can cascade to ever smaller facets, so it applies only to
-    // facets whose ball is larger than angle_exempt_fraction of the local size bound.
-    if (e.min_angle < criteria_.angle_degrees && !(e.radius <= criteria_.angle_exempt_fraction * e.size))
+    // The angle bound terminates on smooth surfaces (Exercise 7.12). It applies to every facet:
+    // the two-sided oracle and the nudge removed the cascades at the creases of piecewise-linear
+    // inputs that an exemption of small facets used to stop (issue 18).
+    if (e.min_angle < criteria_.angle_degrees)
       b = std::max(b, criteria_.angle_degrees / std::max(e.min_angle, 1e-3));
     if (e.radius > e.size) b = std::max(b, e.radius / e.size);
     if (e.distance > criteria_.distance) b = std::max(b, e.distance / criteria_.distance);
@@ -435,14 +438,13 @@ public:
     return centre;
   }
 
-  // Inserts p, the ball centre of `facet`: the cells in conflict go (their facets' evaluations
-  // and those of the facets across the hole's boundary are released, since those facets' dual
-  // edges change) and the new cells are marked and collected for evaluate_created(). Returns
-  // false if p was a vertex already (then nothing changes). p lies (to the nudge) on the dual edge,
+  // Inserts p, the ball centre of `facet` (nudged), unless it was a vertex already (no) or it
+  // encroaches a protected segment, which is split instead (split). p lies (to the nudge) on the dual edge,
   // so it is in conflict with one of the facet's two cells (the balls through the facet's
   // vertices centred on its dual edge between the two circumcentres lie in the union of the
   // two cells' circumballs): no point location is needed.
-  bool insert(const Vec3& centre, const Dt::Facet& facet) {
+  enum class Inserted { no, yes, split };
+  Inserted insert(const Vec3& centre, const Dt::Facet& facet) {
     const Vec3 p = nudged(centre, facet);
     const Point q = pt(p);
     Ch c = facet.first;
@@ -453,12 +455,25 @@ public:
         Dt::Locate_type lt;
         int li, lj;
         c = dt_.locate(q, lt, li, lj, facet.first);
-        if (lt == Dt::VERTEX) return false;
+        if (lt == Dt::VERTEX) return Inserted::no;
       }
     }
     boundary_.clear();
     conflicts_.clear();
     dt_.find_conflicts(q, c, std::back_inserter(boundary_), std::back_inserter(conflicts_));
+    uint32_t curve;
+    double s0, s1;
+    if (!samples_.empty() && encroached(p, curve, s0, s1))
+      return split(curve, s0, s1) ? Inserted::split : Inserted::no;
+    fill_hole(q);
+    return Inserted::yes;
+  }
+
+  // Inserts q into the hole find_conflicts() left in boundary_ and conflicts_: the cells in
+  // conflict go (their facets' evaluations and those of the facets across the hole's boundary
+  // are released, since those facets' dual edges change) and the new cells are marked and
+  // collected for evaluate_created().
+  Vh fill_hole(const Point& q) {
     outside_.clear();
     for (const Dt::Facet& f : boundary_) {
       const Ch out = f.first->neighbor(f.second);
@@ -471,13 +486,115 @@ public:
         release(k, i);
       k->mark = 0;
     }
-    dt_.insert_in_hole(q, conflicts_.begin(), conflicts_.end(), boundary_.front().first,
-                       boundary_.front().second);
+    const Vh v = dt_.insert_in_hole(q, conflicts_.begin(), conflicts_.end(), boundary_.front().first,
+                                    boundary_.front().second);
     for (const auto& [out, j] : outside_) {
       const Ch created = out->neighbor(j);
       created->mark = stamp_;
       created_.push_back(created);
     }
+    return v;
+  }
+
+  // Protected curves (in the manner of Cheng-Dey-Ramos, Dey-Levine and CGAL Mesh_3's features,
+  // with diametral balls of unweighted samples instead of weighted protecting balls): samples
+  // along the creases and corners of the input, consecutive ones joined by segments whose
+  // diametral balls refinement points may not enter. A point that would is not inserted; the
+  // segment is split at its midpoint on the curve instead, so each segment stays a Delaunay
+  // edge with an empty ball, and the restricted surface has it as an edge: the creases and
+  // corners appear in the output as edges and vertices.
+  void sample_curves() {
+    const double spacing = criteria_.curve_spacing > 0 ? criteria_.curve_spacing : criteria_.size;
+    samples_.assign(criteria_.curves.size(), {});
+    min_split_ = spacing / 64;
+    for (uint32_t k = 0; k < criteria_.curves.size(); ++k) {
+      const FeatureCurve& c = criteria_.curves[k];
+      const double L = c.length();
+      if (!(L > 0) || !std::isfinite(spacing)) continue;
+      // Chords within a quarter of the distance bound of the curve where it bends.
+      const double deviation = std::isfinite(criteria_.distance) ? 0.25 * criteria_.distance : spacing;
+      for (const double s : c.samples(spacing, deviation)) {
+        // A sample a rounding away from another (curves meeting at a corner) is that one.
+        const Point q = pt(c.at(s));
+        Vh v;
+        if (dt_.number_of_vertices() > 0) {
+          v = dt_.nearest_vertex(q);
+          if (CGAL::squared_distance(v->point(), q) > 1e-18 * spacing * spacing) v = Vh();
+        }
+        add_curve_sample(k, s, v != Vh() ? v : dt_.insert(q));
+      }
+    }
+  }
+
+  void add_curve_sample(uint32_t curve, double s, Vh v) {
+    samples_[curve].emplace(s, v);
+    on_curve_[&*v].emplace_back(curve, s);
+    ++curve_samples_;
+  }
+
+  // The first protected segment whose diametral ball holds p, among those at the vertices of
+  // the cells in conflict with p (a segment's ball lies in the circumballs of the cells around
+  // it, so one that holds p has a cell in conflict); segments shorter than min_split_ are no
+  // longer protected (a sharp corner between two curves would split them without end).
+  bool encroached(const Vec3& p, uint32_t& curve, double& s0, double& s1) const {
+    for (const Ch& k : conflicts_)
+      for (int i = 0; i < 4; ++i) {
+        const Vh v = k->vertex(i);
+        if (dt_.is_infinite(v)) continue;
+        const auto it = on_curve_.find(&*v);
+        if (it == on_curve_.end()) continue;
+        const Vec3 pv = v3(v->point());
+        for (const auto& [c, s] : it->second) {
+          const auto& samples = samples_[c];
+          const double L = criteria_.curves[c].length();
+          const bool closed = criteria_.curves[c].closed;
+          const auto at = samples.find(s);
+          std::pair<double, Vh> around[2] = {{0, Vh()}, {0, Vh()}}; // previous, next (unwrapped)
+          if (at != samples.begin())
+            around[0] = *std::prev(at);
+          else if (closed)
+            around[0] = {samples.rbegin()->first - L, samples.rbegin()->second};
+          if (std::next(at) != samples.end())
+            around[1] = *std::next(at);
+          else if (closed)
+            around[1] = {samples.begin()->first + L, samples.begin()->second};
+          for (const auto& [sw, w] : around) {
+            if (w == Vh() || w == v) continue;
+            const Vec3 pw = v3(w->point());
+            const double half = 0.5 * norm(sub(pw, pv));
+            if (half < 0.5 * min_split_) continue;
+            const Vec3 mid = scale(0.5, add(pv, pw));
+            if (norm(sub(p, mid)) < half) {
+              curve = c;
+              s0 = std::min(s, sw);
+              s1 = std::max(s, sw);
+              return true;
+            }
+          }
+        }
+      }
+    return false;
+  }
+
+  // Splits the protected segment [s0, s1] of a curve at its midpoint on the curve.
+  bool split(uint32_t curve, double s0, double s1) {
+    const FeatureCurve& c = criteria_.curves[curve];
+    const double L = c.length();
+    double mid = 0.5 * (s0 + s1);
+    if (mid < 0) mid += L;
+    if (mid >= L && c.closed) mid -= L;
+    const Point q = pt(c.at(mid));
+    Dt::Locate_type lt;
+    int li, lj;
+    const auto near = samples_[curve].lower_bound(std::max(0.0, std::min(mid, L)));
+    const Ch start = near != samples_[curve].end() ? near->second->cell() : Ch();
+    const Ch cell = dt_.locate(q, lt, li, lj, start);
+    if (lt == Dt::VERTEX) return false;
+    boundary_.clear();
+    conflicts_.clear();
+    dt_.find_conflicts(q, cell, std::back_inserter(boundary_), std::back_inserter(conflicts_));
+    add_curve_sample(curve, mid, fill_hole(q));
+    ++curve_splits_;
     return true;
   }
 
@@ -512,8 +629,13 @@ public:
 
   RefinementResult run(const ProgressFn& progress) {
     RefinementResult r;
+    sample_curves();
+    // With curve samples in, initial points near them only make short edges.
+    const double clearance = samples_.empty() ? 0 : 16 * min_split_;
     for (const Vec3& p : domain_.initial_points())
-      dt_.insert(pt(p));
+      if (clearance == 0 || dt_.number_of_vertices() == 0 ||
+          norm(sub(v3(dt_.nearest_vertex(pt(p))->point()), p)) >= clearance)
+        dt_.insert(pt(p));
     // No 3D triangulation (no initial points: no surface was found; or all in one plane):
     // nothing is restricted, and the caller reports the empty result.
     if (dt_.dimension() < 3) {
@@ -543,7 +665,10 @@ public:
         }
         begin_batch();
         const FacetEval& ev = evals_[e.eval];
-        if (insert(ev.centre, Dt::Facet(ev.cell, ev.index))) ++counter;
+        const Inserted got = insert(ev.centre, Dt::Facet(ev.cell, ev.index));
+        if (got == Inserted::yes) ++counter;
+        // A split segment: the facet is asked again (its centre may now be free to go in).
+        if (got == Inserted::split) queue_.push(e);
         evaluate_created();
         if (progress && ++since_report == 1000) {
           since_report = 0;
@@ -606,9 +731,19 @@ public:
       // its facet with the largest ball.
       if (chosen.empty()) chosen = pinched_vertex_facets(facets);
       if (chosen.empty()) {
-        facets_current = true;
-        manifold_done = true;
-        break;
+        // A closed 2-manifold: last, protected segments the restricted surface went around
+        // (where a crease's two sheets leave the segment's Voronoi face through one Voronoi
+        // edge) are split, their halves' faces narrower, and the rounds go on.
+        const size_t splits = split_missing_segments(edges);
+        if (splits == 0) {
+          facets_current = true;
+          manifold_done = true;
+          break;
+        }
+        r.manifold_steps += splits;
+        evaluate_created();
+        refine_queue(r.steps);
+        continue;
       }
       std::sort(chosen.begin(), chosen.end());
       chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
@@ -631,7 +766,7 @@ public:
         Ch c;
         int i, j, k;
         if (!dt_.is_facet(triples[m][0], triples[m][1], triples[m][2], c, i, j, k)) continue;
-        if (insert(centres[m], Dt::Facet(c, 6 - i - j - k))) ++added;
+        if (insert(centres[m], Dt::Facet(c, 6 - i - j - k)) != Inserted::no) ++added;
       }
       evaluate_created();
       if (!added) {
@@ -668,13 +803,15 @@ public:
       r.max_radius = std::max(r.max_radius, e.radius);
       r.max_distance = std::max(r.max_distance, e.distance);
       r.max_size_ratio = std::max(r.max_size_ratio, e.radius / e.size);
-      if (e.radius <= criteria_.angle_exempt_fraction * e.size)
-        ++r.angle_exempt_facets;
-      else
-        r.min_angle_enforced = std::min(r.min_angle_enforced, e.min_angle);
+      // Certified only if every facet meets the bounds: a bad facet whose centre could not go
+      // in (a vertex already) is left in the output.
+      if (badness(e) > 1 + 1e-12) ++r.bad_facets;
     }
+    if (r.bad_facets > 0) r.converged = false;
     orient_outward(r.mesh, facets);
     r.points = dt_.number_of_vertices();
+    r.curve_samples = curve_samples_;
+    r.curve_splits = curve_splits_;
     if (progress) progress(1.0);
     return r;
   }
@@ -718,6 +855,34 @@ public:
     }
     for (uint32_t f = 0; f < component.size(); ++f)
       if (balance[component[f]] < 0) std::swap(mesh.triangles[3 * f + 1], mesh.triangles[3 * f + 2]);
+  }
+
+  // Splits every protected segment longer than min_split_ that is not an edge of the
+  // restricted facets (`edges`: theirs, by vertex addresses, sorted); returns how many. Starts
+  // a batch the caller evaluates.
+  size_t split_missing_segments(const std::vector<std::pair<const void*, const void*>>& edges) {
+    std::vector<std::tuple<uint32_t, double, double>> missing;
+    for (uint32_t c = 0; c < samples_.size(); ++c) {
+      const auto& samples = samples_[c];
+      if (samples.size() < 2) continue;
+      const double L = criteria_.curves[c].length();
+      auto check = [&](const std::pair<const double, Vh>& a, const std::pair<const double, Vh>& b,
+                       double sb) {
+        const void *x = &*a.second, *y = &*b.second;
+        const auto e = x < y ? std::make_pair(x, y) : std::make_pair(y, x);
+        if (x == y || std::binary_search(edges.begin(), edges.end(), e)) return;
+        if (norm(sub(v3(a.second->point()), v3(b.second->point()))) < min_split_) return;
+        missing.emplace_back(c, a.first, sb);
+      };
+      for (auto it = samples.begin(); std::next(it) != samples.end(); ++it)
+        check(*it, *std::next(it), std::next(it)->first);
+      if (criteria_.curves[c].closed) check(*samples.rbegin(), *samples.begin(), samples.begin()->first + L);
+    }
+    begin_batch();
+    size_t done = 0;
+    for (const auto& [c, s0, s1] : missing)
+      done += split(c, s0, s1);
+    return done;
   }
 
   // Indices into `facets` (restricted, every edge in two of them) of the facet with the largest
@@ -805,6 +970,11 @@ private:
   std::vector<Vec3> side_points_, reversed_, reversed_hits_;
   std::vector<uint8_t> sides_, reversed_crosses_;
   std::vector<uint32_t> reversed_at_, bisected_at_;
+  // Protected curves: per curve its samples by arc length; per sample vertex its curves.
+  std::vector<std::map<double, Vh>> samples_;
+  std::unordered_map<const void*, std::vector<std::pair<uint32_t, double>>> on_curve_;
+  double min_split_ = 0;
+  size_t curve_samples_ = 0, curve_splits_ = 0;
   std::vector<Vec3> bisected_;
 };
 

@@ -4,6 +4,7 @@
 #include "domains.hpp"
 
 #include <delone_common/attribute_transfer.hpp>
+#include <delone_common/feature_curves.hpp>
 #include <delone_common/hausdorff_distance.hpp>
 #include <delone_common/input_repair.hpp>
 #include <delone_common/mesh_topology.hpp>
@@ -66,6 +67,11 @@ constexpr const char* kSchema = R"json({
       "title": "Vertex limit", "description": "Refinement stops here and reports not converged."},
     "hausdorff_samples": {"type": "integer", "default": 100000, "minimum": 0, "maximum": 100000000,
       "title": "Hausdorff samples", "description": "With domain = mesh: samples per side of the two-sided Hausdorff distance to the input in the report, as measure.hausdorff takes them; 0 skips it."},
+    "feature_angle": {"type": "number", "default": 0, "minimum": 0, "maximum": 180,
+      "title": "Feature angle (degrees)", "description": "With domain = mesh: input edges whose faces' normals differ by more than this are creases; they and their corners are protected, so they appear as output edges and vertices (0: none, the default; 60 is CGAL's detect_features default)."},
+    "feature_polylines": {"type": "array", "default": [],
+      "items": {"type": "array", "minItems": 2, "items": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3}},
+      "title": "Feature polylines", "description": "Curves on the surface to protect as well, each a list of [x, y, z] points in model units (closed when its last point is its first)."},
     "manifold": {"type": "boolean", "default": true,
       "title": "Manifold", "description": "Also refine facets on boundary or non-manifold edges until the output is a closed 2-manifold."}
   }
@@ -227,10 +233,25 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     c.size = std::min(p.at("size").get<double>() * scale, level_cap);
     c.distance = p.at("distance").get<double>() * scale;
     c.max_points = p.at("max_vertices");
-    // Below a tenth of the size bound the angle bound is not enforced: a mesh input's creases
-    // would otherwise make it cascade (the report's min_angle shows what remains).
-    if (kind == "mesh") c.angle_exempt_fraction = 0.1;
     c.manifold = p.at("manifold");
+    nlohmann::json features = {{"curves", 0}};
+    if (kind == "mesh" && p.at("feature_angle").get<double>() > 0) {
+      const FeatureEdges fe = feature_edges(input, p.at("feature_angle").get<double>(), false);
+      c.curves = feature_curves(input, fe);
+      features = {{"crease_edges", fe.crease_edges}, {"corners", fe.corners.size()}};
+    }
+    for (const auto& line : p.at("feature_polylines")) {
+      std::vector<Vec3> points;
+      for (const auto& q : line) {
+        const Vec3 x = {q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>()};
+        if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+          throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
+                            "parameter 'feature_polylines' of 'surface.mesh': a point is not finite");
+        points.push_back(x);
+      }
+      c.curves.push_back(feature_curve(std::move(points)));
+    }
+    features["curves"] = c.curves.size();
     host.progress(0.05, "refine");
     RefinementResult r;
     {
@@ -257,8 +278,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         {"converged", r.converged},
         {"min_angle", q.min_angle},
         {"angle_bound", c.angle_degrees},
-        {"min_angle_enforced", r.min_angle_enforced},
-        {"angle_exempt_facets", r.angle_exempt_facets},
+        {"bad_facets", r.bad_facets},
         {"max_ball_radius", r.max_radius},
         {"size_bound", c.size},
         {"max_centre_distance", r.max_distance},
@@ -269,6 +289,9 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         {"euler_characteristic", t.euler},
         {"genus", t.genus >= 0 ? nlohmann::json(t.genus) : nlohmann::json(nullptr)},
     });
+    features["samples"] = r.curve_samples;
+    features["splits"] = r.curve_splits;
+    report["features"] = features;
     if (size_field || !p.at("size_attribute").get<std::string>().empty())
       report["max_ball_radius_over_local_size"] = r.max_size_ratio;
     if (implicit) {

@@ -5,6 +5,7 @@
 // oracle.
 #pragma once
 
+#include <delone_common/feature_curves.hpp>
 #include <delone_common/point_neighbors.hpp>
 #include <delone_common/surface_mesh.hpp>
 
@@ -58,11 +59,12 @@ struct RefinementCriteria {
   double angle_degrees = 30; // facets with a smaller angle are bad (at most 30: termination)
   double size = std::numeric_limits<double>::infinity();     // surface Delaunay ball radius bound
   double distance = std::numeric_limits<double>::infinity(); // ball centre to facet circumcentre
-  // Facets whose ball is smaller than this fraction of the local size bound are not refined
-  // for their angle (0: all are).
-  double angle_exempt_fraction = 0;
-  size_t max_points = 2000000; // a safety stop; reported as not converged
-  bool manifold = true;        // also refine facets at boundary and non-manifold edges
+  size_t max_points = 2000000;                               // a safety stop; reported as not converged
+  bool manifold = true; // also refine facets at boundary and non-manifold edges
+  // Curves on the surface to protect (creases, corners): sampled at curve_spacing (0: size),
+  // their segments kept as output edges.
+  std::vector<FeatureCurve> curves;
+  double curve_spacing = 0;
 };
 
 struct RefinementResult {
@@ -73,9 +75,8 @@ struct RefinementResult {
   bool converged = true; // no bad facet left (false: max_points reached)
   double min_angle = 0, max_radius = 0, max_distance = 0;
   double max_size_ratio = 0; // largest ball radius / the size bound at its centre (<= 1 when converged)
-  // Over the facets the angle bound applies to (all but those under angle_exempt_fraction):
-  double min_angle_enforced = 180;
-  size_t angle_exempt_facets = 0;
+  size_t bad_facets = 0;     // output facets that miss a bound (then not converged)
+  size_t curve_samples = 0, curve_splits = 0; // protected curve samples (splits included)
 };
 
 RefinementResult refine_restricted_delaunay(const SurfaceDomain& domain, const RefinementCriteria& criteria,
