@@ -306,16 +306,37 @@ TEST(MeshDomain, FandiskCreasesAreCoveredByOutputEdges) {
   EXPECT_LE(uncovered, 0.002 * diagonal) << "of " << crease_length;
 }
 
-TEST(MeshDomainErrors, OpenMeshesAndMissingInputsAreRefused) {
-  const Mesh grid = test::to_mesh(test::grid(4));
-  RunResult r = engine().run("surface.mesh", "{}", {&grid});
-  EXPECT_EQ(r.status, DELONE_ERROR_BAD_INPUT);
-  EXPECT_EQ(
-      r.message,
-      "surface.mesh with domain 'mesh' needs a closed mesh: the input has 16 boundary edges in 1 loops");
+// Open surfaces are meshed with their boundary loops protected (issue 18): CGAL's open cube
+// (one loop) and head (three), each output a 2-manifold with the input's loops, consistently
+// oriented, every angle at least the bound. (A flat patch is refused: all its samples lie in
+// one plane, and no 3D triangulation restricts to it.)
+TEST(MeshDomain, OpenSurfacesKeepTheirBoundaryLoops) {
+  const Mesh cube = Mesh::read(test::mesh_path("open_cube.off")),
+             head = Mesh::read(test::mesh_path("head.off"));
+  for (const auto& [mesh, loops] : {std::pair{&cube, 1}, std::pair{&head, 3}}) {
+    const Meshed m = mesh_surface(R"({"size": 0.02, "distance": 0.002})", {mesh});
+    const auto& t = m.quality["topology"];
+    EXPECT_EQ(t["manifold"], true);
+    EXPECT_EQ(t["consistently_oriented"], true);
+    EXPECT_EQ(t["boundary_loops"], loops);
+    EXPECT_EQ(m.report["guarantees_hold"], true);
+    EXPECT_EQ(m.report["input_boundary_loops"], loops);
+    EXPECT_GE(m.quality["quality"]["min_angle"].get<double>(), 30.0 - 1e-9);
+    EXPECT_GT(m.quality["quality"]["vertices"].get<int>(), 50);
+  }
+}
+
+TEST(MeshDomainErrors, FlatPatchesMissingInputsAndBadParametersAreRefused) {
+  const Mesh square = test::to_mesh(test::grid(4));
+  RunResult r = engine().run("surface.mesh", "{}", {&square});
+  EXPECT_EQ(r.status, DELONE_ERROR_OPERATION_FAILED);
+  EXPECT_EQ(r.message,
+            "surface.mesh found no restricted facet: the input lies in one plane (a flat patch has no 3D "
+            "Delaunay triangulation to restrict)");
+  EXPECT_FALSE(r.has_output);
   r = engine().run("surface.mesh", "{}", {});
   EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
-  EXPECT_EQ(r.message, "surface.mesh with domain 'mesh' needs a closed triangle mesh as input");
+  EXPECT_EQ(r.message, "surface.mesh with domain 'mesh' needs a triangle mesh as input");
   r = engine().run("surface.mesh", R"({"domain": "implicit", "angle": 35})", {});
   EXPECT_EQ(r.message, "parameter 'angle' of 'surface.mesh': 35 is above the maximum 30");
 }

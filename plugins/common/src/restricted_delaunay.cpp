@@ -640,6 +640,7 @@ public:
     // nothing is restricted, and the caller reports the empty result.
     if (dt_.dimension() < 3) {
       r.points = dt_.number_of_vertices();
+      r.flat = r.points >= 3;
       r.converged = false;
       return r;
     }
@@ -714,11 +715,15 @@ public:
       // Per bad edge, only its facet with the largest ball, largest first, and only while that
       // facet still exists: inserting every facet's centre at once crowded points around
       // non-manifold spots and the manifold phase cascaded (armadillo at size 0.0032).
+      // On an open surface its protected boundary segments are the edges allowed one facet.
+      const std::vector<Edge> allowed = boundary_segments();
       std::vector<std::pair<Edge, size_t>> largest; // bad edge -> facet index
       for (size_t n = 0; n < facets.size(); ++n)
         for (int k = 0; k < 3; ++k) {
           const Edge e = edge(facet(facets[n]), k);
-          if (count(e) != 2) largest.emplace_back(e, n);
+          const auto c = count(e);
+          if (c != 2 && !(c == 1 && std::binary_search(allowed.begin(), allowed.end(), e)))
+            largest.emplace_back(e, n);
         }
       std::sort(largest.begin(), largest.end(), [&](const auto& x, const auto& y) {
         return x.first != y.first ? x.first < y.first
@@ -848,13 +853,32 @@ public:
     std::vector<int> balance(components, 0);
     for (size_t k = 0; k < voters.size(); ++k) {
       const uint32_t f = voters[k];
-      const Vec3 outward = inside[k] ? directions[k] : scale(-1, directions[k]);
+      Vec3 outward = inside[k] ? directions[k] : scale(-1, directions[k]);
       const Vec3 a = mesh.vertex(mesh.triangles[3 * f]), b = mesh.vertex(mesh.triangles[3 * f + 1]),
                  c = mesh.vertex(mesh.triangles[3 * f + 2]);
+      // An open surface has no inside: its own normal there decides.
+      domain_.orientation_normal(scale(1.0 / 3, add(add(a, b), c)), outward);
       balance[component[f]] += dot(cross(sub(b, a), sub(c, a)), outward) < 0 ? -1 : 1;
     }
     for (uint32_t f = 0; f < component.size(); ++f)
       if (balance[component[f]] < 0) std::swap(mesh.triangles[3 * f + 1], mesh.triangles[3 * f + 2]);
+  }
+
+  // The segments between consecutive samples of boundary curves, by vertex addresses, sorted.
+  std::vector<std::pair<const void*, const void*>> boundary_segments() const {
+    std::vector<std::pair<const void*, const void*>> out;
+    for (uint32_t c = 0; c < samples_.size(); ++c) {
+      if (!criteria_.curves[c].boundary || samples_[c].size() < 2) continue;
+      auto add_segment = [&](Vh a, Vh b) {
+        const void *x = &*a, *y = &*b;
+        if (x != y) out.push_back(x < y ? std::make_pair(x, y) : std::make_pair(y, x));
+      };
+      for (auto it = samples_[c].begin(); std::next(it) != samples_[c].end(); ++it)
+        add_segment(it->second, std::next(it)->second);
+      if (criteria_.curves[c].closed) add_segment(samples_[c].rbegin()->second, samples_[c].begin()->second);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
   }
 
   // Splits every protected segment longer than min_split_ that is not an edge of the

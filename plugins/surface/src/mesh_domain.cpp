@@ -17,6 +17,7 @@ public:
   MeshDomain(const Host& host, delone_mesh mesh, SurfaceMesh surface, size_t per_component,
              std::vector<float> sizes, std::function<double(const Vec3&)> sizing)
       : mesh_(std::move(surface)), sizes_(std::move(sizes)), sizing_(std::move(sizing)) {
+    open_ = boundary_edge_count(mesh_) != 0;
     host.check(services->oracle_acquire(host.context(), mesh, &oracle_), "building the surface oracle");
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
     for (size_t i = 0; i < mesh_.positions.size(); ++i)
@@ -78,7 +79,17 @@ public:
     services->oracle_inside(oracle_, p.data(), 1, &in);
     return in != 0;
   }
-  bool two_sided() const override { return true; }
+  // A closed mesh has sides; an open one is met by first hits and oriented by its normals.
+  bool two_sided() const override { return !open_; }
+  bool orientation_normal(const Vec3& p, Vec3& n) const override {
+    if (!open_) return false;
+    delone_closest c;
+    if (services->oracle_closest(oracle_, p.data(), 1, &c) != DELONE_OK || c.triangle == UINT32_MAX)
+      return false;
+    const uint32_t* t = &mesh_.triangles[3 * size_t(c.triangle)];
+    n = cross(sub(mesh_.vertex(t[1]), mesh_.vertex(t[0])), sub(mesh_.vertex(t[2]), mesh_.vertex(t[0])));
+    return true;
+  }
   std::vector<Vec3> initial_points() const override { return initial_; }
   Vec3 centre() const override { return centre_; }
   double radius() const override { return radius_; }
@@ -107,6 +118,7 @@ private:
   }
 
   SurfaceMesh mesh_;
+  bool open_ = false;
   delone_oracle* oracle_ = nullptr;
   Vec3 centre_{};
   double radius_ = 1;
@@ -135,14 +147,6 @@ std::unique_ptr<SurfaceDomain> make_mesh_domain(const Host& host, delone_mesh me
         throw PluginError(DELONE_ERROR_BAD_INPUT,
                           "sizing attribute '" + size_attribute + "' is " + std::to_string(sizes[i]) +
                               " at vertex " + std::to_string(i) + "; sizes must be positive and finite");
-  }
-  // The full topology only for the message: counting boundary edges is a third of its time.
-  if (boundary_edge_count(m) != 0) {
-    const Topology t = compute_topology(m);
-    throw PluginError(DELONE_ERROR_BAD_INPUT,
-                      "surface.mesh with domain 'mesh' needs a closed mesh: the input has " +
-                          std::to_string(t.boundary_edges) + " boundary edges in " +
-                          std::to_string(t.boundary_loops) + " loops");
   }
   return std::make_unique<MeshDomain>(host, mesh, std::move(m), per_component, std::move(sizes),
                                       std::move(sizing));

@@ -28,7 +28,7 @@ constexpr const char* kSchema = R"json({
   "title": "Surface mesh (restricted Delaunay)",
   "properties": {
     "domain": {"type": "string", "enum": ["mesh", "implicit", "image", "points"], "default": "mesh",
-      "title": "Domain", "description": "mesh: the input, a closed triangle mesh; implicit: a named surface or an expression (no input needed); image: a 3D image file and an iso value; points: the input's vertices as a point set."},
+      "title": "Domain", "description": "mesh: the input triangle mesh (closed, or open with its boundaries kept); implicit: a named surface or an expression (no input needed); image: a 3D image file and an iso value; points: the input's vertices as a point set."},
     "surface": {"type": "string", "enum": ["sphere", "torus", "ellipsoid", "genus3", "trefoil"], "default": "sphere",
       "title": "Implicit surface", "description": "With domain = implicit and no expression: the unit sphere, a torus (R 1, r 0.4), an ellipsoid (2, 1, 0.5), a genus-3 surface, a tube of radius 0.35 around a trefoil knot."},
     "expression": {"type": "string", "default": "",
@@ -171,7 +171,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       if (kind == "mesh") {
         if (input_count < 1 || services->mesh_triangle_count(inputs[0]) == 0)
           throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
-                            "surface.mesh with domain 'mesh' needs a closed triangle mesh as input");
+                            "surface.mesh with domain 'mesh' needs a triangle mesh as input");
         prepared = prepare_surface(host, inputs[0], p, "surface.mesh");
         input = prepared.mesh;
         if (prepared.counts.changed()) {
@@ -235,10 +235,23 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     c.max_points = p.at("max_vertices");
     c.manifold = p.at("manifold");
     nlohmann::json features = {{"curves", 0}};
-    if (kind == "mesh" && p.at("feature_angle").get<double>() > 0) {
-      const FeatureEdges fe = feature_edges(input, p.at("feature_angle").get<double>(), false);
-      c.curves = feature_curves(input, fe);
-      features = {{"crease_edges", fe.crease_edges}, {"corners", fe.corners.size()}};
+    Topology input_topology;
+    if (kind == "mesh") {
+      // The full topology only for open inputs (counting boundary edges is a third of its time).
+      if (boundary_edge_count(input) > 0) input_topology = compute_topology(input);
+      if (p.at("feature_angle").get<double>() > 0) {
+        const FeatureEdges fe = feature_edges(input, p.at("feature_angle").get<double>(), false);
+        c.curves = feature_curves(input, fe);
+        features = {{"crease_edges", fe.crease_edges}, {"corners", fe.corners.size()}};
+      }
+      // An open surface: its boundary loops are protected curves, kept as the output's boundary.
+      if (input_topology.boundary_edges > 0) {
+        for (FeatureCurve& b : feature_curves(input, feature_edges(input, 0, true))) {
+          b.boundary = true;
+          c.curves.push_back(std::move(b));
+        }
+        features["boundary_edges"] = input_topology.boundary_edges;
+      }
     }
     for (const auto& line : p.at("feature_polylines")) {
       std::vector<Vec3> points;
@@ -260,7 +273,11 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     }
     if (r.mesh.triangle_count() == 0) {
       if (!implicit)
-        throw PluginError(DELONE_ERROR_OPERATION_FAILED, "surface.mesh found no restricted facet");
+        throw PluginError(DELONE_ERROR_OPERATION_FAILED,
+                          r.points > 0
+                              ? "surface.mesh found no restricted facet: the input lies in one plane "
+                                "(a flat patch has no 3D Delaunay triangulation to restrict)"
+                              : "surface.mesh found no restricted facet");
       const Vec3 o = implicit->centre;
       throw PluginError(DELONE_ERROR_OPERATION_FAILED,
                         "surface.mesh found no surface: the " + implicit->what +
@@ -312,8 +329,12 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       report["max_distance_to_surface"] = worst;
     }
     // A closed 2-manifold meeting the bounds is what this operation promises (manifold
-    // vertices included: compute_topology checks each vertex's fan).
-    const bool holds = r.converged && t.closed() && t.manifold();
+    // vertices included: compute_topology checks each vertex's fan); for an open input, a
+    // 2-manifold with as many boundary loops as it has.
+    const bool open_input = kind == "mesh" && input_topology.boundary_edges > 0;
+    const bool holds = r.converged && t.manifold() &&
+                       (open_input ? t.boundary_loops == input_topology.boundary_loops : t.closed());
+    if (open_input) report["input_boundary_loops"] = input_topology.boundary_loops;
     report["guarantees_hold"] = holds;
     // Few points often define no closed surface in their bounding ball: say so.
     const std::string hint =
@@ -324,7 +345,9 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     check_guarantee(host, p, holds,
                     "surface.mesh: " +
                         std::string(!r.converged ? "refinement did not converge"
-                                                 : "the output is not a closed 2-manifold") +
+                                    : open_input
+                                        ? "the output is not a 2-manifold with the input's boundary loops"
+                                        : "the output is not a closed 2-manifold") +
                         " (" + std::to_string(t.boundary_edges) + " boundary edges, " +
                         std::to_string(t.non_manifold_edges) + " non-manifold edges, " +
                         std::to_string(t.non_manifold_vertices) + " non-manifold vertices, minimum angle " +
@@ -366,7 +389,8 @@ const delone_operation_desc mesh_operation = {
     "Meshes a surface by Delaunay refinement of its restricted Delaunay triangulation (Boissonnat-Oudot): "
     "facets whose smallest angle, surface Delaunay ball radius or centre distance exceed the bounds are "
     "refined by inserting the ball's centre, then facets at boundary or non-manifold edges, so the output is "
-    "a closed 2-manifold. Domains: a closed triangle mesh (Embree oracle), a named implicit surface or a "
+    "a closed 2-manifold (or one with the input's boundaries). Domains: a triangle mesh (Embree oracle), a "
+    "named implicit surface or a "
     "muparser expression, a 3D image (NRRD, OpenVDB) at an iso value, or a point set (partition-of-unity "
     "implicit, or the distance to a measure for sets with outliers).",
     kFullSchema.c_str(),

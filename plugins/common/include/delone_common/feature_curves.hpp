@@ -12,6 +12,7 @@ namespace delone {
 struct FeatureCurve {
   std::vector<Vec3> points; // in order; a closed curve repeats its first point at the end
   bool closed = false;
+  bool boundary = false;          // a boundary of an open surface: its segments are the output's boundary
   std::vector<double> cumulative; // arc length at each point
   double length() const;
   Vec3 at(double s) const; // the point at arc length s, clamped to [0, length()]

@@ -50,6 +50,9 @@ public:
   // solid it bounds, its inner sheets ignored. intersect() then only finds the first hit from
   // the outside end. Domains whose intersect() is bipolar already (implicit) say false.
   virtual bool two_sided() const { return false; }
+  // For surfaces without an inside (open meshes): the surface's normal near p, which the output
+  // is oriented by; false where the domain has an inside to orient by instead.
+  virtual bool orientation_normal(const Vec3&, Vec3&) const { return false; }
   // A local bound on the surface Delaunay ball radius at a surface point (a sizing field),
   // combined with RefinementCriteria::size by taking the smaller.
   virtual double sizing(const Vec3&) const { return std::numeric_limits<double>::infinity(); }
@@ -76,6 +79,7 @@ struct RefinementResult {
   double min_angle = 0, max_radius = 0, max_distance = 0;
   double max_size_ratio = 0; // largest ball radius / the size bound at its centre (<= 1 when converged)
   size_t bad_facets = 0;     // output facets that miss a bound (then not converged)
+  bool flat = false;         // the initial points lie in one plane (no 3D triangulation)
   size_t curve_samples = 0, curve_splits = 0; // protected curve samples (splits included)
 };
 
