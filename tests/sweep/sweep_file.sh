@@ -71,11 +71,13 @@ for op in remesh.enet surface.mesh normals.estimate; do
           && [ "$(json "$target" "($key['components'], $key['boundary_loops'])")" = "$(json "$dir/$op.json" "(j['remesh']['topology_before']['components'], j['remesh']['topology_before']['boundary_loops'])")" ] \
           && echo "ok $op $file" || fail "$op" "exit 0 but the output is not the 2-manifold of the input's topology it reports";;
       surface.mesh)
-        # Seams split by carried UVs open the indices only: welded, it must be closed.
+        # Seams split by carried UVs open the indices only: welded, it must be closed, or for an
+        # open input have as many boundary loops as the input.
+        loops="$(json "$dir/$op.json" "j['surface'].get('input_boundary_loops', 0)")"
         "$cli" run mesh.repair -i "$out" -o "$dir/w.glb" --set seams=merge --progress none --report "$dir/w.json" >/dev/null 2>&1 \
-          && [ "$(json "$dir/w.json" "j['repair']['topology']['manifold'] and j['repair']['topology']['closed'] and j['repair']['non_manifold_edges_cut']==0 and j['repair']['split_vertices']==0")" = True ] \
+          && [ "$(json "$dir/w.json" "j['repair']['topology']['manifold'] and j['repair']['topology']['boundary_loops']==$loops and j['repair']['non_manifold_edges_cut']==0 and j['repair']['split_vertices']==0")" = True ] \
           && [ "$(json "$dir/$op.json" "j['surface']['guarantees_hold']")" = True ] \
-          && echo "ok $op $file" || fail "$op" "exit 0 but the output is not a closed 2-manifold";;
+          && echo "ok $op $file" || fail "$op" "exit 0 but the output is not a 2-manifold with the input's boundary loops";;
       normals.estimate)
         [ "$(json "$dir/oi.json" "any(a['name']=='NORMAL' for a in j['attributes'])")" = True ] \
           && echo "ok $op $file" || fail "$op" "the output has no normals";;

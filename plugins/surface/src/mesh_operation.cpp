@@ -251,6 +251,21 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
           c.curves.push_back(std::move(b));
         }
         features["boundary_edges"] = input_topology.boundary_edges;
+        // An open surface has no inside to hide sheets that nearly touch (a CAD export's parts
+        // on coincident faces): their restricted facets are refined down to the gap without
+        // end. A budget of ten times its area over the size bound squared (a closed-up mesh at
+        // the size bound has about one vertex per size squared) stops that as not converged.
+        double area = 0;
+        for (size_t f = 0; f < input.triangle_count(); ++f) {
+          const uint32_t* t = &input.triangles[3 * f];
+          area += 0.5 * norm(cross(sub(input.vertex(t[1]), input.vertex(t[0])),
+                                   sub(input.vertex(t[2]), input.vertex(t[0]))));
+        }
+        const double budget = 10 * area / (c.size * c.size);
+        if (std::isfinite(budget)) {
+          c.max_points = std::min(c.max_points, std::max<size_t>(20000, size_t(budget)));
+          features["point_budget"] = c.max_points;
+        }
       }
     }
     for (const auto& line : p.at("feature_polylines")) {
