@@ -33,5 +33,5 @@ print(q['quality']['vertices'], '|', round(q['quality']['min_angle'], 2), '|', t
   }
   echo "| $name | Delone (feature_angle 60) | $(stat "${td[@]}") | $(row "$tmp/d.off") |"
   echo "| $name | CGAL Mesh_3 with features | $(stat "${tc[@]}") | $(row "$tmp/c.off") |"
-  py "import statistics; print('speed-up (medians): %.2fx' % (statistics.median([${tc[*]// /,}]) / statistics.median([${td[*]// /,}])))"
+  py "import statistics; print('speed-up (medians): %.2fx' % (statistics.median([$(IFS=,; echo "${tc[*]}")]) / statistics.median([$(IFS=,; echo "${td[*]}")])))"
 done
