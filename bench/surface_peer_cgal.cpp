@@ -25,6 +25,16 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Polyhedron = CGAL::Polyhedron_3<K>;
 using Domain = CGAL::Polyhedral_mesh_domain_3<Polyhedron, K>;
 
+// Writes the surface of a Mesh_3 complex (OFF, all digits) and prints the timing line.
+template <class C3t3> int report(const C3t3& c3t3, double seconds, const char* peer, const char* out) {
+  Polyhedron surface;
+  CGAL::facets_in_complex_3_to_triangle_mesh(c3t3, surface);
+  CGAL::IO::write_polygon_mesh(out, surface, CGAL::parameters::stream_precision(17));
+  std::printf("{\"peer\": \"%s\", \"seconds\": %.3f, \"vertices\": %zu, \"triangles\": %zu}\n", peer, seconds,
+              surface.size_of_vertices(), surface.size_of_facets());
+  return 0;
+}
+
 template <class Tag>
 int mesh(const Polyhedron& poly, double angle, double size, double distance, const char* out) {
   using Tr = typename CGAL::Mesh_triangulation_3<Domain, CGAL::Default, Tag>::type;
@@ -38,13 +48,10 @@ int mesh(const Polyhedron& poly, double angle, double size, double distance, con
   C3t3 c3t3 =
       CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude(), params::manifold());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  Polyhedron surface;
-  CGAL::facets_in_complex_3_to_triangle_mesh(c3t3, surface);
-  CGAL::IO::write_polygon_mesh(out, surface, params::stream_precision(17));
-  std::printf("{\"peer\": \"CGAL Mesh_3 %s\", \"seconds\": %.3f, \"vertices\": %zu, \"triangles\": %zu}\n",
-              std::is_same<Tag, CGAL::Sequential_tag>::value ? "sequential" : "parallel", seconds,
-              surface.size_of_vertices(), surface.size_of_facets());
-  return 0;
+  return report(c3t3, seconds,
+                std::is_same<Tag, CGAL::Sequential_tag>::value ? "CGAL Mesh_3 sequential"
+                                                               : "CGAL Mesh_3 parallel",
+                out);
 }
 
 int mesh_with_features(const char* path, double angle, double size, double distance, const char* out) {
@@ -67,13 +74,7 @@ int mesh_with_features(const char* path, double angle, double size, double dista
   C3t3 c3t3 =
       CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude(), params::manifold());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  Polyhedron surface;
-  CGAL::facets_in_complex_3_to_triangle_mesh(c3t3, surface);
-  CGAL::IO::write_polygon_mesh(out, surface, params::stream_precision(17));
-  std::printf(
-      "{\"peer\": \"CGAL Mesh_3 with features\", \"seconds\": %.3f, \"vertices\": %zu, \"triangles\": %zu}\n",
-      seconds, surface.size_of_vertices(), surface.size_of_facets());
-  return 0;
+  return report(c3t3, seconds, "CGAL Mesh_3 with features", out);
 }
 
 int main(int argc, char** argv) {

@@ -258,8 +258,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         double area = 0;
         for (size_t f = 0; f < input.triangle_count(); ++f) {
           const uint32_t* t = &input.triangles[3 * f];
-          area += 0.5 * norm(cross(sub(input.vertex(t[1]), input.vertex(t[0])),
-                                   sub(input.vertex(t[2]), input.vertex(t[0]))));
+          area += triangle_area(input.vertex(t[0]), input.vertex(t[1]), input.vertex(t[2]));
         }
         const double budget = 10 * area / (c.size * c.size);
         if (std::isfinite(budget)) {
