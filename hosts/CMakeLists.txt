@@ -1,2 +1,3 @@
 add_subdirectory(cli)
 add_subdirectory(blender)
+add_subdirectory(meshlab)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs every Debian package Delone builds, tests and benchmarks with, plus the
-# Khronos glTF validator from npm (into tests/validator/node_modules). Idempotent.
+# Installs every Debian package Delone builds, tests and benchmarks with, the Khronos glTF
+# validator from npm (into tests/validator/node_modules) and the exact source of the installed
+# MeshLab (into .deps/, for hosts/meshlab). Idempotent.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 export DEBIAN_FRONTEND=noninteractive
@@ -16,6 +17,7 @@ packages=(
   libcgal-demo assimp-testmodels
   libmuparser-dev libteem-dev libopenvdb-dev libimath-dev
   python3-numpy blender
+  meshlab qtbase5-dev libqt5opengl5-dev libglew-dev xvfb xauth dpkg-dev
 )
 # Node.js and npm run the Khronos glTF validator; a machine that has them already keeps its own.
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
@@ -30,6 +32,9 @@ if [ "${#missing[@]}" -gt 0 ]; then
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+
+# The exact source of the installed MeshLab, which hosts/meshlab builds against.
+"$here/scripts/fetch-meshlab-source.sh"
 
 # The Khronos glTF validator, pinned in tests/validator/package.json.
 if [ ! -d "$here/tests/validator/node_modules/gltf-validator" ]; then
