@@ -129,3 +129,14 @@ add_test(NAME blender.addon
           ${PROJECT_BINARY_DIR}/share/delone/blender/delone.zip $<TARGET_FILE:delone_cli> ${DELONE_MESHES}
           ${DELONE_TEST_PLUGIN_DIR}/misbehaving)
 set_tests_properties(blender.addon PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "FAIL - ")
+
+# The MeshLab plugins, installed with cmake --install into a fresh prefix and linked into a private
+# MeshLab prefix, run by Debian's meshlabserver on armadillo and fandisk (hosts/meshlab/tests).
+if(DELONE_BUILD_MESHLAB)
+  add_test(NAME meshlab.plugins
+    COMMAND python3 ${PROJECT_SOURCE_DIR}/hosts/meshlab/tests/run_meshlab_tests.py
+            --install-from ${PROJECT_BINARY_DIR} --completer $<TARGET_FILE:delone_meshlab_complete_script>
+            --meshes ${DELONE_MESHES} --points ${DELONE_TEST_DATA}/data/points_3
+            --test-plugins ${DELONE_TEST_PLUGIN_DIR} --validator ${CMAKE_CURRENT_SOURCE_DIR}/validator)
+  set_tests_properties(meshlab.plugins PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "FAIL - ")
+endif()

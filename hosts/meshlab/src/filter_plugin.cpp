@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cstdlib>
 #include <exception>
 #include <mutex>
 #include <sstream>
@@ -31,7 +33,20 @@ double diagonal_of(const MeshModel* m) {
   return (m && m->cm.vn > 0) ? double(m->cm.bbox.Diag()) : 1.0;
 }
 
+// meshlabserver leaves with exit() when a script fails, and Qt deletes plugins after the static
+// destructors of the libraries the engine uses (TBB's among them) have run: the engine must go
+// before them. A handler registered after those libraries started runs before their teardown.
+std::vector<DeloneFilterPlugin*>& live_plugins() {
+  static auto* plugins = new std::vector<DeloneFilterPlugin*>; // never destroyed: used at exit
+  return *plugins;
+}
+
 } // namespace
+
+void DeloneFilterPlugin::release_engines() {
+  for (DeloneFilterPlugin* p : live_plugins())
+    p->engine_.reset();
+}
 
 DeloneFilterPlugin::DeloneFilterPlugin() {
   // A plugin MeshLab cannot use must not take MeshLab down: with no engine there are no filters,
@@ -54,13 +69,21 @@ DeloneFilterPlugin::DeloneFilterPlugin() {
     for (size_t j = 0; j < operations_.size(); ++j)
       if (i != j && operations_[i].info.title == operations_[j].info.title)
         operations_[i].name = q("Delone: " + operations_[i].info.title + " (" + operations_[i].info.id + ")");
+  if (engine_) {
+    static const bool registered = std::atexit(&DeloneFilterPlugin::release_engines) == 0;
+    (void)registered;
+    live_plugins().push_back(this);
+  }
   for (size_t i = 0; i < operations_.size(); ++i) {
     typeList << FilterIDType(i);
     actionList << new QAction(operations_[i].name, this);
   }
 }
 
-DeloneFilterPlugin::~DeloneFilterPlugin() = default;
+DeloneFilterPlugin::~DeloneFilterPlugin() {
+  auto& live = live_plugins();
+  live.erase(std::remove(live.begin(), live.end(), this), live.end());
+}
 
 QString DeloneFilterPlugin::pluginName() const {
   return "Delone";

@@ -38,6 +38,7 @@ private:
     QString name; // "Delone: <title>"
     bool produces_mesh = false;
   };
+  static void release_engines();
   const Operation& operation(QAction* action) const;
   bool fail(const std::string& message);
 

@@ -174,7 +174,7 @@ int from_delone(const delone::Mesh& mesh, MeshModel& model, std::vector<std::str
         h[i] = values[i];
     } else if (a.domain == DELONE_DOMAIN_FACE && a.components == 1 && name[0] == '_' &&
                a.scalar == DELONE_SCALAR_UINT32) {
-      const auto u = mesh.attribute<uint32_t>(name);
+      const auto u = mesh.attribute<uint32_t>(name, DELONE_DOMAIN_FACE);
       auto h = vcg::tri::Allocator<CMeshO>::GetPerFaceAttribute<int>(cm, name);
       for (size_t f = 0; f < nf; ++f)
         h[f] = int(u[f]);

@@ -69,7 +69,14 @@ int main(int argc, char** argv) {
       QDomElement given;
       for (QDomElement p = f.firstChildElement("Param"); !p.isNull(); p = p.nextSiblingElement("Param"))
         if (p.attribute("name") == rp.name()) given = p;
-      g.appendChild(given.isNull() ? rp.fillToXMLDocument(out, false) : out.importNode(given, true));
+      // The plugin's own element (an enum's values, a length's range) with the script's values.
+      QDomElement e = rp.fillToXMLDocument(out, false);
+      const QDomNamedNodeMap attributes = given.attributes();
+      for (int i = 0; i < attributes.count(); ++i) {
+        const QDomAttr at = attributes.item(i).toAttr();
+        if (at.name() != "name" && at.name() != "type") e.setAttribute(at.name(), at.value());
+      }
+      g.appendChild(e);
     }
     for (QDomElement p = f.firstChildElement("Param"); !p.isNull(); p = p.nextSiblingElement("Param"))
       if (!required.hasParameter(p.attribute("name"))) {

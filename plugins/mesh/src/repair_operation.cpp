@@ -19,7 +19,7 @@ constexpr const char* kSchema = R"json({
   "properties": {
     "weld": {"type": "boolean", "default": true, "title": "Weld vertices",
       "description": "Vertices at one position (or within weld_tolerance) become one."},
-    "weld_tolerance": {"type": "number", "default": 0, "minimum": 0, "maximum": 0.01, "title": "Weld tolerance",
+    "weld_tolerance": {"type": "number", "x-unit": "diagonal", "default": 0, "minimum": 0, "maximum": 0.01, "title": "Weld tolerance",
       "description": "Largest distance welded, as a fraction of the bounding-box diagonal; 0: identical positions only."},
     "remove_zero_area": {"type": "boolean", "default": true, "title": "Remove zero-area faces",
       "description": "Faces with three collinear corners go; the face across their long edge is split at the middle corner, so the surface stays closed."},

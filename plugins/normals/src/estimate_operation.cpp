@@ -25,7 +25,7 @@ constexpr const char* kSchema = R"json({
       "description": "pca: least-squares plane of the k nearest neighbours; jet: osculating jet of the given degree; poles: direction to the Voronoi pole; robust: PCA reweighted against outliers and across thin features; faces: from a mesh's triangles. auto: faces for meshes, robust for point sets."},
     "k": {"type": "integer", "default": 18, "minimum": 3, "maximum": 512,
       "title": "Neighbours", "description": "Number of nearest neighbours (the point itself included)."},
-    "radius": {"type": "number", "default": 0, "minimum": 0,
+    "radius": {"type": "number", "x-unit": "length", "default": 0, "minimum": 0,
       "title": "Radius", "description": "When above 0, only neighbours within this distance count (still at most k, and at least 6 so sparse regions get a fit); 0 uses the k nearest."},
     "jet_degree": {"type": "integer", "default": 2, "minimum": 1, "maximum": 4,
       "title": "Jet degree", "description": "Degree of the polynomial fitted by the jet method."},

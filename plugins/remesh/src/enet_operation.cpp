@@ -31,7 +31,7 @@ constexpr const char* kSchema = R"json({
       "title": "Epsilon", "description": "Target covering radius in the metric's units (model units for euclidean; their square root for curvature; dimensionless for graded); 0 uses the vertex count."},
     "delta": {"type": "number", "default": 1, "exclusiveMinimum": 0, "maximum": 1000000,
       "title": "Delta", "description": "curvature: the convexification delta (paper 001 section 3), divided by the bounding-box diagonal; larger spends more vertices on flat parts."},
-    "isophotic_scale": {"type": "number", "default": 0.02, "exclusiveMinimum": 0, "maximum": 100,
+    "isophotic_scale": {"type": "number", "x-unit": "diagonal", "default": 0.02, "exclusiveMinimum": 0, "maximum": 100,
       "title": "Isophotic scale", "description": "isophotic: s in I + s^2 III, relative to the bounding-box diagonal."},
     "max_anisotropy": {"type": "number", "default": 2, "minimum": 1, "maximum": 100,
       "title": "Maximum anisotropy", "description": "Largest stretch of a metric's unit disk; bounds the output's angles (1: isotropic)."},
