@@ -139,4 +139,8 @@ if(DELONE_BUILD_MESHLAB)
             --meshes ${DELONE_MESHES} --points ${DELONE_TEST_DATA}/data/points_3
             --test-plugins ${DELONE_TEST_PLUGIN_DIR} --validator ${CMAKE_CURRENT_SOURCE_DIR}/validator)
   set_tests_properties(meshlab.plugins PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "FAIL - ")
+  add_test(NAME meshlab.document
+    COMMAND $<TARGET_FILE:delone_meshlab_document_test> $<TARGET_FILE:delone_meshlab_filter>
+            ${DELONE_MESHES}/fandisk.off ${DELONE_TEST_PLUGIN_DIR}/misbehaving)
+  set_tests_properties(meshlab.document PROPERTIES TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAIL - ")
 endif()

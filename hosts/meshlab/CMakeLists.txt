@@ -66,13 +66,16 @@ install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/install-into-meshlab.sh
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/delone/meshlab)
 
 if(DELONE_BUILD_TESTS)
-  add_executable(delone_meshlab_complete_script tests/complete_script.cpp)
-  delone_strict(delone_meshlab_complete_script)
-  set_target_properties(delone_meshlab_complete_script PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS ON AUTOMOC ON)
-  target_compile_definitions(delone_meshlab_complete_script PRIVATE MESHLAB_SCALAR=float)
-  target_include_directories(delone_meshlab_complete_script SYSTEM PRIVATE ${DELONE_MESHLAB_SOURCE}/src
-    ${DELONE_MESHLAB_SOURCE}/vcglib)
-  target_link_libraries(delone_meshlab_complete_script PRIVATE delone_meshlab_exchange delone::delone
-    ${MESHLAB_COMMON_LIBRARY} Eigen3::Eigen Qt5::Core Qt5::Widgets Qt5::OpenGL Qt5::Xml GLEW::GLEW)
-  set_target_properties(delone_meshlab_complete_script PROPERTIES BUILD_RPATH "${DELONE_MESHLAB_LIBDIR}")
+  # Test programs that load the filter plugin as MeshLab does (QPluginLoader).
+  foreach(t complete_script document_test)
+    add_executable(delone_meshlab_${t} tests/${t}.cpp)
+    delone_strict(delone_meshlab_${t})
+    set_target_properties(delone_meshlab_${t} PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS ON AUTOMOC ON
+      BUILD_RPATH "${DELONE_MESHLAB_LIBDIR}")
+    target_compile_definitions(delone_meshlab_${t} PRIVATE MESHLAB_SCALAR=float)
+    target_include_directories(delone_meshlab_${t} SYSTEM PRIVATE ${DELONE_MESHLAB_SOURCE}/src
+      ${DELONE_MESHLAB_SOURCE}/vcglib)
+    target_link_libraries(delone_meshlab_${t} PRIVATE delone_meshlab_exchange delone::delone
+      ${MESHLAB_COMMON_LIBRARY} Eigen3::Eigen Qt5::Core Qt5::Widgets Qt5::OpenGL Qt5::Xml GLEW::GLEW)
+  endforeach()
 endif()
