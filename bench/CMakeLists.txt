@@ -41,3 +41,18 @@ target_link_libraries(delone_bench_loop_refine PRIVATE CGAL::CGAL)
 
 add_executable(delone_bench_repair_cgal repair_peer_cgal.cpp)
 target_link_libraries(delone_bench_repair_cgal PRIVATE delone::delone delone_plugin_common CGAL::CGAL)
+
+# The MeshLab host's exchange: direct buffers against a glTF round trip (hosts/meshlab).
+if(TARGET delone_meshlab_exchange)
+  find_package(Qt5 REQUIRED COMPONENTS Core Widgets OpenGL Xml)
+  find_package(GLEW REQUIRED)
+  add_executable(delone_bench_meshlab_exchange meshlab_exchange_bench.cpp)
+  delone_strict(delone_bench_meshlab_exchange)
+  set_target_properties(delone_bench_meshlab_exchange PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS ON
+    BUILD_RPATH "${DELONE_MESHLAB_LIBDIR}")
+  target_compile_definitions(delone_bench_meshlab_exchange PRIVATE MESHLAB_SCALAR=float)
+  target_include_directories(delone_bench_meshlab_exchange SYSTEM PRIVATE ${DELONE_MESHLAB_SOURCE}/src
+    ${DELONE_MESHLAB_SOURCE}/vcglib)
+  target_link_libraries(delone_bench_meshlab_exchange PRIVATE delone_meshlab_exchange delone::delone
+    ${MESHLAB_COMMON_LIBRARY} Eigen3::Eigen Qt5::Core Qt5::Widgets Qt5::OpenGL Qt5::Xml GLEW::GLEW)
+endif()
