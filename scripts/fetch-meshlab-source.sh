@@ -17,7 +17,12 @@ fi
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/lists/partial"
-echo "deb-src http://deb.debian.org/debian bookworm main" > "$work/sources.list"
+# The machine's own Debian mirror (a CI machine may have its own), else deb.debian.org.
+mirror="$(grep -hs '^URIs:' /etc/apt/sources.list.d/*.sources | awk '{print $2}' | grep -v security | head -n 1 || true)"
+[ -n "$mirror" ] || mirror="$(grep -hs '^deb ' /etc/apt/sources.list | awk '{print $2}' | grep -v security | head -n 1 || true)"
+[ -n "$mirror" ] || mirror="http://deb.debian.org/debian"
+codename="$(. /etc/os-release && echo "${VERSION_CODENAME:-bookworm}")"
+printf 'deb-src %s %s main\ndeb-src %s %s-updates main\n' "$mirror" "$codename" "$mirror" "$codename" > "$work/sources.list"
 apt_opts=(-o "Dir::Etc::SourceList=$work/sources.list" -o "Dir::Etc::SourceParts=/dev/null" -o "APT::Sandbox::User=root"
   -o "Dir::State::Lists=$work/lists")
 echo "fetch-meshlab-source: downloading the source of meshlab $version"
