@@ -66,12 +66,12 @@ std::vector<double> dijkstra(const MetricGraph& g, const std::vector<uint32_t>& 
 void no_stage(const char*, double) {}
 
 // The fine surface of one of libcgal-demo's meshes, and its estimated epsilon.
-remesh::FineSurface demo_fine_surface(const char* name, const remesh::EnetOptions& o, double* eps) {
+FineSurface demo_fine_surface(const char* name, const remesh::EnetOptions& o, double* eps) {
   const MeshData data = read_mesh(test::mesh_path(name), {});
   SurfaceMesh input;
   input.positions = data.positions;
   input.triangles = data.triangles;
-  return remesh::mesh_fine_surface(input, o, no_stage, eps);
+  return mesh_fine_surface(input, o, no_stage, eps);
 }
 } // namespace
 
@@ -349,7 +349,7 @@ TEST(EnetRemesher, TorusNetIsAManifoldDualOfGenusOneWithItsGuarantees) {
   o.vertices = 600;
   o.adapt = 0, o.smoothing = 0, o.flip_angle = 0, o.min_angle = 0; // the pure net and its dual
   double eps = 0;
-  remesh::FineSurface fine = remesh::mesh_fine_surface(input, o, no_stage, &eps);
+  FineSurface fine = mesh_fine_surface(input, o, no_stage, &eps);
   const remesh::EnetResult r = remesh::build_enet(std::move(fine), o, eps, no_stage);
   EXPECT_TRUE(r.repaired);
   EXPECT_EQ(r.mesh.vertex_count(), 600u + r.repair_sites);
@@ -380,7 +380,7 @@ TEST(EnetRemesher, ReportedRadiiHoldWithEveryStageOnAScan) {
   o.vertices = 3000;
   o.adapt = 1;
   double eps = 0;
-  remesh::FineSurface fine = demo_fine_surface("armadillo.off", o, &eps);
+  FineSurface fine = demo_fine_surface("armadillo.off", o, &eps);
   ASSERT_TRUE(fine.constrained.empty()); // symmetric walks: no kept curve on the scan
   const remesh::EnetResult r = remesh::build_enet(std::move(fine), o, eps, no_stage);
   ASSERT_TRUE(r.repaired);
@@ -478,7 +478,7 @@ TEST(EnetRemesher, FandiskKeepsItsCreases) {
   remesh::EnetOptions o;
   o.vertices = 3000;
   double eps = 0;
-  remesh::FineSurface fine = demo_fine_surface("fandisk.off", o, &eps);
+  FineSurface fine = demo_fine_surface("fandisk.off", o, &eps);
   EXPECT_GT(fine.constrained.size(), 500u);
   EXPECT_GT(fine.corners.size(), 10u);
   const remesh::EnetResult r = remesh::build_enet(std::move(fine), o, eps, no_stage);
@@ -509,7 +509,7 @@ TEST(VertexFit, MovingTheWorstSpotsVerticesWithinTheirCellsLowersTheLargestError
   o.vertices = 2000;
   o.fit = false;
   double eps = 0;
-  remesh::FineSurface fine = demo_fine_surface("armadillo.off", o, &eps);
+  FineSurface fine = demo_fine_surface("armadillo.off", o, &eps);
   const remesh::EnetResult r = remesh::build_enet(std::move(fine), o, eps, no_stage);
   std::vector<uint8_t> keep(r.sites.size(), 0);
   for (size_t s = 0; s < r.sites.size(); ++s)

@@ -7,6 +7,7 @@
 #include "vertex_fit.hpp"
 
 #include <delone_common/farthest_point_sampling.hpp>
+#include <delone_common/fine_surface.hpp>
 #include <delone_common/limit_surface.hpp>
 #include <delone_common/mesh_topology.hpp>
 #include <delone_common/surface_metric.hpp>
@@ -18,20 +19,9 @@
 
 namespace delone::remesh {
 
-struct EnetOptions {
-  MetricKind metric = MetricKind::Curvature;
-  size_t vertices = 5000;        // target, when epsilon is 0
-  double epsilon = 0;            // target covering radius in metric units (0: use vertices)
-  double delta = 1;              // curvature: delta = this / bounding-box diagonal
-  double isophotic_scale = 0.02; // isophotic: s = this * diagonal
-  double max_anisotropy = 2;
-  double feature_size_min = 0.002, feature_size_max = 0.1; // graded: F clamped, times diagonal
+// The fine sampling's options (metric, target, resolution, kept curves) and the net's own.
+struct EnetOptions : FineSurfaceOptions {
   uint64_t seed = 1;
-  double resolution = 0; // fine edges at most epsilon / resolution in the metric (0: automatic)
-  size_t max_samples = 4000000;
-  bool preserve_boundary = true;
-  double feature_angle = 75; // degrees; 0 keeps no crease
-  size_t curvature_neighbors = 24;
   size_t repair_rounds = 60;
   size_t adapt = 0;          // error-driven insertion rounds (times 8) after the greedy net
   double error_share = 0.05; // with adapt: the share of the vertex count they place
@@ -39,17 +29,6 @@ struct EnetOptions {
   double flip_angle = 10;    // angle-improving flips between faces this close to coplanar (0: none)
   double min_angle = 20;     // triangles with a smaller angle are repaired by local operations (0: none)
   bool fit = true;           // vertices moved off the input to balance the error on both sides
-};
-
-// The fine sampling: a refinement of the input (or of a limit surface) with its metric.
-struct FineSurface {
-  SurfaceMesh mesh;
-  std::vector<MetricTensor> metric;
-  std::vector<uint64_t> constrained; // boundary and crease edges kept
-  std::vector<uint32_t> corners;
-  size_t input_vertices = 0; // before refinement: the input's, or the limit sampling's
-  double resolution = 3;     // the one used
-  MetricRefinement refinement;
 };
 
 struct EnetResult {
@@ -73,21 +52,8 @@ struct EnetResult {
   double metric_area = 0;
 };
 
-using StageFn = std::function<void(const char* stage, double fraction)>; // may throw to cancel
-
-// The fine surface of a triangle mesh: jet-fitted curvature, the metric, red-green refinement.
-FineSurface mesh_fine_surface(const SurfaceMesh& input, const EnetOptions& options, const StageFn& stage,
-                              double* estimated_epsilon);
-
-// The fine surface of a subdivision cage: its limit surface sampled with exact curvature.
-FineSurface limit_fine_surface(const SurfaceMesh& cage, SubdivisionScheme scheme, const EnetOptions& options,
-                               const StageFn& stage, double* estimated_epsilon);
-
 // Greedy net, dual and repair on a fine surface.
 EnetResult build_enet(FineSurface fine, const EnetOptions& options, double estimated_epsilon,
                       const StageFn& stage);
-
-// Measures the metric area (integral of sqrt det of the tangent tensor) of a mesh.
-double metric_area(const SurfaceMesh& mesh, const std::vector<MetricTensor>& metric);
 
 } // namespace delone::remesh

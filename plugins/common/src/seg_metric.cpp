@@ -1,0 +1,131 @@
+#include <delone_common/seg_metric.hpp>
+
+#include <nanoflann.hpp>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace delone {
+
+double SegScaling::operator()(double r) const {
+  switch (kind) {
+  case Kind::Linear: return a * r;
+  case Kind::Log: return a * std::log1p(b * r);
+  case Kind::Table: {
+    if (table.empty()) return r;
+    if (r <= table.front().first) return table.front().first > 0 ? table.front().second * r / table.front().first : 0;
+    for (size_t i = 1; i < table.size(); ++i)
+      if (r <= table[i].first) {
+        const auto& [r0, d0] = table[i - 1];
+        const auto& [r1, d1] = table[i];
+        return d0 + (d1 - d0) * (r - r0) / (r1 - r0);
+      }
+    return table.back().second;
+  }
+  }
+  return r;
+}
+
+void check_scaling(const SegScaling& s) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("the SEG scaling " + what); };
+  if (s.kind == SegScaling::Kind::Linear || s.kind == SegScaling::Kind::Log) {
+    if (!(s.a > 0) || !std::isfinite(s.a)) fail("needs a > 0 (d(r) = 0 for some r > 0 is no metric)");
+    if (s.kind == SegScaling::Kind::Log && (!(s.b > 0) || !std::isfinite(s.b)))
+      fail("a ln(b r + 1) needs b > 0");
+    return;
+  }
+  const auto& t = s.table;
+  if (t.empty()) fail("table is empty");
+  auto where = [](size_t i, double r) {
+    std::ostringstream o;
+    o << "at sample " << i << " (r = " << r << ")";
+    return o.str();
+  };
+  for (size_t i = 0; i < t.size(); ++i)
+    if (!std::isfinite(t[i].first) || !std::isfinite(t[i].second))
+      fail("has a non-finite value " + where(i, t[i].first));
+  // d(0) = 0: a first sample at r = 0 must say 0; otherwise d is linear from the origin.
+  if (t[0].first < 0) fail("has a negative r " + where(0, t[0].first));
+  if (t[0].first == 0 && t[0].second != 0) fail("must have d(0) = 0, not " + std::to_string(t[0].second));
+  for (size_t i = 1; i < t.size(); ++i)
+    if (!(t[i].first > t[i - 1].first)) fail("needs increasing r " + where(i, t[i].first));
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (t[i].first > 0 && !(t[i].second > 0)) fail("must be positive for r > 0 " + where(i, t[i].first));
+    if (i > 0 && t[i].second < t[i - 1].second)
+      fail("must not decrease (d' >= 0) " + where(i, t[i].first));
+    if (i > 0 && t[i - 1].first > 0 && t[i].second / t[i].first > t[i - 1].second / t[i - 1].first * (1 + 1e-12))
+      fail("must have d(r) / r non-increasing " + where(i, t[i].first));
+  }
+}
+
+double Embedding::distance(size_t i, size_t j) const {
+  double s = 0;
+  for (size_t k = 0; k < dimension; ++k) {
+    const double d = coordinates[i * dimension + k] - coordinates[j * dimension + k];
+    s += d * d;
+  }
+  return std::sqrt(s);
+}
+
+Embedding attribute_embedding(const SurfaceMesh& mesh, double position_scale,
+                              const std::vector<EmbeddingChannel>& channels) {
+  const size_t n = mesh.vertex_count();
+  Embedding e;
+  e.dimension = 3;
+  for (const EmbeddingChannel& c : channels) {
+    if (c.values.size() != n * c.components)
+      throw std::invalid_argument("embedding channel '" + c.name + "' has " + std::to_string(c.values.size()) +
+                                  " values for " + std::to_string(n) + " vertices of " +
+                                  std::to_string(c.components) + " components");
+    e.dimension += c.components;
+  }
+  e.coordinates.resize(n * e.dimension);
+  tbb::parallel_for(size_t(0), n, [&](size_t i) {
+    double* x = e.coordinates.data() + i * e.dimension;
+    for (int k = 0; k < 3; ++k)
+      *x++ = position_scale * mesh.positions[3 * i + k];
+    for (const EmbeddingChannel& c : channels)
+      for (uint32_t k = 0; k < c.components; ++k)
+        *x++ = c.weight * double(c.values[i * c.components + k]);
+  });
+  return e;
+}
+
+namespace {
+
+struct SiteCloud {
+  const Embedding& e;
+  const std::vector<uint32_t>& sites;
+  size_t kdtree_get_point_count() const { return sites.size(); }
+  double kdtree_get_pt(size_t i, size_t d) const { return e.point(sites[i])[d]; }
+  template <class Box> bool kdtree_get_bbox(Box&) const { return false; }
+};
+
+} // namespace
+
+std::vector<uint32_t> nearest_sites(const Embedding& e, const std::vector<uint32_t>& sites,
+                                    std::vector<double>* distances) {
+  const size_t n = e.size();
+  std::vector<uint32_t> owner(n, UINT32_MAX);
+  if (distances) distances->assign(n, std::numeric_limits<double>::infinity());
+  if (sites.empty()) return owner;
+  SiteCloud cloud{e, sites};
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SiteCloud>, SiteCloud, -1,
+                                                   uint32_t>;
+  Tree tree(int(e.dimension), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  tree.buildIndex();
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      uint32_t best = 0;
+      double d2 = 0;
+      tree.knnSearch(e.point(i), 1, &best, &d2);
+      owner[i] = best;
+      if (distances) (*distances)[i] = std::sqrt(d2);
+    }
+  });
+  return owner;
+}
+
+} // namespace delone
