@@ -28,7 +28,11 @@ set(DELONE_MESHLAB_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib/delone/meshlab)
 set(DELONE_MESHLAB_OUTPUT_DIR ${DELONE_MESHLAB_OUTPUT_DIR} PARENT_SCOPE)
 
 # Code shared by both plugins: the document's mesh to and from a Delone mesh.
-add_library(delone_meshlab_exchange STATIC src/mesh_exchange.cpp src/region_colours.cpp)
+# The region palette is the engine's own (a plain function, no engine code): hosts and plugins
+# colour regions alike.
+add_library(delone_meshlab_exchange STATIC src/mesh_exchange.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/common/src/region_colours.cpp)
+target_include_directories(delone_meshlab_exchange PRIVATE ${PROJECT_SOURCE_DIR}/plugins/common/include)
 set(meshlab_targets delone_meshlab_exchange)
 
 add_library(delone_meshlab_filter MODULE src/filter_plugin.cpp src/schema_parameters.cpp

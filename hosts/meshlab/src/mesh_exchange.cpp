@@ -1,6 +1,6 @@
 #include "mesh_exchange.hpp"
 
-#include "region_colours.hpp"
+#include <delone_common/region_colours.hpp>
 
 #include <common/meshmodel.h>
 
@@ -208,7 +208,7 @@ int from_delone(const delone::Mesh& mesh, MeshModel& model, std::vector<std::str
     const auto r = mesh.attribute<uint32_t>("_REGION", DELONE_DOMAIN_FACE);
     model.updateDataMask(MeshModel::MM_FACECOLOR);
     for (size_t f = 0; f < nf; ++f) {
-      const auto c = region_colour(r[f]);
+      const auto c = delone::region_colour(r[f]);
       cm.face[f].C() = vcg::Color4b(c[0], c[1], c[2], 255);
     }
     mask |= MeshModel::MM_FACECOLOR;

@@ -11,11 +11,14 @@ namespace delone {
 
 double SegScaling::operator()(double r) const {
   switch (kind) {
-  case Kind::Linear: return a * r;
-  case Kind::Log: return a * std::log1p(b * r);
+  case Kind::Linear:
+    return a * r;
+  case Kind::Log:
+    return a * std::log1p(b * r);
   case Kind::Table: {
     if (table.empty()) return r;
-    if (r <= table.front().first) return table.front().first > 0 ? table.front().second * r / table.front().first : 0;
+    if (r <= table.front().first)
+      return table.front().first > 0 ? table.front().second * r / table.front().first : 0;
     for (size_t i = 1; i < table.size(); ++i)
       if (r <= table[i].first) {
         const auto& [r0, d0] = table[i - 1];
@@ -53,9 +56,9 @@ void check_scaling(const SegScaling& s) {
     if (!(t[i].first > t[i - 1].first)) fail("needs increasing r " + where(i, t[i].first));
   for (size_t i = 0; i < t.size(); ++i) {
     if (t[i].first > 0 && !(t[i].second > 0)) fail("must be positive for r > 0 " + where(i, t[i].first));
-    if (i > 0 && t[i].second < t[i - 1].second)
-      fail("must not decrease (d' >= 0) " + where(i, t[i].first));
-    if (i > 0 && t[i - 1].first > 0 && t[i].second / t[i].first > t[i - 1].second / t[i - 1].first * (1 + 1e-12))
+    if (i > 0 && t[i].second < t[i - 1].second) fail("must not decrease (d' >= 0) " + where(i, t[i].first));
+    if (i > 0 && t[i - 1].first > 0 &&
+        t[i].second / t[i].first > t[i - 1].second / t[i - 1].first * (1 + 1e-12))
       fail("must have d(r) / r non-increasing " + where(i, t[i].first));
   }
 }
@@ -76,9 +79,9 @@ Embedding attribute_embedding(const SurfaceMesh& mesh, double position_scale,
   e.dimension = 3;
   for (const EmbeddingChannel& c : channels) {
     if (c.values.size() != n * c.components)
-      throw std::invalid_argument("embedding channel '" + c.name + "' has " + std::to_string(c.values.size()) +
-                                  " values for " + std::to_string(n) + " vertices of " +
-                                  std::to_string(c.components) + " components");
+      throw std::invalid_argument("embedding channel '" + c.name + "' has " +
+                                  std::to_string(c.values.size()) + " values for " + std::to_string(n) +
+                                  " vertices of " + std::to_string(c.components) + " components");
     e.dimension += c.components;
   }
   e.coordinates.resize(n * e.dimension);
@@ -112,8 +115,8 @@ std::vector<uint32_t> nearest_sites(const Embedding& e, const std::vector<uint32
   if (distances) distances->assign(n, std::numeric_limits<double>::infinity());
   if (sites.empty()) return owner;
   SiteCloud cloud{e, sites};
-  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SiteCloud>, SiteCloud, -1,
-                                                   uint32_t>;
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SiteCloud>, SiteCloud,
+                                                   -1, uint32_t>;
   Tree tree(int(e.dimension), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   tree.buildIndex();
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {

@@ -44,8 +44,8 @@ struct FineSurface {
 using StageFn = std::function<void(const char* stage, double fraction)>; // may throw to cancel
 
 // The fine surface of a triangle mesh: jet-fitted curvature, the metric, red-green refinement.
-FineSurface mesh_fine_surface(const SurfaceMesh& input, const FineSurfaceOptions& options, const StageFn& stage,
-                              double* estimated_epsilon);
+FineSurface mesh_fine_surface(const SurfaceMesh& input, const FineSurfaceOptions& options,
+                              const StageFn& stage, double* estimated_epsilon);
 
 // The fine surface of a subdivision cage: its limit surface sampled with exact curvature.
 FineSurface limit_fine_surface(const SurfaceMesh& cage, SubdivisionScheme scheme,

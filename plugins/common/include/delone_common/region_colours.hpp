@@ -6,8 +6,8 @@
 #include <array>
 #include <cstdint>
 
-namespace delone_meshlab {
+namespace delone {
 
 std::array<unsigned char, 3> region_colour(uint32_t region);
 
-} // namespace delone_meshlab
+} // namespace delone

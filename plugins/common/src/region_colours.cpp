@@ -1,8 +1,8 @@
-#include "region_colours.hpp"
+#include <delone_common/region_colours.hpp>
 
 #include <cmath>
 
-namespace delone_meshlab {
+namespace delone {
 
 std::array<unsigned char, 3> region_colour(uint32_t region) {
   const double golden = 0.6180339887498949;
@@ -36,4 +36,4 @@ std::array<unsigned char, 3> region_colour(uint32_t region) {
   return {byte(r), byte(g), byte(b)};
 }
 
-} // namespace delone_meshlab
+} // namespace delone

@@ -1,0 +1,3 @@
+delone_add_plugin(voronoi
+  src/voronoi_plugin.cpp
+  src/diagram_operation.cpp)

@@ -1,0 +1,384 @@
+// voronoi.diagram: a Voronoi diagram on a surface under a chosen metric, its orphans found and,
+// on request, repaired by added sites (paper 002 section 5), output as the input cut along the
+// cell boundaries with each triangle's cell.
+#include "operations.hpp"
+
+#include <delone_common/curvature.hpp>
+#include <delone_common/farthest_point_sampling.hpp>
+#include <delone_common/fine_surface.hpp>
+#include <delone_common/input_repair.hpp>
+#include <delone_common/plugin_host.hpp>
+#include <delone_common/point_neighbors.hpp>
+#include <delone_common/region_colours.hpp>
+#include <delone_common/seg_parameters.hpp>
+#include <delone_common/surface_sampling.hpp>
+#include <delone_common/triangle_quality.hpp>
+#include <delone_common/vertex_normals.hpp>
+#include <delone_common/voronoi_cells.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <set>
+
+namespace delone::voronoi {
+namespace {
+
+constexpr const char* kSchema = R"({"type": "object", "properties": {
+  "metric": {"type": "string", "enum": ["euclidean", "curvature", "isophotic", "riemannian", "labelle_shewchuk", "seg"],
+    "default": "euclidean", "title": "Metric",
+    "description": "euclidean: geodesic arc length; curvature: the root-curvature metric |II| + delta I; isophotic: I + s^2 III; riemannian: geodesic in the curvature tensor field with its anisotropy up to max_anisotropy (cells stretched along the directions of low curvature); labelle_shewchuk: site p owns the tensor M_p and x goes to the site with the smallest sqrt((x - p)^T M_p (x - p)); seg: the Euclidean Voronoi diagram of the sites lifted by the SEG embedding, cut by the embedded surface."},
+  "sites": {"type": "array", "items": {"type": "integer", "minimum": 0}, "default": [], "title": "Site vertices",
+    "description": "Vertex ids of the input to use as sites; empty: the second input's points (each at the nearest surface vertex), else site_count sampled."},
+  "site_count": {"type": "integer", "default": 100, "minimum": 1, "maximum": 10000000, "title": "Sites",
+    "description": "Sites sampled when none are given."},
+  "sampling": {"type": "string", "enum": ["enet", "uniform"], "default": "enet", "title": "Site sampling",
+    "description": "enet: greedy farthest-point (Gonzalez) in geodesic arc length; uniform: random by area."},
+  "seed": {"type": "integer", "default": 1, "minimum": 0, "maximum": 4294967295, "title": "Seed",
+    "description": "The sampling's seed; the same seed gives the same sites."},
+  "repair_orphans": {"type": "boolean", "default": false, "title": "Repair orphans",
+    "description": "Add a site in every orphan (a cell's piece away from its site), at its vertex farthest from the site, until none remain; the run fails when some remain after repair_rounds."},
+  "repair_rounds": {"type": "integer", "default": 20, "minimum": 1, "maximum": 1000, "title": "Repair rounds",
+    "description": "Rounds of orphan repair."},
+  "resolution": {"type": "number", "default": 4, "minimum": 1, "maximum": 64, "title": "Resolution",
+    "description": "Geodesic metrics: the fine sampling's edges are at most the sites' spacing over this, in the metric."},
+  "max_samples": {"type": "integer", "default": 4000000, "minimum": 1000, "maximum": 200000000, "title": "Sample limit",
+    "description": "Geodesic metrics: most vertices of the fine sampling."},
+  "delta": {"type": "number", "default": 1, "exclusiveMinimum": 0, "maximum": 1000000, "title": "Delta",
+    "description": "curvature, riemannian, labelle_shewchuk: the convexification delta, divided by the bounding-box diagonal."},
+  "isophotic_scale": {"type": "number", "x-unit": "diagonal", "default": 0.02, "exclusiveMinimum": 0, "maximum": 100,
+    "title": "Isophotic scale", "description": "isophotic: s in I + s^2 III, relative to the bounding-box diagonal."},
+  "max_anisotropy": {"type": "number", "default": 0, "minimum": 0, "maximum": 100, "title": "Maximum anisotropy",
+    "description": "Largest stretch of a tensor's unit disk; 0: 10 for riemannian and labelle_shewchuk, 2 for curvature and isophotic."},
+  "curvature_neighbors": {"type": "integer", "default": 24, "minimum": 8, "maximum": 256, "title": "Curvature neighbours",
+    "description": "Nearest vertices in each jet fit (the curvature tensors)."}
+}})";
+
+std::vector<uint32_t> nearest_vertices(const SurfaceMesh& mesh, const std::vector<double>& points) {
+  const PointIndex index(mesh.positions);
+  std::vector<uint32_t> out(points.size() / 3);
+  for (size_t i = 0; i < out.size(); ++i) {
+    uint32_t v = 0;
+    double d2 = 0;
+    index.knn(points.data() + 3 * i, 1, &v, &d2);
+    out[i] = v;
+  }
+  return out;
+}
+
+// Identity tensors: the graph's weights are arc lengths.
+std::vector<MetricTensor> identity_tensors(size_t n) {
+  return std::vector<MetricTensor>(n, {1, 0, 0, 1, 0, 1});
+}
+
+struct Diagram {
+  std::vector<uint32_t> owner;  // site index per vertex of the surface
+  std::vector<double> distance; // to that site, in the metric
+};
+
+void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* inputs, size_t input_count,
+                 delone_mesh* output) {
+  const std::string metric = p.at("metric");
+  const bool geodesic = metric != "seg" && metric != "labelle_shewchuk";
+  const RepairedMesh prepared = prepare_surface(host, inputs[0], p, "voronoi.diagram");
+  const SurfaceMesh& input = prepared.mesh;
+  const double diag = input.diagonal();
+  double anisotropy = p.at("max_anisotropy");
+  if (anisotropy <= 0) anisotropy = (metric == "riemannian" || metric == "labelle_shewchuk") ? 10 : 2;
+  auto t0 = std::chrono::steady_clock::now();
+  auto lap = [&](const char* stage) {
+    const auto now = std::chrono::steady_clock::now();
+    host.stage_time(stage, std::chrono::duration<double>(now - t0).count());
+    t0 = now;
+  };
+
+  // The sites asked for: positions (snapped to the surface's vertices once it is built).
+  const std::vector<int64_t> ids = p.at("sites").get<std::vector<int64_t>>();
+  std::vector<double> site_points;
+  if (!ids.empty()) {
+    const SurfaceMesh original = host.read(inputs[0]);
+    for (int64_t id : ids) {
+      if (id < 0 || size_t(id) >= original.vertex_count())
+        throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
+                          "voronoi.diagram: site vertex " + std::to_string(id) +
+                              " is not a vertex of the input (" + std::to_string(original.vertex_count()) +
+                              " vertices)");
+      for (int k = 0; k < 3; ++k)
+        site_points.push_back(original.positions[3 * size_t(id) + k]);
+    }
+  } else if (input_count > 1) {
+    site_points = host.read(inputs[1]).positions;
+    if (site_points.empty())
+      throw PluginError(DELONE_ERROR_BAD_INPUT,
+                        "voronoi.diagram: the second input (the sites) has no points");
+  }
+  const size_t wanted = site_points.empty() ? size_t(p.at("site_count")) : site_points.size() / 3;
+
+  // The surface the cells are computed on: for geodesic metrics the fine sampling (distances by
+  // Dijkstra over its edges), else the input itself (closed-form distances at its vertices,
+  // boundaries placed exactly on its edges).
+  FineSurface fine;
+  std::vector<CurvatureFrame> frames;
+  host.progress(0, "sampling");
+  if (geodesic) {
+    FineSurfaceOptions fo;
+    fo.metric = metric == "euclidean"   ? MetricKind::Euclidean
+                : metric == "isophotic" ? MetricKind::Isophotic
+                                        : MetricKind::Curvature;
+    fo.vertices = wanted;
+    fo.delta = p.at("delta");
+    fo.isophotic_scale = p.at("isophotic_scale");
+    fo.max_anisotropy = anisotropy;
+    fo.resolution = p.at("resolution");
+    fo.max_samples = p.at("max_samples");
+    fo.preserve_boundary = false; // cells cross creases and meet boundaries as distances say
+    fo.feature_angle = 0;
+    fo.curvature_neighbors = p.at("curvature_neighbors");
+    double eps = 0;
+    fine = mesh_fine_surface(
+        input, fo, [&](const char* stage, double f) { host.progress(0.3 * f, stage); }, &eps);
+    if (fine.refinement.limited)
+      host.log(DELONE_LOG_WARNING,
+               "voronoi.diagram: the fine sampling reached max_samples; cells are coarser "
+               "than resolution asks");
+  } else {
+    fine.mesh = input;
+    fine.input_vertices = input.vertex_count();
+    if (metric == "labelle_shewchuk") {
+      CurvatureOptions co;
+      co.neighbors = p.at("curvature_neighbors");
+      frames = estimate_curvature(input, unsplit_vertex_normals(input, NormalWeighting::Angle), co,
+                                  [&](double f) { host.progress(0.3 * f, "curvature"); });
+    }
+  }
+  const SurfaceMesh& surface = fine.mesh;
+  const size_t nv = surface.vertex_count();
+  lap("sampling");
+
+  // Sites on the surface's vertices.
+  host.progress(0.3, "sites");
+  std::vector<uint32_t> site_vertex;
+  const MetricGraph arc = build_metric_graph(surface, identity_tensors(nv), {});
+  if (!site_points.empty()) {
+    site_vertex = nearest_vertices(surface, site_points);
+  } else if (p.at("sampling") == "uniform") {
+    const std::vector<double> random = sample_surface(surface, wanted, p.at("seed").get<uint64_t>());
+    site_vertex =
+        nearest_vertices(surface, std::vector<double>(random.end() - 3 * long(wanted), random.end()));
+  } else {
+    FarthestPointSampler fps(arc);
+    std::mt19937_64 rng(p.at("seed").get<uint64_t>());
+    fps.insert(uint32_t(rng() % nv));
+    while (fps.sites().size() < std::min(wanted, nv)) {
+      host.progress(0.3 + 0.2 * double(fps.sites().size()) / double(wanted), "sites");
+      fps.insert(fps.farthest());
+    }
+    site_vertex = fps.sites();
+  }
+  const size_t asked_sites = site_vertex.size();
+  {
+    std::set<uint32_t> seen;
+    std::vector<uint32_t> unique;
+    for (uint32_t v : site_vertex)
+      if (seen.insert(v).second) unique.push_back(v);
+    if (unique.size() < site_vertex.size())
+      host.log(DELONE_LOG_WARNING, "voronoi.diagram: " + std::to_string(site_vertex.size() - unique.size()) +
+                                       " sites fell on the same surface vertex as another and were merged");
+    site_vertex = unique;
+  }
+  lap("sites");
+
+  // The metric's cells.
+  SegSetup seg;
+  MetricGraph graph;
+  std::vector<MetricTensor> tensors;
+  if (geodesic) {
+    graph = build_metric_graph(surface, fine.metric, {});
+  } else if (metric == "seg") {
+    seg = seg_setup(host, inputs[0], prepared, p, "voronoi.diagram");
+  } else {
+    MetricOptions mo;
+    mo.kind = MetricKind::Curvature;
+    mo.delta = p.at("delta").get<double>() / diag;
+    mo.max_anisotropy = anisotropy;
+    tensors.resize(nv);
+    for (size_t v = 0; v < nv; ++v)
+      tensors[v] = metric_tensor(frames[v], mo);
+  }
+  auto compute = [&](const std::vector<uint32_t>& sv) {
+    Diagram d;
+    if (geodesic) {
+      FarthestPointSampler fps(graph);
+      fps.reset(sv);
+      d.owner = fps.owner();
+      d.distance = fps.distance();
+    } else if (metric == "seg") {
+      d.owner = nearest_sites(seg.embedding, sv, &d.distance);
+    } else {
+      std::vector<Vec3> positions;
+      std::vector<MetricTensor> site_tensors;
+      for (uint32_t v : sv) {
+        positions.push_back(surface.vertex(v));
+        site_tensors.push_back(tensors[v]);
+      }
+      d.owner = labelle_shewchuk_cells(surface, positions, site_tensors, &d.distance);
+    }
+    return d;
+  };
+
+  host.progress(0.5, "cells");
+  Diagram d = compute(site_vertex);
+  CellPieces pieces = cell_pieces(surface, d.owner, site_vertex, d.distance);
+  lap("cells");
+  nlohmann::json orphans_found = nlohmann::json::array();
+  for (size_t s = 0; s < site_vertex.size(); ++s)
+    if (pieces.pieces_of_site[s] > 1)
+      orphans_found.push_back({{"site", s}, {"pieces", pieces.pieces_of_site[s]}});
+  const size_t orphan_cells_before = pieces.orphan_cells();
+
+  size_t rounds = 0, added = 0;
+  const bool repair = p.at("repair_orphans");
+  if (repair) {
+    const size_t max_rounds = p.at("repair_rounds");
+    while (!pieces.orphan_pieces.empty() && rounds < max_rounds) {
+      host.progress(0.6 + 0.2 * double(rounds) / double(max_rounds), "orphans");
+      ++rounds;
+      std::set<uint32_t> existing(site_vertex.begin(), site_vertex.end());
+      for (uint32_t v : pieces.orphan_vertices)
+        if (existing.insert(v).second) site_vertex.push_back(v), ++added;
+      d = compute(site_vertex);
+      pieces = cell_pieces(surface, d.owner, site_vertex, d.distance);
+    }
+    lap("orphans");
+  }
+  const size_t orphans_left = pieces.orphan_cells();
+
+  // The surface cut along the cell boundaries.
+  host.progress(0.85, "cut");
+  auto crossing = [&](uint32_t u, uint32_t v) -> double {
+    const uint32_t a = d.owner[u], b = d.owner[v];
+    if (metric == "seg") {
+      // Along the embedded edge x(t) = (1 - t) x(u) + t x(v), |x - A|^2 - |x - B|^2 is linear in t.
+      const Embedding& e = seg.embedding;
+      auto h = [&](uint32_t w) {
+        double s = 0;
+        for (size_t k = 0; k < e.dimension; ++k) {
+          const double x = e.point(w)[k], pa = e.point(site_vertex[a])[k], pb = e.point(site_vertex[b])[k];
+          s += (x - pa) * (x - pa) - (x - pb) * (x - pb);
+        }
+        return s;
+      };
+      const double hu = h(u), hv = h(v);
+      return hu == hv ? 0.5 : hu / (hu - hv);
+    }
+    if (metric == "labelle_shewchuk") {
+      auto q = [&](uint32_t w, uint32_t s) {
+        const Vec3 e = sub(surface.vertex(w), surface.vertex(site_vertex[s]));
+        const MetricTensor& m = tensors[site_vertex[s]];
+        return m[0] * e[0] * e[0] + m[3] * e[1] * e[1] + m[5] * e[2] * e[2] +
+               2 * (m[1] * e[0] * e[1] + m[2] * e[0] * e[2] + m[4] * e[1] * e[2]);
+      };
+      const double hu = std::sqrt(q(u, a)) - std::sqrt(q(u, b)), hv = std::sqrt(q(v, a)) - std::sqrt(q(v, b));
+      return hu == hv ? 0.5 : hu / (hu - hv);
+    }
+    // Geodesic: each end's distance to the other cell's site is at most its own neighbour's plus
+    // the edge; the boundary is where those bounds meet.
+    double length = 0;
+    for (uint32_t i = graph.offset[u]; i < graph.offset[u + 1]; ++i)
+      if (graph.target[i] == v) length = graph.weight[i];
+    if (!(length > 0)) return 0.5;
+    return (d.distance[v] + length - d.distance[u]) / (2 * length);
+  };
+  const CellMesh cut = cut_along_cells(surface, d.owner, crossing);
+  lap("cut");
+
+  const size_t ns = site_vertex.size();
+  std::vector<double> area(ns, 0);
+  for (size_t t = 0; t < cut.mesh.triangle_count(); ++t) {
+    const auto v = cut.mesh.triangle(t);
+    if (cut.region[t] < ns)
+      area[cut.region[t]] +=
+          triangle_area(cut.mesh.vertex(v[0]), cut.mesh.vertex(v[1]), cut.mesh.vertex(v[2]));
+  }
+  const delone_mesh out = host.create(cut.mesh);
+  OwnedMesh guard(host, out);
+  host.check(host.services().mesh_set_attribute(out, "_REGION", DELONE_DOMAIN_FACE, DELONE_SCALAR_UINT32, 1,
+                                                cut.region.data(), cut.region.size()),
+             "writing _REGION");
+  std::vector<float> colours(4 * cut.region.size());
+  for (size_t t = 0; t < cut.region.size(); ++t) {
+    const auto c = region_colour(cut.region[t]);
+    for (int k = 0; k < 3; ++k)
+      colours[4 * t + k] = float(c[k]) / 255.0f;
+    colours[4 * t + 3] = 1.0f;
+  }
+  host.set_attribute(out, "COLOR_0", DELONE_DOMAIN_FACE, 4, colours);
+
+  nlohmann::json sites = nlohmann::json::array();
+  for (size_t s = 0; s < ns; ++s) {
+    const Vec3 x = surface.vertex(site_vertex[s]);
+    sites.push_back(
+        {{"position", {x[0], x[1], x[2]}}, {"area", area[s]}, {"pieces", pieces.pieces_of_site[s]}});
+  }
+  nlohmann::json orphans_now = nlohmann::json::array();
+  for (size_t s = 0; s < ns; ++s)
+    if (pieces.pieces_of_site[s] > 1)
+      orphans_now.push_back({{"site", s}, {"pieces", pieces.pieces_of_site[s]}});
+  nlohmann::json report = {
+      {"metric", metric},
+      {"cells", ns},
+      {"sites_asked", asked_sites},
+      {"sites", sites},
+      {"orphan_cells", orphans_left},
+      {"orphans", orphans_now},
+      {"orphans_found", {{"cells", orphan_cells_before}, {"list", orphans_found}}},
+      {"repair",
+       {{"asked", repair}, {"rounds", rounds}, {"sites_added", added}, {"orphans_left", orphans_left}}},
+      {"surface",
+       {{"vertices", nv},
+        {"triangles", surface.triangle_count()},
+        {"refined", geodesic},
+        {"input_vertices", fine.input_vertices}}},
+      {"output", {{"vertices", cut.mesh.vertex_count()}, {"triangles", cut.mesh.triangle_count()}}},
+  };
+  if (metric == "seg") report["seg"] = seg.report;
+  if (metric != "euclidean" && metric != "seg") report["max_anisotropy"] = anisotropy;
+  host.report({{"voronoi", report}});
+  check_guarantee(host, p, !repair || orphans_left == 0,
+                  "voronoi.diagram: " + std::to_string(orphans_left) + " cells are still orphans after " +
+                      std::to_string(rounds) + " repair rounds; raise repair_rounds or resolution");
+  *output = guard.release();
+  host.progress(1, "done");
+}
+
+delone_status run(delone_context* ctx, const char* params, const delone_mesh* inputs, size_t input_count,
+                  delone_mesh* output) {
+  return run_operation(services, ctx, params, [&](const Host& host, const nlohmann::json& p) {
+    run_diagram(host, p, inputs, input_count, output);
+  });
+}
+
+const std::string kFullSchema = with_input_repair_parameters(with_seg_parameters(kSchema).c_str());
+
+} // namespace
+
+const delone_operation_desc diagram_operation = {
+    sizeof(delone_operation_desc),
+    "voronoi.diagram",
+    "Voronoi diagram",
+    "A Voronoi diagram on a surface: sites given (vertex ids, or a point set as a second input) or sampled; "
+    "metrics: geodesic euclidean, curvature, isophotic and riemannian (Dijkstra on a fine sampling), "
+    "Labelle-Shewchuk (a tensor per site) and SEG (the Euclidean diagram of the sites lifted into R^m by "
+    "an embedding, cut by the embedded surface; paper 002). The output is the input cut along the cell "
+    "boundaries with each triangle's cell as the face attribute _REGION (and COLOR_0 for display); the "
+    "report lists the cells, their areas and the orphans (cells in more than one piece), and with "
+    "repair_orphans the sites added until none remain.",
+    kFullSchema.c_str(),
+    DELONE_OP_CONCURRENT | DELONE_OP_PRODUCES_MESH | DELONE_OP_NEEDS_TRIANGLES,
+    1,
+    2,
+    run};
+
+} // namespace delone::voronoi
