@@ -53,6 +53,8 @@ function(delone_add_plugin name)
   target_link_options(delone_${name} PRIVATE
     -Wl,--version-script=${PROJECT_SOURCE_DIR}/plugins/plugin.map -Wl,--no-undefined)
   install(TARGETS delone_${name} LIBRARY DESTINATION ${DELONE_PLUGIN_INSTALL_DIR})
+  # Hosts that bundle the engine (the Blender add-on) take every plugin from this list.
+  set_property(GLOBAL APPEND PROPERTY DELONE_PLUGIN_TARGETS delone_${name})
 endfunction()
 
 add_subdirectory(formats)

@@ -83,8 +83,14 @@ target_link_libraries(delone_c99_test PRIVATE delone::delone)
 add_test(NAME abi.c99 COMMAND delone_c99_test ${DELONE_MESHES}/fandisk.off)
 
 # Exported symbols against the checked-in lists, and the ABI against the committed baseline.
+get_property(delone_plugin_targets GLOBAL PROPERTY DELONE_PLUGIN_TARGETS)
+set(delone_plugin_files "")
+foreach(t ${delone_plugin_targets})
+  list(APPEND delone_plugin_files "$<TARGET_FILE:${t}>")
+endforeach()
+list(JOIN delone_plugin_files "|" delone_plugin_files)
 add_test(NAME abi.exported_symbols
-  COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:delone> -DPLUGIN=$<TARGET_FILE:delone_measure>
+  COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:delone> "-DPLUGIN=${delone_plugin_files}"
           -DEXPECTED_LIB=${CMAKE_CURRENT_SOURCE_DIR}/abi/libdelone.symbols
           -DEXPECTED_PLUGIN=${CMAKE_CURRENT_SOURCE_DIR}/abi/plugin.symbols
           -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_symbols.cmake)

@@ -4,7 +4,7 @@
 set(stage ${PROJECT_BINARY_DIR}/share/delone/blender/stage)
 set(zip ${PROJECT_BINARY_DIR}/share/delone/blender/delone.zip)
 file(GLOB addon_sources ${CMAKE_CURRENT_SOURCE_DIR}/delone_addon/*.py)
-set(plugin_targets delone_measure delone_normals delone_surface delone_remesh)
+get_property(plugin_targets GLOBAL PROPERTY DELONE_PLUGIN_TARGETS)
 set(copy_plugins "")
 foreach(p ${plugin_targets})
   list(APPEND copy_plugins COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:${p}> ${stage}/delone_addon/lib/delone/plugins/)

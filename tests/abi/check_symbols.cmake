@@ -26,4 +26,8 @@ function(check_exports library expected_file)
 endfunction()
 
 check_exports(${LIB} ${EXPECTED_LIB})
-check_exports(${PLUGIN} ${EXPECTED_PLUGIN})
+# PLUGIN: every plugin, separated by '|' (each exports delone_plugin_entry only).
+string(REPLACE "|" ";" plugins "${PLUGIN}")
+foreach(p IN LISTS plugins)
+  check_exports(${p} ${EXPECTED_PLUGIN})
+endforeach()
