@@ -52,13 +52,14 @@ add_executable(delone_abi_tests
   unit/surface_mesh_test.cpp
   unit/surface_domains_test.cpp
   unit/remesh_enet_test.cpp
-  unit/real_files_test.cpp)
+  unit/real_files_test.cpp
+  unit/voronoi_diagram_test.cpp)
 delone_strict(delone_abi_tests)
 # OpenVDB writes the level-set fixture of the image tests (a host's library, not Delone's).
 find_package(Imath REQUIRED CONFIG)
 target_link_libraries(delone_abi_tests PRIVATE delone::delone delone_test_support GTest::gtest_main
   nlohmann_json::nlohmann_json ${DELONE_OPENVDB_LIBRARY} Imath::Imath TBB::tbb)
-add_dependencies(delone_abi_tests delone_mesh delone_measure delone_normals delone_surface delone_remesh delone_test_wrong_abi delone_test_misbehaving
+add_dependencies(delone_abi_tests delone_mesh delone_measure delone_normals delone_surface delone_remesh delone_voronoi delone_test_wrong_abi delone_test_misbehaving
   delone_test_not_a_plugin)
 gtest_discover_tests(delone_abi_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
@@ -68,7 +69,8 @@ add_executable(delone_internal_tests
   unit/mesh_topology_test.cpp
   unit/mesh_repair_test.cpp
   unit/plugin_host_test.cpp
-  unit/curvature_and_nets_test.cpp)
+  unit/curvature_and_nets_test.cpp
+  unit/seg_voronoi_test.cpp)
 delone_strict(delone_internal_tests)
 target_link_libraries(delone_internal_tests PRIVATE delone_internal delone_plugin_common delone_remesh_core
   delone_test_support

@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -108,24 +109,53 @@ struct SiteCloud {
 
 } // namespace
 
+struct LiftedSites::Tree {
+  using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SiteCloud>,
+                                                    SiteCloud, -1, uint32_t>;
+  SiteCloud cloud;
+  Index index;
+  Tree(const Embedding& e, const std::vector<uint32_t>& sites)
+      : cloud{e, sites}, index(int(e.dimension), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+    index.buildIndex();
+  }
+};
+
+LiftedSites::LiftedSites(const Embedding& e, const std::vector<uint32_t>& sites)
+    : tree_(sites.empty() ? nullptr : std::make_unique<Tree>(e, sites)) {}
+LiftedSites::~LiftedSites() = default;
+
+std::pair<uint32_t, double> LiftedSites::nearest(const double* x) const {
+  if (!tree_) return {UINT32_MAX, std::numeric_limits<double>::infinity()};
+  uint32_t best = 0;
+  double d2 = 0;
+  tree_->index.knnSearch(x, 1, &best, &d2);
+  return {best, std::sqrt(d2)};
+}
+
+void LiftedSites::two_nearest(const double* x, uint32_t& first, double& d1, uint32_t& second,
+                              double& d2) const {
+  first = second = UINT32_MAX;
+  d1 = d2 = std::numeric_limits<double>::infinity();
+  if (!tree_) return;
+  uint32_t idx[2] = {UINT32_MAX, UINT32_MAX};
+  double sq[2] = {0, 0};
+  const size_t found = tree_->index.knnSearch(x, 2, idx, sq);
+  first = idx[0], d1 = std::sqrt(sq[0]);
+  if (found > 1) second = idx[1], d2 = std::sqrt(sq[1]);
+}
+
 std::vector<uint32_t> nearest_sites(const Embedding& e, const std::vector<uint32_t>& sites,
                                     std::vector<double>* distances) {
   const size_t n = e.size();
   std::vector<uint32_t> owner(n, UINT32_MAX);
   if (distances) distances->assign(n, std::numeric_limits<double>::infinity());
   if (sites.empty()) return owner;
-  SiteCloud cloud{e, sites};
-  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SiteCloud>, SiteCloud,
-                                                   -1, uint32_t>;
-  Tree tree(int(e.dimension), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  tree.buildIndex();
+  const LiftedSites lifted(e, sites);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t i = r.begin(); i != r.end(); ++i) {
-      uint32_t best = 0;
-      double d2 = 0;
-      tree.knnSearch(e.point(i), 1, &best, &d2);
-      owner[i] = best;
-      if (distances) (*distances)[i] = std::sqrt(d2);
+      const auto [s, d] = lifted.nearest(e.point(i));
+      owner[i] = s;
+      if (distances) (*distances)[i] = d;
     }
   });
   return owner;

@@ -16,10 +16,13 @@
 #include <delone_common/vertex_normals.hpp>
 #include <delone_common/voronoi_cells.hpp>
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
 #include <set>
 
@@ -52,6 +55,8 @@ constexpr const char* kSchema = R"({"type": "object", "properties": {
     "title": "Isophotic scale", "description": "isophotic: s in I + s^2 III, relative to the bounding-box diagonal."},
   "max_anisotropy": {"type": "number", "default": 0, "minimum": 0, "maximum": 100, "title": "Maximum anisotropy",
     "description": "Largest stretch of a tensor's unit disk; 0: 10 for riemannian and labelle_shewchuk, 2 for curvature and isophotic."},
+  "boundary_refinement": {"type": "integer", "default": 3, "minimum": 0, "maximum": 8, "title": "Boundary refinement",
+    "description": "labelle_shewchuk, seg: times the edges crossing a cell boundary are split at their midpoints (each time twice finer), so thin parts of cells are caught; pieces narrower than the samples there go to the next site (reported)."},
   "curvature_neighbors": {"type": "integer", "default": 24, "minimum": 8, "maximum": 256, "title": "Curvature neighbours",
     "description": "Nearest vertices in each jet fit (the curvature tensors)."}
 }})";
@@ -207,30 +212,84 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
     for (size_t v = 0; v < nv; ++v)
       tensors[v] = metric_tensor(frames[v], mo);
   }
+  // One diagram: for geodesic metrics the cells of a multi-source Dijkstra on the fine sampling
+  // (connected by construction: a vertex's path to its site stays in its cell); for the
+  // closed-form metrics the labels at the surface's vertices, the boundaries refined
+  // `boundary_refinement` times at edge midpoints, and pieces narrower than the samples
+  // settled (voronoi_cells.hpp).
+  const int refinement = p.at("boundary_refinement");
+  const size_t base_vertices = nv;
+  SurfaceMesh cells_mesh;   // what the cells are labelled on (the surface, refined at boundaries)
+  std::vector<double> data; // per vertex of cells_mesh: the embedding (seg) or the position
+  size_t k = 3;
+  double stretch = 1; // labelle_shewchuk: the largest stretch of a tensor (bounds d's slope)
+  if (metric == "labelle_shewchuk")
+    for (const MetricTensor& m : tensors)
+      stretch = std::max(stretch, std::sqrt(m[0] + m[3] + m[5])); // sqrt(trace) >= sqrt(lambda_max)
+  size_t settled = 0;
   auto compute = [&](const std::vector<uint32_t>& sv) {
     Diagram d;
+    cells_mesh = surface;
     if (geodesic) {
       FarthestPointSampler fps(graph);
       fps.reset(sv);
       d.owner = fps.owner();
       d.distance = fps.distance();
-    } else if (metric == "seg") {
-      d.owner = nearest_sites(seg.embedding, sv, &d.distance);
-    } else {
-      std::vector<Vec3> positions;
-      std::vector<MetricTensor> site_tensors;
-      for (uint32_t v : sv) {
-        positions.push_back(surface.vertex(v));
-        site_tensors.push_back(tensors[v]);
-      }
-      d.owner = labelle_shewchuk_cells(surface, positions, site_tensors, &d.distance);
+      return d;
     }
+    std::vector<CellLabel> labels(base_vertices);
+    std::vector<Vec3> positions;
+    std::vector<MetricTensor> site_tensors;
+    for (uint32_t v : sv) {
+      positions.push_back(surface.vertex(v));
+      if (!tensors.empty()) site_tensors.push_back(tensors[v]);
+    }
+    std::unique_ptr<LiftedSites> lifted;
+    std::unique_ptr<TensorSites> tensor_sites;
+    CellQuery query;
+    if (metric == "seg") {
+      k = seg.embedding.dimension;
+      data = seg.embedding.coordinates;
+      lifted = std::make_unique<LiftedSites>(seg.embedding, sv);
+      query = [&](const double* x) {
+        CellLabel l;
+        lifted->two_nearest(x, l.site, l.distance, l.second, l.second_distance);
+        return l;
+      };
+    } else {
+      k = 3;
+      data = surface.positions;
+      tensor_sites = std::make_unique<TensorSites>(positions, site_tensors);
+      query = [&](const double* x) { return tensor_sites->label({x[0], x[1], x[2]}); };
+    }
+    tbb::parallel_for(size_t(0), base_vertices, [&](size_t v) { labels[v] = query(data.data() + k * v); });
+    refine_cell_boundaries(cells_mesh, data, k, labels, query, refinement);
+    // An edge's length in the units of the distances: the embedded length for seg (distances to
+    // a lifted site change no faster along it); for labelle_shewchuk its length stretched by
+    // both tensors at play at its first end (the margin d_second - d_site changes by at most
+    // that), sqrt(trace) bounding each tensor's largest stretch.
+    auto stretch_of = [&](uint32_t site) {
+      if (site >= site_tensors.size()) return stretch;
+      const MetricTensor& m = site_tensors[site];
+      return std::sqrt(m[0] + m[3] + m[5]);
+    };
+    settled = settle_unresolved_pieces(cells_mesh, labels, sv, [&](uint32_t a, uint32_t b) {
+      double s2 = 0;
+      for (size_t c = 0; c < k; ++c)
+        s2 += (data[k * a + c] - data[k * b + c]) * (data[k * a + c] - data[k * b + c]);
+      if (metric == "seg") return std::sqrt(s2);
+      return 0.5 * (stretch_of(labels[a].site) + stretch_of(labels[a].second)) * std::sqrt(s2);
+    });
+    d.owner.resize(labels.size());
+    d.distance.resize(labels.size());
+    for (size_t v = 0; v < labels.size(); ++v)
+      d.owner[v] = labels[v].site, d.distance[v] = labels[v].distance;
     return d;
   };
 
   host.progress(0.5, "cells");
   Diagram d = compute(site_vertex);
-  CellPieces pieces = cell_pieces(surface, d.owner, site_vertex, d.distance);
+  CellPieces pieces = cell_pieces(cells_mesh, d.owner, site_vertex, d.distance);
   lap("cells");
   nlohmann::json orphans_found = nlohmann::json::array();
   for (size_t s = 0; s < site_vertex.size(); ++s)
@@ -245,11 +304,19 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
     while (!pieces.orphan_pieces.empty() && rounds < max_rounds) {
       host.progress(0.6 + 0.2 * double(rounds) / double(max_rounds), "orphans");
       ++rounds;
-      std::set<uint32_t> existing(site_vertex.begin(), site_vertex.end());
+      // Paper 002 section 5: a site added where the orphan lies, at its point farthest from
+      // its site (on the surface's nearest vertex: the point may be a boundary midpoint).
+      std::vector<double> where;
       for (uint32_t v : pieces.orphan_vertices)
+        for (int c = 0; c < 3; ++c)
+          where.push_back(cells_mesh.positions[3 * size_t(v) + c]);
+      std::set<uint32_t> existing(site_vertex.begin(), site_vertex.end());
+      const size_t before = site_vertex.size();
+      for (uint32_t v : nearest_vertices(surface, where))
         if (existing.insert(v).second) site_vertex.push_back(v), ++added;
+      if (site_vertex.size() == before) break; // every orphan's nearest vertex is a site already
       d = compute(site_vertex);
-      pieces = cell_pieces(surface, d.owner, site_vertex, d.distance);
+      pieces = cell_pieces(cells_mesh, d.owner, site_vertex, d.distance);
     }
     lap("orphans");
   }
@@ -261,11 +328,11 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
     const uint32_t a = d.owner[u], b = d.owner[v];
     if (metric == "seg") {
       // Along the embedded edge x(t) = (1 - t) x(u) + t x(v), |x - A|^2 - |x - B|^2 is linear in t.
-      const Embedding& e = seg.embedding;
+      const Embedding& e = seg.embedding; // sites are vertices of the surface: their lift is e's
       auto h = [&](uint32_t w) {
         double s = 0;
-        for (size_t k = 0; k < e.dimension; ++k) {
-          const double x = e.point(w)[k], pa = e.point(site_vertex[a])[k], pb = e.point(site_vertex[b])[k];
+        for (size_t c = 0; c < k; ++c) {
+          const double x = data[k * w + c], pa = e.point(site_vertex[a])[c], pb = e.point(site_vertex[b])[c];
           s += (x - pa) * (x - pa) - (x - pb) * (x - pb);
         }
         return s;
@@ -275,7 +342,7 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
     }
     if (metric == "labelle_shewchuk") {
       auto q = [&](uint32_t w, uint32_t s) {
-        const Vec3 e = sub(surface.vertex(w), surface.vertex(site_vertex[s]));
+        const Vec3 e = sub(cells_mesh.vertex(w), surface.vertex(site_vertex[s]));
         const MetricTensor& m = tensors[site_vertex[s]];
         return m[0] * e[0] * e[0] + m[3] * e[1] * e[1] + m[5] * e[2] * e[2] +
                2 * (m[1] * e[0] * e[1] + m[2] * e[0] * e[2] + m[4] * e[1] * e[2]);
@@ -291,7 +358,7 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
     if (!(length > 0)) return 0.5;
     return (d.distance[v] + length - d.distance[u]) / (2 * length);
   };
-  const CellMesh cut = cut_along_cells(surface, d.owner, crossing);
+  const CellMesh cut = cut_along_cells(cells_mesh, d.owner, crossing);
   lap("cut");
 
   const size_t ns = site_vertex.size();
@@ -336,6 +403,8 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
       {"orphans_found", {{"cells", orphan_cells_before}, {"list", orphans_found}}},
       {"repair",
        {{"asked", repair}, {"rounds", rounds}, {"sites_added", added}, {"orphans_left", orphans_left}}},
+      {"boundary_refinement", geodesic ? 0 : refinement},
+      {"unresolved_vertices_settled", settled},
       {"surface",
        {{"vertices", nv},
         {"triangles", surface.triangle_count()},

@@ -55,6 +55,23 @@ struct EmbeddingChannel {
 Embedding attribute_embedding(const SurfaceMesh& mesh, double position_scale,
                               const std::vector<EmbeddingChannel>& channels);
 
+// The sites lifted into R^m, for nearest-site queries at any point of R^m (a kd-tree).
+class LiftedSites {
+public:
+  LiftedSites(const Embedding& embedding, const std::vector<uint32_t>& sites); // both kept by reference
+  ~LiftedSites();
+  LiftedSites(const LiftedSites&) = delete;
+  LiftedSites& operator=(const LiftedSites&) = delete;
+  // The index in `sites` of the nearest lifted site to x (m coordinates), and |x - x(site)|.
+  std::pair<uint32_t, double> nearest(const double* x) const;
+  // The nearest and the second nearest: (site, distance, second site, second distance).
+  void two_nearest(const double* x, uint32_t& first, double& d1, uint32_t& second, double& d2) const;
+
+private:
+  struct Tree;
+  std::unique_ptr<Tree> tree_;
+};
+
 // For each point of `embedding`, the index in `sites` (points of the embedding) of its nearest
 // site in R^m: the SEG Voronoi cell it lies in. Also its distance |x(p) - x(site)| when asked.
 std::vector<uint32_t> nearest_sites(const Embedding& embedding, const std::vector<uint32_t>& sites,

@@ -9,6 +9,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <utility>
 #include <vector>
 
 namespace delone {
@@ -18,9 +20,53 @@ namespace delone {
 // smallest sqrt((x - p_s)^T M_s (x - p_s)). Exact: sites are visited by Euclidean distance
 // until no farther one can be nearer (M_s >= lambda_min I bounds every distance from below).
 // Returns the site index of each vertex of `mesh` (its positions are what is labelled).
+// A point's cell: its site and distance, and the second-nearest site and distance (a lower
+// bound of it where that is all the search proves), whose gap says how deep in its cell it is.
+struct CellLabel {
+  uint32_t site = UINT32_MAX, second = UINT32_MAX;
+  double distance = 0, second_distance = 0;
+  double margin() const { return second_distance - distance; }
+};
+
+class TensorSites {
+public:
+  TensorSites(const std::vector<Vec3>& sites, const std::vector<MetricTensor>& tensors); // kept by reference
+  ~TensorSites();
+  TensorSites(const TensorSites&) = delete;
+  TensorSites& operator=(const TensorSites&) = delete;
+  // The index of x's site and x's distance to it.
+  std::pair<uint32_t, double> nearest(const Vec3& x) const;
+  CellLabel label(const Vec3& x) const;
+
+private:
+  struct Index;
+  const std::vector<Vec3>& sites_;
+  const std::vector<MetricTensor>& tensors_;
+  double lambda_ = 0; // the smallest eigenvalue of every tensor
+  std::unique_ptr<Index> index_;
+};
+
 std::vector<uint32_t> labelle_shewchuk_cells(const SurfaceMesh& mesh, const std::vector<Vec3>& sites,
                                              const std::vector<MetricTensor>& tensors,
                                              std::vector<double>* distances = nullptr);
+
+// Splits, `rounds` times, every edge whose ends lie in different cells at its midpoint, the
+// triangles around it as in red-green refinement (one, two or three of their edges split), so
+// that cell boundaries are resolved finer than the mesh. For metrics that can be evaluated
+// anywhere (SEG, Labelle-Shewchuk): `data` holds k values per vertex (the embedding, or the
+// position), interpolated linearly at a midpoint, where `label_of(values)` labels it. Windings
+// are kept.
+using CellQuery = std::function<CellLabel(const double* values)>;
+void refine_cell_boundaries(SurfaceMesh& mesh, std::vector<double>& data, size_t k,
+                            std::vector<CellLabel>& labels, const CellQuery& label_of, int rounds);
+
+// A piece of a cell away from its site in which no vertex is deeper in the cell than the edges
+// around it are long (margin <= the longest incident edge, `edge_length(u, v)` in the metric's
+// units) is a tip of the cell passing between samples, not a piece the samples prove apart: its
+// vertices go to their second-nearest site. Returns how many vertices were relabelled.
+size_t settle_unresolved_pieces(const SurfaceMesh& mesh, std::vector<CellLabel>& labels,
+                                const std::vector<uint32_t>& site_vertex,
+                                const std::function<double(uint32_t u, uint32_t v)>& edge_length);
 
 // The connected pieces of each cell over the mesh's edges (vertices of one site joined by an
 // edge are one piece).
