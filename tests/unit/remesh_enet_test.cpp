@@ -14,6 +14,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <numbers>
 
 using namespace delone;
 
@@ -398,4 +399,83 @@ TEST(RemeshEnet, ErrorFallsAsOneOverTheVertexCountOnASmoothSurface) {
   EXPECT_LE(h16, h4 / std::pow(4.0, 0.84)) << h4 << " at 4k, " << h16 << " at 16k";
   expect_same_topology(fine, input);
   expect_hausdorff_confirmed(fine, input);
+}
+
+namespace {
+
+// Fraction of a torus's output vertices on its outer half (distance from the axis above R).
+double outer_fraction(const Mesh& m) {
+  const std::vector<double> x = m.positions();
+  size_t outer = 0;
+  for (size_t i = 0; i < x.size() / 3; ++i)
+    outer += x[3 * i] * x[3 * i] + x[3 * i + 1] * x[3 * i + 1] > 1.0;
+  return double(outer) / double(x.size() / 3);
+}
+
+} // namespace
+
+// The normal lift x(p) = (p, w n(p)) pulls back to I + w^2 III, the isophotic metric with
+// s = w: remesh.enet metric=seg on it places sites as metric=isophotic does (more of them on the
+// torus's inner half, where the normal turns faster), unlike arc length.
+TEST(RemeshEnet, SegOnTheNormalLiftPlacesSitesLikeTheIsophoticMetricOnATorus) {
+  const Mesh torus = test::to_mesh(test::torus(1, 0.4, 120, 48));
+  const double w = 0.3; // relative to the diagonal, for both
+  const Remeshed seg = remesh(torus, {{"metric", "seg"},
+                                      {"seg_weights", {w}},
+                                      {"vertices", 1500},
+                                      {"max_anisotropy", 6},
+                                      {"hausdorff_samples", 0}});
+  const Remeshed iso = remesh(torus, {{"metric", "isophotic"},
+                                      {"isophotic_scale", w},
+                                      {"vertices", 1500},
+                                      {"max_anisotropy", 6},
+                                      {"hausdorff_samples", 0}});
+  const Remeshed arc = remesh(torus, {{"metric", "euclidean"}, {"vertices", 1500}, {"hausdorff_samples", 0}});
+  ASSERT_TRUE(seg.report.is_object() && iso.report.is_object() && arc.report.is_object());
+  expect_same_topology(seg, torus);
+  EXPECT_EQ(seg.report["seg"]["dimension"], 6);
+  const double fs = outer_fraction(seg.mesh), fi = outer_fraction(iso.mesh), fe = outer_fraction(arc.mesh);
+  EXPECT_NEAR(fs, fi, 0.02) << "seg " << fs << " isophotic " << fi;
+  EXPECT_GT(fe - fs, 0.04) << "seg " << fs << " arc length " << fe;
+  EXPECT_NEAR(fe, (std::numbers::pi + 0.8) / (2 * std::numbers::pi), 0.02); // the outer half's share of area
+}
+
+// On a cylinder the curvature tensor is 1/r + delta around and delta along the axis: with its
+// anisotropy allowed, cells and their dual's triangles stretch along the axis. The report says
+// that no Euclidean angle bound holds there, and gives the aspect ratios reached.
+TEST(RemeshEnet, AnAnisotropicRemeshOfACylinderAlignsItsLongEdgesWithTheAxis) {
+  const Mesh cylinder = test::to_mesh(test::cylinder(1, 4, 96, 96));
+  auto along_axis = [](const Mesh& m) {
+    const std::vector<double> x = m.positions();
+    const std::vector<uint32_t> t = m.triangles();
+    size_t aligned = 0;
+    for (size_t f = 0; f < t.size() / 3; ++f) {
+      double best = -1, dz = 0;
+      for (int j = 0; j < 3; ++j) {
+        const uint32_t a = t[3 * f + j], b = t[3 * f + (j + 1) % 3];
+        double e[3], l = 0;
+        for (int k = 0; k < 3; ++k)
+          e[k] = x[3 * b + k] - x[3 * a + k], l += e[k] * e[k];
+        if (l > best) best = l, dz = std::abs(e[2]) / std::sqrt(l);
+      }
+      aligned += dz > std::cos(30 * std::numbers::pi / 180); // the longest edge within 30 degrees of z
+    }
+    return double(aligned) / double(t.size() / 3);
+  };
+  const Remeshed aniso = remesh(
+      cylinder,
+      {{"metric", "anisotropic"}, {"max_anisotropy", 4}, {"vertices", 1500}, {"hausdorff_samples", 0}});
+  const Remeshed iso =
+      remesh(cylinder,
+             {{"metric", "curvature"}, {"max_anisotropy", 1}, {"vertices", 1500}, {"hausdorff_samples", 0}});
+  ASSERT_TRUE(aniso.report.is_object() && iso.report.is_object());
+  expect_same_topology(aniso, cylinder);
+  const double a = along_axis(aniso.mesh), i = along_axis(iso.mesh);
+  EXPECT_GT(a, 0.6) << "anisotropic " << a;
+  EXPECT_LT(i, 0.5) << "isotropic " << i;
+  EXPECT_GT(aniso.report["aspect_ratio"]["mean"].get<double>(),
+            iso.report["aspect_ratio"]["mean"].get<double>() + 0.3);
+  EXPECT_EQ(aniso.report["angle_bound"]["euclidean"], "none");
+  EXPECT_EQ(iso.report["angle_bound"]["euclidean"], 20.0);
+  EXPECT_EQ(aniso.report["max_anisotropy"], 4.0);
 }

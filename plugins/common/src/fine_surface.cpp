@@ -106,7 +106,9 @@ void finish_fine_surface(FineSurface& fine, const SurfaceMesh& input,
     feature = lipschitz_feature_size(input, frames, o.feature_size_min * diag, o.feature_size_max * diag);
   fine.metric.resize(frames.size());
   tbb::parallel_for(size_t(0), frames.size(), [&](size_t i) {
-    fine.metric[i] = metric_tensor(frames[i], mo, feature.empty() ? 1.0 : feature[i]);
+    fine.metric[i] = o.vertex_metric.size() == frames.size()
+                         ? o.vertex_metric[i]
+                         : metric_tensor(frames[i], mo, feature.empty() ? 1.0 : feature[i]);
   });
 
   fine.constrained = features.edges;
@@ -150,7 +152,7 @@ FineSurface mesh_fine_surface(const SurfaceMesh& input, const FineSurfaceOptions
       }
     }
   } join{curves};
-  if (o.metric != MetricKind::Euclidean) {
+  if (o.metric != MetricKind::Euclidean && o.vertex_metric.size() != input.vertex_count()) {
     CurvatureOptions co;
     co.neighbors = o.curvature_neighbors;
     // On coarse inputs the nearest vertices in space fit better (elephant at 5k: 0.23 against

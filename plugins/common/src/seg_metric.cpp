@@ -64,6 +64,84 @@ void check_scaling(const SegScaling& s) {
   }
 }
 
+std::vector<std::array<double, 6>> pullback_tensors(const SurfaceMesh& mesh, const Embedding& e,
+                                                    const SegScaling& scaling, double max_anisotropy) {
+  const size_t n = mesh.vertex_count(), m = e.dimension;
+  std::vector<std::array<double, 6>> sum(n, std::array<double, 6>{});
+  std::vector<double> weight(n, 0);
+  std::vector<Vec3> normal(n, Vec3{0, 0, 0});
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const auto v = mesh.triangle(t);
+    const Vec3 e1 = sub(mesh.vertex(v[1]), mesh.vertex(v[0])), e2 = sub(mesh.vertex(v[2]), mesh.vertex(v[0]));
+    const Vec3 nrm = cross(e1, e2);
+    const double area = 0.5 * norm(nrm);
+    if (!(area > 0)) continue;
+    // Gram matrices of the edges in space (b) and in the embedding (g).
+    const double b11 = dot(e1, e1), b12 = dot(e1, e2), b22 = dot(e2, e2);
+    double g11 = 0, g12 = 0, g22 = 0;
+    for (size_t k = 0; k < m; ++k) {
+      const double x0 = e.point(v[0])[k], d1 = e.point(v[1])[k] - x0, d2 = e.point(v[2])[k] - x0;
+      g11 += d1 * d1, g12 += d1 * d2, g22 += d2 * d2;
+    }
+    // M = B^+T G B^+ with B = [e1 e2] and B^+ = (B^T B)^-1 B^T: t^T M t = |dx(t)|^2 in the plane.
+    const double det = b11 * b22 - b12 * b12;
+    const double i11 = b22 / det, i12 = -b12 / det, i22 = b11 / det;
+    Vec3 r1, r2; // rows of B^+
+    for (int k = 0; k < 3; ++k) {
+      r1[k] = i11 * e1[k] + i12 * e2[k];
+      r2[k] = i12 * e1[k] + i22 * e2[k];
+    }
+    std::array<double, 6> mt{};
+    const int pack[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
+    for (int a = 0; a < 3; ++a)
+      for (int b = a; b < 3; ++b)
+        mt[size_t(pack[a][b])] =
+            g11 * r1[a] * r1[b] + g12 * (r1[a] * r2[b] + r2[a] * r1[b]) + g22 * r2[a] * r2[b];
+    for (uint32_t i : v) {
+      for (size_t k = 0; k < 6; ++k)
+        sum[i][k] += area * mt[k];
+      weight[i] += area;
+      normal[i] = add(normal[i], nrm);
+    }
+  }
+  // The scaling's slope at 0.
+  const double slope = scaling.kind == SegScaling::Kind::Linear ? scaling.a
+                       : scaling.kind == SegScaling::Kind::Log  ? scaling.a * scaling.b
+                                                                : scaling(1e-9) / 1e-9;
+  std::vector<std::array<double, 6>> out(n, std::array<double, 6>{1, 0, 0, 1, 0, 1});
+  for (size_t i = 0; i < n; ++i) {
+    if (!(weight[i] > 0) || !(norm(normal[i]) > 0)) continue;
+    const Vec3 nz = scale(1 / norm(normal[i]), normal[i]);
+    // A tangent frame, the averaged tensor's 2x2 part in it, its eigenvalues and directions.
+    const Vec3 any = std::abs(nz[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    const Vec3 t1 = scale(1 / norm(cross(nz, any)), cross(nz, any)), t2 = cross(nz, t1);
+    auto q = [&](const Vec3& a, const Vec3& b) {
+      const auto& s = sum[i];
+      const double ax = a[0], ay = a[1], az = a[2];
+      return (s[0] * ax * b[0] + s[1] * (ax * b[1] + ay * b[0]) + s[2] * (ax * b[2] + az * b[0]) +
+              s[3] * ay * b[1] + s[4] * (ay * b[2] + az * b[1]) + s[5] * az * b[2]) /
+             weight[i];
+    };
+    const double a11 = q(t1, t1), a12 = q(t1, t2), a22 = q(t2, t2);
+    const double mean = 0.5 * (a11 + a22), dev = std::sqrt(0.25 * (a11 - a22) * (a11 - a22) + a12 * a12);
+    double l1 = mean + dev, l2 = std::max(0.0, mean - dev);
+    const double angle = 0.5 * std::atan2(2 * a12, a11 - a22);
+    const Vec3 d1 = add(scale(std::cos(angle), t1), scale(std::sin(angle), t2)), d2 = cross(nz, d1);
+    if (max_anisotropy >= 1) l2 = std::max(l2, l1 / (max_anisotropy * max_anisotropy));
+    l1 *= slope * slope, l2 *= slope * slope;
+    std::array<double, 6> t{};
+    auto outer = [&](double w, const Vec3& d) {
+      t[0] += w * d[0] * d[0], t[1] += w * d[0] * d[1], t[2] += w * d[0] * d[2];
+      t[3] += w * d[1] * d[1], t[4] += w * d[1] * d[2], t[5] += w * d[2] * d[2];
+    };
+    outer(l1, d1);
+    outer(l2, d2);
+    outer(l1, nz);
+    out[i] = t;
+  }
+  return out;
+}
+
 double Embedding::distance(size_t i, size_t j) const {
   double s = 0;
   for (size_t k = 0; k < dimension; ++k) {

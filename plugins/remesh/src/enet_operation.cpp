@@ -7,6 +7,7 @@
 #include <delone_common/hausdorff_distance.hpp>
 #include <delone_common/input_repair.hpp>
 #include <delone_common/plugin_host.hpp>
+#include <delone_common/seg_parameters.hpp>
 #include <delone_common/triangle_quality.hpp>
 
 #include <algorithm>
@@ -22,9 +23,9 @@ constexpr const char* kSchema = R"json({
   "type": "object",
   "title": "Epsilon-net remesh",
   "properties": {
-    "metric": {"type": "string", "enum": ["euclidean", "curvature", "isophotic", "graded"], "default": "curvature",
+    "metric": {"type": "string", "enum": ["euclidean", "curvature", "isophotic", "graded", "anisotropic", "seg"], "default": "curvature",
       "title": "Metric",
-      "description": "euclidean: arc length; curvature: the root-curvature metric |II| + delta I (fewest vertices for a given Hausdorff error); isophotic: I + s^2 III (normals vary evenly); graded: arc length over a 1-Lipschitz local feature size."},
+      "description": "euclidean: arc length; curvature: the root-curvature metric |II| + delta I (fewest vertices for a given Hausdorff error); isophotic: I + s^2 III (normals vary evenly); graded: arc length over a 1-Lipschitz local feature size; anisotropic: the curvature tensor field with its anisotropy up to max_anisotropy (6 by default): triangles stretched along the directions of low curvature, well-shaped in the metric, with no Euclidean angle bound (min_angle and flip_angle do not apply; the report gives the aspect ratios); seg: the metric of an SEG embedding (paper 002; the seg_* parameters; by default the normal lift x(p) = (p, 0.05 diagonal n(p))): arc lengths of the embedded surface, which are SEG distances to second order within a cell, and like anisotropic no Euclidean angle bound."},
     "vertices": {"type": "integer", "default": 5000, "minimum": 4, "maximum": 50000000,
       "title": "Vertices", "description": "Target vertex count (the net's greedy size; repairs may add a few). Ignored when epsilon is above 0."},
     "epsilon": {"type": "number", "default": 0, "minimum": 0,
@@ -33,8 +34,8 @@ constexpr const char* kSchema = R"json({
       "title": "Delta", "description": "curvature: the convexification delta (paper 001 section 3), divided by the bounding-box diagonal; larger spends more vertices on flat parts."},
     "isophotic_scale": {"type": "number", "x-unit": "diagonal", "default": 0.02, "exclusiveMinimum": 0, "maximum": 100,
       "title": "Isophotic scale", "description": "isophotic: s in I + s^2 III, relative to the bounding-box diagonal."},
-    "max_anisotropy": {"type": "number", "default": 2, "minimum": 1, "maximum": 100,
-      "title": "Maximum anisotropy", "description": "Largest stretch of a metric's unit disk; bounds the output's angles (1: isotropic)."},
+    "max_anisotropy": {"type": "number", "default": 0, "minimum": 0, "maximum": 100,
+      "title": "Maximum anisotropy", "description": "Largest stretch of a metric's unit disk; bounds the output's angles (1: isotropic). 0: 2, or 6 for anisotropic and seg."},
     "seed": {"type": "integer", "default": 1, "minimum": 0, "maximum": 4294967295,
       "title": "Seed", "description": "Picks the first site; the same seed gives the same output."},
     "resolution": {"type": "number", "default": 0, "minimum": 0, "maximum": 64,
@@ -83,12 +84,19 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
                   delone_mesh* output) {
   return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& p) {
     EnetOptions o;
-    o.metric = parse_metric_kind(p.at("metric"));
+    const std::string metric = p.at("metric");
+    // Anisotropic metrics: triangles well-shaped in the metric are stretched in space on
+    // purpose, so the Euclidean angle repair and flips would undo what the metric asks.
+    const bool anisotropic = metric == "anisotropic" || metric == "seg";
+    o.metric = metric == "anisotropic" ? MetricKind::Curvature
+               : metric == "seg"       ? MetricKind::Isophotic
+                                       : parse_metric_kind(metric);
     o.vertices = p.at("vertices");
     o.epsilon = p.at("epsilon");
     o.delta = p.at("delta");
     o.isophotic_scale = p.at("isophotic_scale");
     o.max_anisotropy = p.at("max_anisotropy");
+    if (o.max_anisotropy <= 0) o.max_anisotropy = anisotropic ? 6 : 2;
     o.seed = p.at("seed");
     o.resolution = p.at("resolution");
     o.max_samples = p.at("max_samples");
@@ -98,8 +106,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     o.repair_rounds = p.at("repair_rounds");
     o.adapt = p.at("adapt").get<bool>() ? 1 : 0;
     o.error_share = p.at("error_share");
-    o.flip_angle = p.at("flip_angle");
-    o.min_angle = p.at("min_angle");
+    o.flip_angle = anisotropic ? 0 : p.at("flip_angle").get<double>();
+    o.min_angle = anisotropic ? 0 : p.at("min_angle").get<double>();
     o.smoothing = p.at("smoothing");
     o.fit = p.at("fit");
     const std::string subdivision = p.at("subdivision");
@@ -121,6 +129,16 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     };
     const RepairedMesh prepared = prepare_surface(host, inputs[0], p, "remesh.enet");
     const SurfaceMesh& input = prepared.mesh;
+    nlohmann::json seg_report;
+    if (metric == "seg") {
+      if (subdivision != "none")
+        throw PluginError(
+            DELONE_ERROR_INVALID_ARGUMENT,
+            "remesh.enet: metric seg measures the input's own embedding; subdivision must be none");
+      const SegSetup seg = seg_setup(host, inputs[0], prepared, p, "remesh.enet");
+      o.vertex_metric = pullback_tensors(input, seg.embedding, seg.scaling, o.max_anisotropy);
+      seg_report = seg.report;
+    }
     const Topology before = compute_topology(input);
     const double scale = input.diagonal();
 
@@ -246,7 +264,19 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         {"min_angle", q.min_angle},
         {"mean_min_angle", q.mean_min_angle},
         {"angle_histogram", q.angle_histogram},
+        {"aspect_ratio", {{"min", q.min_aspect}, {"mean", q.mean_aspect}, {"max", q.max_aspect}}},
+        {"max_anisotropy", o.max_anisotropy},
+        {"angle_bound",
+         anisotropic
+             ? nlohmann::json{{"euclidean", "none"},
+                              {"holds", "none in space: the dual of the metric's Voronoi diagram, its "
+                                        "triangles stretched up to max_anisotropy; min_angle and flip_angle "
+                                        "were not applied"}}
+             : nlohmann::json{{"euclidean", o.min_angle},
+                              {"holds", "every angle at least min_angle but at the input's own sharper "
+                                        "corners (angle_repair.corner_exempt)"}}},
     };
+    if (metric == "seg") report["seg"] = seg_report;
     if (hausdorff_samples > 0 && r.mesh.triangle_count() > 0) {
       auto t3 = clock();
       // The surface approximated: the input, or for a cage its limit surface (the fine sampling).
@@ -273,7 +303,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
   });
 }
 
-const std::string kFullSchema = with_input_repair_parameters(kSchema);
+const std::string kFullSchema = with_input_repair_parameters(with_seg_parameters(kSchema).c_str());
 
 } // namespace
 

@@ -28,6 +28,9 @@ struct FineSurfaceOptions {
   bool preserve_boundary = true;
   double feature_angle = 75; // degrees; 0 keeps no crease
   size_t curvature_neighbors = 24;
+  // When given (one per input vertex): the metric itself, instead of one made from curvature
+  // (an SEG embedding's pullback).
+  std::vector<MetricTensor> vertex_metric;
 };
 
 // The fine sampling: a refinement of the input (or of a limit surface) with its metric.

@@ -9,6 +9,7 @@
 
 #include <delone_common/surface_mesh.hpp>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -71,6 +72,16 @@ private:
   struct Tree;
   std::unique_ptr<Tree> tree_;
 };
+
+// The Riemannian metric the embedding induces on the mesh (its pullback: |dx(t)|^2 for a
+// tangent vector t), per vertex as an ambient tensor: each triangle's, from the embedding's
+// differences along its edges, averaged over a vertex's triangles by area, times the square of
+// the scaling's slope at 0 (d(r) = d'(0) r near 0). Along the normal it takes the tangent's
+// larger eigenvalue and the tangent's smaller one is raised to respect `max_anisotropy` (>= 1),
+// as metric_tensor does. Small SEG distances are this metric's arc lengths: geodesics of the
+// embedded surface agree with straight lines in R^m to second order within its reach.
+std::vector<std::array<double, 6>> pullback_tensors(const SurfaceMesh& mesh, const Embedding& embedding,
+                                                    const SegScaling& scaling, double max_anisotropy);
 
 // For each point of `embedding`, the index in `sites` (points of the embedding) of its nearest
 // site in R^m: the SEG Voronoi cell it lies in. Also its distance |x(p) - x(site)| when asked.
