@@ -31,7 +31,8 @@ add_library(delone_plugin_common STATIC
   src/voronoi_cells.cpp
   src/fine_surface.cpp
   src/seg_parameters.cpp
-  src/region_colours.cpp)
+  src/region_colours.cpp
+  src/embedding_fit.cpp)
 delone_strict(delone_plugin_common)
 target_include_directories(delone_plugin_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(delone_plugin_common PUBLIC delone_headers nlohmann_json::nlohmann_json TBB::tbb Eigen3::Eigen

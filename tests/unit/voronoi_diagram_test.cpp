@@ -211,3 +211,80 @@ TEST(VoronoiDiagram, BadParametersAndInputsEndWithTheReason) {
 }
 
 } // namespace
+
+namespace {
+
+// A 6 x 6 grid graph whose third column of edges is twice as long (the paper's first example
+// of section 5.1): the fit stretches the square there, and the SEG diagram of sites spread
+// evenly in the plane has slimmer cells in that column.
+TEST(VoronoiFitEmbedding, AFittedEmbeddingIsWrittenAndDrivesTheSegDiagram) {
+  nlohmann::json points = nlohmann::json::array(), edges = nlohmann::json::array();
+  const int n = 6;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      points.push_back({i / double(n - 1), j / double(n - 1)});
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * n + j;
+      if (i + 1 < n) edges.push_back({a, a + n, i == 2 ? 0.4 : 0.2});
+      if (j + 1 < n) edges.push_back({a, a + 1, 0.2});
+    }
+  RunResult fit =
+      engine().run("voronoi.fit_embedding",
+                   nlohmann::json{{"graph", edges}, {"graph_points", points}, {"dimension", 4}}.dump(), {});
+  ASSERT_EQ(fit.status, DELONE_OK) << fit.message;
+  const nlohmann::json f = nlohmann::json::parse(fit.report_json)["fit"];
+  EXPECT_LT(f["relative_error"].get<double>(), 0.01);
+  EXPECT_EQ(f["polygon_inequality"]["violations"], 0);
+  EXPECT_EQ(f["lengths"].size(), 60u);
+  const std::vector<float> seg = fit.output.attribute<float>("_SEG");
+  EXPECT_EQ(seg.size(), 2 * fit.output.vertex_count());
+  EXPECT_EQ(fit.output.vertex_count(), 65u * 65u);
+
+  // The SEG diagram of the fitted square: cells in the long column (u in [0.4, 0.6]) are
+  // narrower along u than elsewhere, as the fitted lengths ask.
+  const Diagram d =
+      diagram(fit.output, {{"metric", "seg"}, {"seg_attributes", {"_SEG"}}, {"site_count", 80}});
+  ASSERT_EQ(d.report["cells"], 80);
+  std::map<uint32_t, std::pair<double, double>> u_range;
+  std::map<uint32_t, double> u_sum, count;
+  for (size_t t = 0; t < d.region.size(); ++t) {
+    const uint32_t r = d.region[t];
+    for (int k = 0; k < 3; ++k) {
+      const double u = d.xyz[3 * d.triangles[3 * t + k]];
+      auto [it, fresh] = u_range.emplace(r, std::make_pair(u, u));
+      it->second.first = std::min(it->second.first, u), it->second.second = std::max(it->second.second, u);
+      u_sum[r] += u, count[r] += 1;
+    }
+  }
+  double inside = 0, outside = 0, ni = 0, no = 0;
+  for (const auto& [r, range] : u_range) {
+    const double centre = u_sum[r] / count[r];
+    const double width = range.second - range.first;
+    if (centre > 0.42 && centre < 0.58) inside += width, ++ni;
+    if (centre < 0.3 || centre > 0.7) outside += width, ++no;
+  }
+  ASSERT_GT(ni, 0);
+  ASSERT_GT(no, 0);
+  EXPECT_LT(inside / ni, 0.8 * outside / no)
+      << "cells in the long column " << inside / ni << " wide, elsewhere " << outside / no;
+}
+
+TEST(VoronoiFitEmbedding, BadGraphsAndSurfaceInputsEndWithTheReason) {
+  auto message = [](const nlohmann::json& p, const std::vector<const Mesh*>& in = {}) {
+    return engine().run("voronoi.fit_embedding", p.dump(), in).message;
+  };
+  EXPECT_EQ(message({{"graph_points", {{0, 0}, {1.5, 0}}}, {"graph", {{0, 1, 1.0}}}}),
+            "voronoi.fit_embedding: the distance graph has point 1 at (1.5, 0), outside [0, 1]^2");
+  EXPECT_EQ(message({{"graph_points", {{0, 0}, {1, 0}}}, {"graph", {{0, 5, 1.0}}}}),
+            "voronoi.fit_embedding: the distance graph has edge 0 to a missing point (5 of 2)");
+  EXPECT_EQ(message({{"graph_file", "/nonexistent/graph.json"}}),
+            "voronoi.fit_embedding: cannot open graph_file '/nonexistent/graph.json'");
+  const Mesh sphere = test::to_mesh(test::icosphere(1, 1));
+  EXPECT_EQ(
+      message(nlohmann::json::object(), {&sphere}),
+      "voronoi.fit_embedding: fitting on a surface (its edges with target lengths) is not there yet; give a "
+      "planar distance graph (graph and graph_points, or graph_file) and no input");
+}
+
+} // namespace

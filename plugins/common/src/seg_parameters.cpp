@@ -14,7 +14,7 @@ std::string with_seg_parameters(const std::string& schema) {
       "description": "metric = seg: the vertex attributes after the position in x(p) = (p, w1 f1(p), ...): NORMAL (the isophotic lift), TEXCOORD_0, COLOR_0, _SEG (a fitted embedding) or any float '_' attribute."},
     "seg_weights": {"type": "array", "items": {"type": "number", "minimum": 0}, "default": [],
       "title": "SEG weights",
-      "description": "metric = seg: each attribute's weight, relative to the bounding-box diagonal (one per attribute, or one for all; empty: 0.05 each)."},
+      "description": "metric = seg: each attribute's weight, relative to the bounding-box diagonal (a fitted _SEG's in model units), one per attribute or one for all; empty: 0.05 each (1 for _SEG)."},
     "seg_position_scale": {"type": "number", "default": 1, "minimum": 0, "maximum": 1000,
       "title": "SEG position scale", "description": "metric = seg: the factor on the position coordinates."},
     "seg_scaling": {"type": "string", "enum": ["linear", "log", "table"], "default": "linear",
@@ -37,7 +37,12 @@ SegSetup seg_setup(const Host& host, delone_mesh input, const RepairedMesh& repa
   const SurfaceMesh& mesh = repaired.mesh;
   const std::vector<std::string> names = p.at("seg_attributes").get<std::vector<std::string>>();
   std::vector<double> weights = p.at("seg_weights").get<std::vector<double>>();
-  if (weights.empty()) weights.assign(names.size(), 0.05);
+  // _SEG and _SEG_<k> hold a fitted embedding's own coordinates (voronoi.fit_embedding): their
+  // weight is absolute (1: as fitted); every other channel's is relative to the diagonal.
+  auto fitted = [](const std::string& name) { return name == "_SEG" || name.rfind("_SEG_", 0) == 0; };
+  if (weights.empty())
+    for (const std::string& name : names)
+      weights.push_back(fitted(name) ? 1.0 : 0.05);
   if (weights.size() == 1 && names.size() > 1) weights.assign(names.size(), weights[0]);
   if (weights.size() != names.size())
     throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
@@ -49,7 +54,7 @@ SegSetup seg_setup(const Host& host, delone_mesh input, const RepairedMesh& repa
   for (size_t i = 0; i < names.size(); ++i) {
     EmbeddingChannel c;
     c.name = names[i];
-    c.weight = weights[i] * diagonal;
+    c.weight = fitted(c.name) ? weights[i] : weights[i] * diagonal;
     if (c.name == "NORMAL") {
       const std::vector<double> n = unsplit_vertex_normals(mesh, NormalWeighting::Angle);
       c.components = 3;

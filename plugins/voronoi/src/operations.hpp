@@ -6,4 +6,5 @@
 namespace delone::voronoi {
 extern const delone_services* services;
 extern const delone_operation_desc diagram_operation;
+extern const delone_operation_desc fit_embedding_operation;
 } // namespace delone::voronoi

@@ -1,0 +1,193 @@
+// voronoi.fit_embedding: an SEG embedding of the unit square fitted to a distance graph
+// (paper 002 section 4; plugins/common/embedding_fit.cpp), written onto a triangulated square as
+// the vertex attribute _SEG so that hosts fit once and reuse it (voronoi.diagram metric=seg,
+// seg_attributes ["_SEG"]).
+#include "operations.hpp"
+
+#include <delone_common/embedding_fit.hpp>
+#include <delone_common/input_repair.hpp>
+#include <delone_common/plugin_host.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace delone::voronoi {
+namespace {
+
+constexpr const char* kSchema = R"({"type": "object", "properties": {
+  "graph": {"type": "array", "items": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
+    "default": [], "title": "Distance graph edges",
+    "description": "Edges [a, b, L]: point indices and target lengths (with graph_points)."},
+  "graph_points": {"type": "array", "items": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2},
+    "default": [], "title": "Distance graph points", "description": "The graph's points [u, v], in [0, 1]^2."},
+  "graph_file": {"type": "string", "default": "", "title": "Distance graph file",
+    "description": "A JSON file {\"points\": [[u, v], ...], \"edges\": [[a, b, L], ...]} (instead of graph and graph_points)."},
+  "dimension": {"type": "integer", "default": 4, "minimum": 3, "maximum": 18, "title": "Dimension m",
+    "description": "Dimension of the embedding: two linear coordinates and m - 2 cubic B-spline ones."},
+  "control": {"type": "integer", "default": 6, "minimum": 4, "maximum": 32, "title": "Control points",
+    "description": "Control points per direction of each spline coordinate."},
+  "c1": {"type": "number", "default": 1, "exclusiveMinimum": 0, "maximum": 1000, "title": "Linear factor c1",
+    "description": "x1 = c1 u (with x2 = c2 v: the embedding is injective)."},
+  "c2": {"type": "number", "default": 1, "exclusiveMinimum": 0, "maximum": 1000, "title": "Linear factor c2",
+    "description": "x2 = c2 v."},
+  "tikhonov": {"type": "number", "default": 0.001, "exclusiveMinimum": 0, "maximum": 1000, "title": "Tikhonov weight",
+    "description": "w in each Gauss-Newton step's w |c - c0|^2 (raised where a step would not lower the error)."},
+  "iterations": {"type": "integer", "default": 100, "minimum": 1, "maximum": 100000, "title": "Iterations",
+    "description": "Gauss-Newton steps at most, per start."},
+  "starts": {"type": "integer", "default": 5, "minimum": 1, "maximum": 1000, "title": "Starts",
+    "description": "Random starts (spline coefficients uniform in [-0.1, 0.1]); the best fit is kept."},
+  "seed": {"type": "integer", "default": 1, "minimum": 0, "maximum": 4294967295, "title": "Seed",
+    "description": "Seed of the starts."},
+  "resolution": {"type": "integer", "default": 64, "minimum": 2, "maximum": 2048, "title": "Square resolution",
+    "description": "The output square is a resolution x resolution grid of triangle pairs."}
+}})";
+
+DistanceGraph graph_of(const nlohmann::json& p) {
+  nlohmann::json points = p.at("graph_points"), edges = p.at("graph");
+  const std::string file = p.at("graph_file");
+  if (!file.empty()) {
+    std::ifstream in(file);
+    if (!in)
+      throw PluginError(DELONE_ERROR_NOT_FOUND,
+                        "voronoi.fit_embedding: cannot open graph_file '" + file + "'");
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (!j.is_object() || !j.contains("points") || !j.contains("edges"))
+      throw PluginError(DELONE_ERROR_BAD_INPUT, "voronoi.fit_embedding: graph_file '" + file +
+                                                    "' is not a JSON object with \"points\" and \"edges\"");
+    points = j.at("points"), edges = j.at("edges");
+  }
+  DistanceGraph g;
+  try {
+    for (const auto& q : points)
+      g.points.push_back({q.at(0).get<double>(), q.at(1).get<double>()});
+    for (const auto& e : edges) {
+      const double a = e.at(0).get<double>(), b = e.at(1).get<double>();
+      if (a < 0 || b < 0 || a != std::floor(a) || b != std::floor(b))
+        throw std::invalid_argument("edge [" + e.dump() + "] needs point indices");
+      g.edges.push_back({uint32_t(a), uint32_t(b), e.at(2).get<double>()});
+    }
+  } catch (const std::exception& ex) {
+    throw PluginError(DELONE_ERROR_INVALID_ARGUMENT, std::string("voronoi.fit_embedding: ") + ex.what());
+  }
+  return g;
+}
+
+delone_status run(delone_context* ctx, const char* params, const delone_mesh*, size_t input_count,
+                  delone_mesh* output) {
+  return run_operation(services, ctx, params, [&](const Host& host, const nlohmann::json& p) {
+    if (input_count > 0)
+      throw PluginError(
+          DELONE_ERROR_INVALID_ARGUMENT,
+          "voronoi.fit_embedding: fitting on a surface (its edges with target lengths) is not there "
+          "yet; give a planar distance graph (graph and graph_points, or graph_file) and no input");
+    const DistanceGraph g = graph_of(p);
+    EmbeddingFitOptions o;
+    o.dimension = p.at("dimension");
+    o.control = p.at("control");
+    o.c1 = p.at("c1");
+    o.c2 = p.at("c2");
+    o.tikhonov = p.at("tikhonov");
+    o.iterations = p.at("iterations");
+    o.starts = p.at("starts");
+    o.seed = p.at("seed");
+    host.progress(0, "fit");
+    EmbeddingFit fit;
+    double worst = 1;
+    std::vector<size_t> violations;
+    try {
+      check_graph(g);
+      violations = polygon_inequality_violations(g, &worst);
+      fit = fit_embedding(g, o);
+    } catch (const std::invalid_argument& e) {
+      throw PluginError(DELONE_ERROR_INVALID_ARGUMENT, std::string("voronoi.fit_embedding: ") + e.what());
+    }
+    if (!violations.empty())
+      host.log(DELONE_LOG_WARNING,
+               "voronoi.fit_embedding: " + std::to_string(violations.size()) +
+                   " edges break the polygon inequality (a length longer than a path between "
+                   "its ends, up to " +
+                   std::to_string(worst) + " times); the fit cannot match them");
+
+    // The square, with the spline coordinates as _SEG (and _SEG_1, ... past four).
+    host.progress(0.8, "square");
+    const size_t n = p.at("resolution");
+    SurfaceMesh square;
+    const size_t extra = o.dimension - 2;
+    std::vector<std::vector<float>> channels((extra + 3) / 4);
+    for (size_t i = 0; i <= n; ++i)
+      for (size_t j = 0; j <= n; ++j) {
+        const double u = double(i) / double(n), v = double(j) / double(n);
+        const std::vector<double> x = fit.evaluate(u, v);
+        square.positions.insert(square.positions.end(), {x[0], x[1], 0.0});
+        for (size_t c = 0; c < channels.size(); ++c)
+          for (size_t k = 0; k < 4 && 4 * c + k < extra; ++k)
+            channels[c].push_back(float(x[2 + 4 * c + k]));
+      }
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < n; ++j) {
+        const uint32_t a = uint32_t(i * (n + 1) + j), b = uint32_t(a + n + 1);
+        square.triangles.insert(square.triangles.end(), {a, b, b + 1, a, b + 1, a + 1});
+      }
+    const delone_mesh out = host.create(square);
+    OwnedMesh guard(host, out);
+    nlohmann::json names = nlohmann::json::array();
+    for (size_t c = 0; c < channels.size(); ++c) {
+      const std::string name = c == 0 ? "_SEG" : "_SEG_" + std::to_string(c);
+      const uint32_t comps = uint32_t(std::min<size_t>(4, extra - 4 * c));
+      host.set_attribute(out, name.c_str(), DELONE_DOMAIN_VERTEX, comps, channels[c]);
+      names.push_back(name);
+    }
+    nlohmann::json edges = nlohmann::json::array();
+    if (g.edges.size() <= 2000)
+      for (const auto& e : g.edges) {
+        const std::vector<double> xa = fit.evaluate(g.points[e.a][0], g.points[e.a][1]);
+        const std::vector<double> xb = fit.evaluate(g.points[e.b][0], g.points[e.b][1]);
+        double s = 0;
+        for (size_t k = 0; k < xa.size(); ++k)
+          s += (xa[k] - xb[k]) * (xa[k] - xb[k]);
+        edges.push_back({e.a, e.b, e.length, std::sqrt(s)});
+      }
+    host.report({{"fit",
+                  {{"relative_error", fit.relative_error},
+                   {"iterations", fit.iterations},
+                   {"start", fit.start},
+                   {"start_errors", fit.start_errors},
+                   {"dimension", fit.dimension},
+                   {"control", fit.control},
+                   {"c1", fit.c1},
+                   {"c2", fit.c2},
+                   {"points", g.points.size()},
+                   {"edges", g.edges.size()},
+                   {"attributes", names},
+                   {"lengths", edges},
+                   {"polygon_inequality", {{"violations", violations.size()}, {"worst_ratio", worst}}}}}});
+    *output = guard.release();
+    host.progress(1, "done");
+  });
+}
+
+const std::string kFullSchema = with_time_limit_parameter(kSchema);
+
+} // namespace
+
+const delone_operation_desc fit_embedding_operation = {
+    sizeof(delone_operation_desc),
+    "voronoi.fit_embedding",
+    "Fit an SEG embedding",
+    "Fits an embedding x(u, v) = (c1 u, c2 v, x3, ..., xm) of the unit square, its last m - 2 coordinates "
+    "cubic B-splines, to a distance graph (points in [0, 1]^2, edges with target lengths) by Gauss-Newton "
+    "with Tikhonov regularisation from several random starts (paper 002 section 4). Writes the square, "
+    "triangulated, with the spline coordinates as the vertex attribute _SEG (then _SEG_1, ... beyond four): "
+    "voronoi.diagram with metric seg and seg_attributes [\"_SEG\"] draws its SEG Voronoi diagram. Reports "
+    "the relative error sum |L - L_fit| / sum L, the iterations, each edge's lengths and where the graph "
+    "breaks the generalised polygon inequality.",
+    kFullSchema.c_str(),
+    DELONE_OP_CONCURRENT | DELONE_OP_PRODUCES_MESH,
+    0,
+    1,
+    run};
+
+} // namespace delone::voronoi
