@@ -20,10 +20,10 @@ py=/usr/bin/python3
 timed() { # label command... : prints the label, the seconds and the command's report file
   local label="$1"; shift
   local t0 t1
-  t0=$(date +%s.%N)
+  t0=$EPOCHREALTIME
   "$@" >/dev/null
-  t1=$(date +%s.%N)
-  echo "$label $(echo "$t1 - $t0" | bc)"
+  t1=$EPOCHREALTIME
+  echo "$label $(awk "BEGIN { print $t1 - $t0 }")"
 }
 
 echo "== voronoi.diagram on armadillo, Loop x2"

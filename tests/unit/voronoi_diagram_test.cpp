@@ -281,10 +281,8 @@ TEST(VoronoiFitEmbedding, BadGraphsAndSurfaceInputsEndWithTheReason) {
   EXPECT_EQ(message({{"graph_file", "/nonexistent/graph.json"}}),
             "voronoi.fit_embedding: cannot open graph_file '/nonexistent/graph.json'");
   const Mesh sphere = test::to_mesh(test::icosphere(1, 1));
-  EXPECT_EQ(
-      message(nlohmann::json::object(), {&sphere}),
-      "voronoi.fit_embedding: fitting on a surface (its edges with target lengths) is not there yet; give a "
-      "planar distance graph (graph and graph_points, or graph_file) and no input");
+  EXPECT_EQ(message(nlohmann::json::object(), {&sphere}),
+            "'voronoi.fit_embedding' takes 0 input mesh(es), got 1");
 }
 
 } // namespace

@@ -174,7 +174,10 @@ bool DeloneFilterPlugin::applyFilter(QAction* action, MeshDocument& md, const Ri
     }
 
     std::vector<delone::Mesh> meshes;
-    if (current && current->cm.vn > 0) meshes.push_back(delone_meshlab::to_delone(*current));
+    // The current mesh is the first input of operations that take one (not of those that make a
+    // mesh from their parameters alone).
+    if (op.info.max_inputs > 0 && current && current->cm.vn > 0)
+      meshes.push_back(delone_meshlab::to_delone(*current));
     if (op.info.min_inputs > meshes.size())
       return fail("Delone " + id + ": needs a mesh; the document has no current mesh with vertices");
     if (op.info.max_inputs > 1 && par.hasParameter(kSecondMesh)) {

@@ -75,14 +75,9 @@ DistanceGraph graph_of(const nlohmann::json& p) {
   return g;
 }
 
-delone_status run(delone_context* ctx, const char* params, const delone_mesh*, size_t input_count,
-                  delone_mesh* output) {
+// No inputs (max_inputs 0): fitting on a surface, when it lands, will take the surface.
+delone_status run(delone_context* ctx, const char* params, const delone_mesh*, size_t, delone_mesh* output) {
   return run_operation(services, ctx, params, [&](const Host& host, const nlohmann::json& p) {
-    if (input_count > 0)
-      throw PluginError(
-          DELONE_ERROR_INVALID_ARGUMENT,
-          "voronoi.fit_embedding: fitting on a surface (its edges with target lengths) is not there "
-          "yet; give a planar distance graph (graph and graph_points, or graph_file) and no input");
     const DistanceGraph g = graph_of(p);
     EmbeddingFitOptions o;
     o.dimension = p.at("dimension");
@@ -187,7 +182,7 @@ const delone_operation_desc fit_embedding_operation = {
     kFullSchema.c_str(),
     DELONE_OP_CONCURRENT | DELONE_OP_PRODUCES_MESH,
     0,
-    1,
+    0,
     run};
 
 } // namespace delone::voronoi
