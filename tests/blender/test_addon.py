@@ -197,6 +197,31 @@ def main():
     check("expression sphere", rep["genus"] == 0 and rep["max_distance_to_surface"] <= 2.5 * rep["distance_bound"],
           json.dumps(rep)[:300])
 
+    # voronoi.diagram (an operation the add-on has no code for): cells as face regions, shown as
+    # face colours, one colour per cell.
+    bpy.ops.mesh.primitive_ico_sphere_add(subdivisions=4, radius=1.0)
+    cells = bpy.context.active_object
+    check("voronoi.diagram operator registered", hasattr(bpy.types, "MESH_OT_delone_voronoi_diagram"))
+    check("voronoi.diagram on an icosphere", bpy.ops.mesh.delone_voronoi_diagram(site_count=30) == {"FINISHED"})
+    rep = report_of(cells)["voronoi"]
+    me = cells.data
+    region = me.attributes.get("_REGION")
+    colour = me.color_attributes.get("REGION_colour")
+    ids = [0] * len(me.polygons)
+    if region is not None:
+        region.data.foreach_get("value", ids)
+    check("voronoi regions on the faces", region is not None and region.domain == "FACE" and
+          len(set(ids)) == 30 == rep["cells"] and rep["orphan_cells"] == 0, json.dumps(rep)[:200])
+    if colour is not None and region is not None:
+        seen = {}
+        same = True
+        for poly in me.polygons:
+            c = tuple(round(x, 5) for x in colour.data[poly.loop_indices[0]].color)
+            same &= seen.setdefault(ids[poly.index], c) == c
+        check("voronoi regions shown as face colours, one per cell", same and len(set(seen.values())) == 30)
+    else:
+        check("voronoi regions shown as face colours", False, "no REGION_colour attribute")
+
     # A new object instead of a new data-block (the preference).
     prefs.new_object = True
     count = len(bpy.data.objects)

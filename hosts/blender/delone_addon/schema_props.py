@@ -45,8 +45,11 @@ def property_for(key, prop):
         return bpy.props.BoolProperty(name=name, description=description, default=bool(default))
     if kind == "array":
         default = default or []
-        size = prop.get("maxItems", len(default) or 3)
-        if prop.get("items", {}).get("type") in ("number", "integer") and 1 <= size <= 32:
+        # A vector only for arrays of one fixed length (a point); any other array is JSON text,
+        # so an empty default stays empty instead of becoming zeros.
+        size = prop.get("maxItems", 0)
+        fixed = prop.get("minItems") == size
+        if prop.get("items", {}).get("type") in ("number", "integer") and fixed and 1 <= size <= 32:
             values = (list(default) + [0.0] * size)[:size]
             return bpy.props.FloatVectorProperty(name=name, description=description, size=size,
                                                  default=[float(v) for v in values])
