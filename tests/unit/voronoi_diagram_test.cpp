@@ -281,8 +281,61 @@ TEST(VoronoiFitEmbedding, BadGraphsAndSurfaceInputsEndWithTheReason) {
   EXPECT_EQ(message({{"graph_file", "/nonexistent/graph.json"}}),
             "voronoi.fit_embedding: cannot open graph_file '/nonexistent/graph.json'");
   const Mesh sphere = test::to_mesh(test::icosphere(1, 1));
-  EXPECT_EQ(message(nlohmann::json::object(), {&sphere}),
-            "'voronoi.fit_embedding' takes 0 input mesh(es), got 1");
+  EXPECT_EQ(
+      message(nlohmann::json::object(), {&sphere}),
+      "voronoi.fit_embedding: a surface needs target lengths: length_attribute (a density on the mesh's "
+      "edges), or graph / graph_file over its vertex ids");
+  EXPECT_EQ(message({{"length_attribute", "_RHO"}}, {&sphere}),
+            "voronoi.fit_embedding: length_attribute '_RHO' is not a float vertex attribute of the input");
+}
+
+// On a sphere, target lengths those of a known embedding x(p) = (p, f(p)) with
+// f = 0.5 sin 3z + 0.3 xy, given as a graph over the mesh's edges: one fitted field (m = 4)
+// brings the error well below that of the position alone, and the fitted _SEG drives an SEG
+// diagram. A length density of 1 (the mesh's own lengths) fits the flat lift.
+TEST(VoronoiFitEmbedding, ASurfaceEmbeddingFitsTheLengthsOfAKnownLift) {
+  const test::Shape s = test::icosphere(1, 3);
+  Mesh sphere = test::to_mesh(s);
+  auto f = [&](size_t v) {
+    const double x = s.positions[3 * v], y = s.positions[3 * v + 1], z = s.positions[3 * v + 2];
+    return 0.5 * std::sin(3 * z) + 0.3 * x * y;
+  };
+  nlohmann::json edges = nlohmann::json::array();
+  std::set<std::pair<uint32_t, uint32_t>> seen;
+  for (size_t t = 0; t < s.triangles.size() / 3; ++t)
+    for (int j = 0; j < 3; ++j) {
+      uint32_t a = s.triangles[3 * t + j], b = s.triangles[3 * t + (j + 1) % 3];
+      if (a > b) std::swap(a, b);
+      if (!seen.insert({a, b}).second) continue;
+      double l2 = (f(a) - f(b)) * (f(a) - f(b));
+      for (int k = 0; k < 3; ++k)
+        l2 += (s.positions[3 * a + k] - s.positions[3 * b + k]) *
+              (s.positions[3 * a + k] - s.positions[3 * b + k]);
+      edges.push_back({a, b, std::sqrt(l2)});
+    }
+  RunResult fit = engine().run("voronoi.fit_embedding",
+                               nlohmann::json{{"graph", edges}, {"dimension", 4}}.dump(), {&sphere});
+  ASSERT_EQ(fit.status, DELONE_OK) << fit.message;
+  const nlohmann::json r = nlohmann::json::parse(fit.report_json)["fit"];
+  EXPECT_EQ(r["domain"], "surface");
+  EXPECT_EQ(r["edges"], edges.size());
+  EXPECT_GT(r["initial_error"].get<double>(), 0.05) << r.dump();
+  // Lengths fix a field only up to its sign on each side of a fold, so a fit can settle in a
+  // folded local minimum; of five smooth starts the best here reaches 0.020 from 0.131.
+  EXPECT_LT(r["relative_error"].get<double>(), 0.25 * r["initial_error"].get<double>()) << r.dump();
+  EXPECT_EQ(fit.output.attribute<float>("_SEG").size(), s.positions.size() / 3);
+  const Diagram d =
+      diagram(fit.output, {{"metric", "seg"}, {"seg_attributes", {"_SEG"}}, {"site_count", 40}});
+  EXPECT_EQ(d.report["cells"], 40);
+  EXPECT_EQ(d.report["seg"]["dimension"], 4);
+
+  sphere.set_attribute("_RHO", DELONE_DOMAIN_VERTEX, 1, std::vector<float>(s.positions.size() / 3, 1.0f));
+  RunResult flat =
+      engine().run("voronoi.fit_embedding", nlohmann::json{{"length_attribute", "_RHO"}}.dump(), {&sphere});
+  ASSERT_EQ(flat.status, DELONE_OK) << flat.message;
+  const nlohmann::json rf = nlohmann::json::parse(flat.report_json)["fit"];
+  EXPECT_LT(rf["initial_error"].get<double>(), 1e-12);
+  EXPECT_LT(rf["relative_error"].get<double>(), 0.01) << rf.dump();
 }
 
 } // namespace

@@ -1,6 +1,8 @@
 #include <delone_common/embedding_fit.hpp>
 
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <cmath>
@@ -92,37 +94,50 @@ void check_graph(const DistanceGraph& g) {
   }
 }
 
-std::vector<size_t> polygon_inequality_violations(const DistanceGraph& g, double* worst) {
-  const size_t n = g.points.size();
+std::vector<size_t> polygon_inequality_violations(size_t n, const std::vector<DistanceGraph::Edge>& edges,
+                                                  double* worst) {
   std::vector<std::vector<std::pair<uint32_t, double>>> adj(n);
-  for (const auto& e : g.edges) {
+  for (const auto& e : edges) {
     adj[e.a].push_back({e.b, e.length});
     adj[e.b].push_back({e.a, e.length});
   }
-  std::vector<std::vector<double>> dist(n);
-  for (size_t s = 0; s < n; ++s) {
-    std::vector<double>& d = dist[s];
-    d.assign(n, std::numeric_limits<double>::infinity());
-    using Item = std::pair<double, uint32_t>;
+  std::vector<size_t> bad;
+  double ratio = 1;
+  std::vector<double> d(n, std::numeric_limits<double>::infinity());
+  std::vector<uint32_t> touched;
+  using Item = std::pair<double, uint32_t>;
+  for (size_t i = 0; i < edges.size(); ++i) {
+    const auto& e = edges[i];
+    // Dijkstra from a, no farther than L_ab: b reached sooner breaks the inequality.
+    const double bound = e.length * (1 - 1e-9);
     std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
-    d[s] = 0;
-    q.push({0, uint32_t(s)});
+    d[e.a] = 0;
+    touched.push_back(e.a);
+    q.push({0, e.a});
+    double shortest = std::numeric_limits<double>::infinity();
     while (!q.empty()) {
       const auto [du, u] = q.top();
       q.pop();
       if (du > d[u]) continue;
-      for (const auto& [v, w] : adj[u])
-        if (du + w < d[v]) d[v] = du + w, q.push({d[v], v});
+      if (u == e.b) {
+        shortest = du;
+        break;
+      }
+      for (const auto& [v, w] : adj[u]) {
+        const double dv = du + w;
+        if (dv < d[v] && dv < bound) {
+          if (d[v] == std::numeric_limits<double>::infinity()) touched.push_back(v);
+          d[v] = dv;
+          q.push({dv, v});
+        }
+      }
     }
-  }
-  std::vector<size_t> bad;
-  double ratio = 1;
-  for (size_t e = 0; e < g.edges.size(); ++e) {
-    const auto& x = g.edges[e];
-    const double shortest = dist[x.a][x.b];
-    if (x.length > shortest * (1 + 1e-9)) {
-      bad.push_back(e);
-      ratio = std::max(ratio, x.length / shortest);
+    for (uint32_t v : touched)
+      d[v] = std::numeric_limits<double>::infinity();
+    touched.clear();
+    if (shortest < bound) {
+      bad.push_back(i);
+      ratio = std::max(ratio, e.length / shortest);
     }
   }
   if (worst) *worst = ratio;
@@ -247,6 +262,168 @@ EmbeddingFit fit_embedding(const DistanceGraph& g, const EmbeddingFitOptions& o)
       best.iterations = it;
       best.start = s;
       best.coefficients.assign(c.data(), c.data() + c.size());
+    }
+  }
+  return best;
+}
+
+SurfaceEmbeddingFit fit_surface_embedding(const std::vector<double>& positions,
+                                          const std::vector<DistanceGraph::Edge>& edges,
+                                          const SurfaceFitOptions& o) {
+  const size_t n = positions.size() / 3;
+  if (o.dimension < 4)
+    throw std::invalid_argument("a surface embedding needs dimension m >= 4 (the position and a field)");
+  if (!(o.position_scale >= 0)) throw std::invalid_argument("the position scale must be >= 0");
+  if (edges.empty()) throw std::invalid_argument("the distance graph has no edges");
+  for (size_t e = 0; e < edges.size(); ++e) {
+    const auto& x = edges[e];
+    if (x.a >= n || x.b >= n)
+      throw std::invalid_argument("the distance graph has edge " + std::to_string(e) +
+                                  " to a missing vertex (" + std::to_string(std::max(x.a, x.b)) + " of " +
+                                  std::to_string(n) + ")");
+    if (x.a == x.b)
+      throw std::invalid_argument("the distance graph has edge " + std::to_string(e) + " from vertex " +
+                                  std::to_string(x.a) + " to itself");
+    if (!(x.length > 0) || !std::isfinite(x.length))
+      throw std::invalid_argument("the distance graph has edge " + std::to_string(e) + " of length " +
+                                  std::to_string(x.length) + " (lengths must be > 0)");
+  }
+  const size_t k = o.dimension - 3, unknowns = n * k;
+  double total = 0;
+  for (const auto& e : edges)
+    total += e.length;
+  const double mean = total / double(edges.size());
+  const double w0 = o.tikhonov * mean * mean;
+  std::vector<double> p2(edges.size()); // |s (p_a - p_b)|^2
+  for (size_t i = 0; i < edges.size(); ++i) {
+    double s2 = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double d = o.position_scale * (positions[3 * edges[i].a + c] - positions[3 * edges[i].b + c]);
+      s2 += d * d;
+    }
+    p2[i] = s2;
+  }
+  auto evaluate = [&](const Eigen::VectorXd& y, Eigen::SparseMatrix<double>* jtj, Eigen::VectorXd* jtr,
+                      double* abs_error) {
+    double sum = 0, abs_sum = 0;
+    std::vector<Eigen::Triplet<double>> t;
+    if (jtj) {
+      jtr->setZero(static_cast<Eigen::Index>(unknowns));
+      t.reserve(edges.size() * 4 * k * k);
+    }
+    std::vector<double> g(k);
+    for (size_t i = 0; i < edges.size(); ++i) {
+      const auto& e = edges[i];
+      double l2 = p2[i];
+      for (size_t c = 0; c < k; ++c) {
+        g[c] = y[Eigen::Index(e.a * k + c)] - y[Eigen::Index(e.b * k + c)];
+        l2 += g[c] * g[c];
+      }
+      const double len = std::sqrt(l2), r = len - e.length;
+      sum += r * r, abs_sum += std::abs(r);
+      if (!jtj || !(len > 0)) continue;
+      for (size_t c = 0; c < k; ++c)
+        g[c] /= len;
+      for (size_t c = 0; c < k; ++c) {
+        (*jtr)[Eigen::Index(e.a * k + c)] += g[c] * r;
+        (*jtr)[Eigen::Index(e.b * k + c)] -= g[c] * r;
+        for (size_t d = 0; d < k; ++d) {
+          const double v = g[c] * g[d];
+          t.emplace_back(int(e.a * k + c), int(e.a * k + d), v);
+          t.emplace_back(int(e.b * k + c), int(e.b * k + d), v);
+          t.emplace_back(int(e.a * k + c), int(e.b * k + d), -v);
+          t.emplace_back(int(e.b * k + c), int(e.a * k + d), -v);
+        }
+      }
+    }
+    if (jtj) {
+      jtj->resize(static_cast<Eigen::Index>(unknowns), static_cast<Eigen::Index>(unknowns));
+      jtj->setFromTriplets(t.begin(), t.end());
+    }
+    if (abs_error) *abs_error = abs_sum;
+    return sum;
+  };
+
+  SurfaceEmbeddingFit best;
+  best.dimension = o.dimension, best.position_scale = o.position_scale;
+  best.relative_error = std::numeric_limits<double>::infinity();
+  {
+    double abs_zero = 0;
+    evaluate(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(unknowns)), nullptr, nullptr, &abs_zero);
+    best.initial_error = abs_zero / total;
+  }
+  std::mt19937_64 rng(o.seed);
+  // Starts are smooth random fields (quadratics in the position, centred and scaled to the
+  // model's size) plus a little noise: a field only fits lengths up to its sign on each side of
+  // a fold, and noisy starts settle into folded local minima where smooth ones do not.
+  double centre[3] = {0, 0, 0}, radius = 0;
+  for (size_t v = 0; v < n; ++v)
+    for (int c = 0; c < 3; ++c)
+      centre[c] += positions[3 * v + c] / double(n);
+  for (size_t v = 0; v < n; ++v) {
+    double r2 = 0;
+    for (int c = 0; c < 3; ++c)
+      r2 += (positions[3 * v + c] - centre[c]) * (positions[3 * v + c] - centre[c]);
+    radius = std::max(radius, std::sqrt(r2));
+  }
+  if (!(radius > 0)) radius = 1;
+  std::uniform_real_distribution<double> coefficient(-1, 1), noise(-0.05 * mean, 0.05 * mean);
+  const auto size = static_cast<Eigen::Index>(unknowns);
+  Eigen::SparseMatrix<double> identity(size, size);
+  identity.setIdentity();
+  for (size_t s = 0; s < std::max<size_t>(1, o.starts); ++s) {
+    Eigen::VectorXd y(static_cast<Eigen::Index>(unknowns));
+    for (size_t c = 0; c < k; ++c) {
+      double q[10];
+      for (double& x : q)
+        x = coefficient(rng);
+      for (size_t v = 0; v < n; ++v) {
+        const double a = (positions[3 * v] - centre[0]) / radius,
+                     b = (positions[3 * v + 1] - centre[1]) / radius,
+                     z = (positions[3 * v + 2] - centre[2]) / radius;
+        const double f = q[0] * a + q[1] * b + q[2] * z + q[3] * a * a + q[4] * b * b + q[5] * z * z +
+                         q[6] * a * b + q[7] * b * z + q[8] * a * z + q[9];
+        y[Eigen::Index(v * k + c)] = 0.3 * radius * f + noise(rng);
+      }
+    }
+    Eigen::SparseMatrix<double> jtj;
+    Eigen::VectorXd jtr;
+    double f = evaluate(y, &jtj, &jtr, nullptr);
+    double w = w0;
+    size_t it = 0;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+    for (; it < o.iterations; ++it) {
+      bool moved = false;
+      Eigen::VectorXd step;
+      for (int tries = 0; tries < 12 && !moved; ++tries) {
+        const Eigen::SparseMatrix<double> a = jtj + w * identity;
+        solver.compute(a);
+        if (solver.info() != Eigen::Success) {
+          w *= 10;
+          continue;
+        }
+        step = solver.solve(-jtr);
+        const Eigen::VectorXd next = y + step;
+        Eigen::SparseMatrix<double> njtj;
+        Eigen::VectorXd njtr;
+        const double nf = evaluate(next, &njtj, &njtr, nullptr);
+        if (nf <= f) {
+          y = next, f = nf, jtj = std::move(njtj), jtr.swap(njtr);
+          w = std::max(w0, w / 3);
+          moved = true;
+        } else {
+          w *= 10;
+        }
+      }
+      if (!moved || step.norm() < o.tolerance * (1 + y.norm())) break;
+    }
+    double abs_error = 0;
+    evaluate(y, nullptr, nullptr, &abs_error);
+    const double rel = abs_error / total;
+    best.start_errors.push_back(rel);
+    if (rel < best.relative_error) {
+      best.relative_error = rel, best.iterations = it, best.start = s;
+      best.fields.assign(y.data(), y.data() + y.size());
     }
   }
   return best;

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -42,7 +43,11 @@ constexpr const char* kSchema = R"({"type": "object", "properties": {
   "seed": {"type": "integer", "default": 1, "minimum": 0, "maximum": 4294967295, "title": "Seed",
     "description": "Seed of the starts."},
   "resolution": {"type": "integer", "default": 64, "minimum": 2, "maximum": 2048, "title": "Square resolution",
-    "description": "The output square is a resolution x resolution grid of triangle pairs."}
+    "description": "The output square is a resolution x resolution grid of triangle pairs."},
+  "length_attribute": {"type": "string", "default": "", "title": "Length density attribute",
+    "description": "With a surface input and no graph: a float vertex attribute rho; each mesh edge's target length is its length times the mean rho of its ends."},
+  "position_scale": {"type": "number", "default": 1, "minimum": 0, "maximum": 1000, "title": "Position scale",
+    "description": "With a surface input: s in x(p) = (s p, y(p)); the fitted fields y add to s times each edge's length."}
 }})";
 
 DistanceGraph graph_of(const nlohmann::json& p) {
@@ -75,9 +80,95 @@ DistanceGraph graph_of(const nlohmann::json& p) {
   return g;
 }
 
-// No inputs (max_inputs 0): fitting on a surface, when it lands, will take the surface.
-delone_status run(delone_context* ctx, const char* params, const delone_mesh*, size_t, delone_mesh* output) {
+// On a surface (one input): the mesh's vertices are the points, the edges the mesh's (lengths
+// from a density attribute) or a graph's over vertex ids; x(p) = (s p, y(p)).
+void fit_on_surface(const Host& host, const nlohmann::json& p, delone_mesh input, delone_mesh* output) {
+  const SurfaceMesh mesh = host.read(input);
+  if (mesh.triangle_count() == 0 && p.at("graph").empty() && p.at("graph_file").get<std::string>().empty())
+    throw PluginError(DELONE_ERROR_BAD_INPUT,
+                      "voronoi.fit_embedding: the input is a point set; give its graph "
+                      "(graph or graph_file over its point indices)");
+  std::vector<DistanceGraph::Edge> edges;
+  const std::string density = p.at("length_attribute");
+  if (!p.at("graph").empty() || !p.at("graph_file").get<std::string>().empty()) {
+    edges = graph_of(p).edges;
+  } else if (!density.empty()) {
+    const std::vector<float> rho = host.read_float_attribute(input, density.c_str(), DELONE_DOMAIN_VERTEX, 1);
+    if (rho.size() != mesh.vertex_count())
+      throw PluginError(DELONE_ERROR_BAD_INPUT, "voronoi.fit_embedding: length_attribute '" + density +
+                                                    "' is not a float vertex attribute of the input");
+    std::set<uint64_t> seen;
+    for (size_t t = 0; t < mesh.triangle_count(); ++t)
+      for (int j = 0; j < 3; ++j) {
+        uint32_t a = mesh.triangles[3 * t + j], b = mesh.triangles[3 * t + (j + 1) % 3];
+        if (a > b) std::swap(a, b);
+        if (!seen.insert(uint64_t(a) << 32 | b).second) continue;
+        const double l = norm(sub(mesh.vertex(a), mesh.vertex(b))) * 0.5 * (double(rho[a]) + double(rho[b]));
+        edges.push_back({a, b, l});
+      }
+  } else {
+    throw PluginError(
+        DELONE_ERROR_INVALID_ARGUMENT,
+        "voronoi.fit_embedding: a surface needs target lengths: length_attribute (a density on the "
+        "mesh's edges), or graph / graph_file over its vertex ids");
+  }
+  SurfaceFitOptions o;
+  o.dimension = p.at("dimension");
+  o.position_scale = p.at("position_scale");
+  o.tikhonov = p.at("tikhonov");
+  o.iterations = p.at("iterations");
+  o.starts = p.at("starts");
+  o.seed = p.at("seed");
+  host.progress(0, "fit");
+  double worst = 1;
+  std::vector<size_t> violations;
+  SurfaceEmbeddingFit fit;
+  try {
+    fit = fit_surface_embedding(mesh.positions, edges, o);
+    violations = polygon_inequality_violations(mesh.vertex_count(), edges, &worst);
+  } catch (const std::invalid_argument& e) {
+    throw PluginError(DELONE_ERROR_INVALID_ARGUMENT, std::string("voronoi.fit_embedding: ") + e.what());
+  }
+  if (!violations.empty())
+    host.log(DELONE_LOG_WARNING, "voronoi.fit_embedding: " + std::to_string(violations.size()) +
+                                     " edges break the polygon inequality (up to " + std::to_string(worst) +
+                                     " times a path between their ends); the fit cannot match them");
+  delone_mesh out = nullptr;
+  host.check(host.services().mesh_clone(input, &out), "copying the input");
+  OwnedMesh guard(host, out);
+  const size_t k = o.dimension - 3, nv = mesh.vertex_count();
+  nlohmann::json names = nlohmann::json::array();
+  for (size_t c = 0; 4 * c < k; ++c) {
+    const size_t comps = std::min<size_t>(4, k - 4 * c);
+    std::vector<float> values(nv * comps);
+    for (size_t v = 0; v < nv; ++v)
+      for (size_t j = 0; j < comps; ++j)
+        values[v * comps + j] = float(fit.fields[v * k + 4 * c + j]);
+    const std::string name = c == 0 ? "_SEG" : "_SEG_" + std::to_string(c);
+    host.set_attribute(out, name.c_str(), DELONE_DOMAIN_VERTEX, uint32_t(comps), values);
+    names.push_back(name);
+  }
+  host.report({{"fit",
+                {{"domain", "surface"},
+                 {"relative_error", fit.relative_error},
+                 {"initial_error", fit.initial_error},
+                 {"iterations", fit.iterations},
+                 {"start", fit.start},
+                 {"start_errors", fit.start_errors},
+                 {"dimension", fit.dimension},
+                 {"position_scale", fit.position_scale},
+                 {"vertices", nv},
+                 {"edges", edges.size()},
+                 {"attributes", names},
+                 {"polygon_inequality", {{"violations", violations.size()}, {"worst_ratio", worst}}}}}});
+  *output = guard.release();
+  host.progress(1, "done");
+}
+
+delone_status run(delone_context* ctx, const char* params, const delone_mesh* inputs, size_t input_count,
+                  delone_mesh* output) {
   return run_operation(services, ctx, params, [&](const Host& host, const nlohmann::json& p) {
+    if (input_count > 0) return fit_on_surface(host, p, inputs[0], output);
     const DistanceGraph g = graph_of(p);
     EmbeddingFitOptions o;
     o.dimension = p.at("dimension");
@@ -146,7 +237,8 @@ delone_status run(delone_context* ctx, const char* params, const delone_mesh*, s
         edges.push_back({e.a, e.b, e.length, std::sqrt(s)});
       }
     host.report({{"fit",
-                  {{"relative_error", fit.relative_error},
+                  {{"domain", "plane"},
+                   {"relative_error", fit.relative_error},
                    {"iterations", fit.iterations},
                    {"start", fit.start},
                    {"start_errors", fit.start_errors},
@@ -178,11 +270,13 @@ const delone_operation_desc fit_embedding_operation = {
     "triangulated, with the spline coordinates as the vertex attribute _SEG (then _SEG_1, ... beyond four): "
     "voronoi.diagram with metric seg and seg_attributes [\"_SEG\"] draws its SEG Voronoi diagram. Reports "
     "the relative error sum |L - L_fit| / sum L, the iterations, each edge's lengths and where the graph "
-    "breaks the generalised polygon inequality.",
+    "breaks the generalised polygon inequality. With a surface as input: x(p) = (s p, y(p)), the fields y "
+    "per vertex fitted to the mesh's edges (lengths from a density attribute) or to a graph over its vertex "
+    "ids, written onto the input as _SEG.",
     kFullSchema.c_str(),
     DELONE_OP_CONCURRENT | DELONE_OP_PRODUCES_MESH,
     0,
-    0,
+    1,
     run};
 
 } // namespace delone::voronoi

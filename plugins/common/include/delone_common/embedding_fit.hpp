@@ -28,8 +28,15 @@ void check_graph(const DistanceGraph& graph);
 
 // The generalised polygon inequality (section 4.1): L_ab at most the length of every path from a
 // to b in the graph. Returns the edges that break it (by more than 1e-9 relative) and, in
-// `worst`, the largest ratio L_ab / shortest path.
-std::vector<size_t> polygon_inequality_violations(const DistanceGraph& graph, double* worst = nullptr);
+// `worst`, the largest ratio L_ab / shortest path. Each edge's search stops at its own length,
+// so graphs of a surface's edges are checked in time near linear.
+std::vector<size_t> polygon_inequality_violations(size_t points,
+                                                  const std::vector<DistanceGraph::Edge>& edges,
+                                                  double* worst = nullptr);
+inline std::vector<size_t> polygon_inequality_violations(const DistanceGraph& graph,
+                                                         double* worst = nullptr) {
+  return polygon_inequality_violations(graph.points.size(), graph.edges, worst);
+}
 
 struct EmbeddingFitOptions {
   size_t dimension = 4;    // m >= 3
@@ -58,5 +65,35 @@ struct EmbeddingFit {
 
 // Throws std::invalid_argument for options out of range or a graph check_graph refuses.
 EmbeddingFit fit_embedding(const DistanceGraph& graph, const EmbeddingFitOptions& options);
+
+// On a surface (section 4's fit with the mesh's vertices as the points): x(p) = (s p, y(p)) with
+// the first three coordinates the scaled position and the others m - 3 per-vertex fields (linear
+// over each triangle), fitted to edges between vertices (the mesh's, or a helper graph's) with
+// target lengths, by the same Gauss-Newton with Tikhonov steps (sparse normal equations).
+struct SurfaceFitOptions {
+  size_t dimension = 4;      // m >= 4
+  double position_scale = 1; // s
+  double tikhonov = 1e-3;    // w, relative to the squared mean target length
+  size_t iterations = 50;
+  size_t starts = 3; // fields start uniform in +-0.3 mean target length
+  uint64_t seed = 1;
+  double tolerance = 1e-10;
+};
+
+struct SurfaceEmbeddingFit {
+  size_t dimension = 0;
+  double position_scale = 1;
+  std::vector<double> fields; // m - 3 per vertex
+  double relative_error = 0;  // sum |L - |x(a) - x(b)|| / sum L
+  double initial_error = 0;   // the same with the fields zero (the position alone)
+  size_t iterations = 0, start = 0;
+  std::vector<double> start_errors;
+};
+
+// `positions` 3 per vertex; edges between vertex indices. Throws std::invalid_argument naming a
+// bad edge (a missing vertex, a loop, a length not positive) or an option out of range.
+SurfaceEmbeddingFit fit_surface_embedding(const std::vector<double>& positions,
+                                          const std::vector<DistanceGraph::Edge>& edges,
+                                          const SurfaceFitOptions& options);
 
 } // namespace delone
