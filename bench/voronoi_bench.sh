@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Issue 19's benchmarks, whole processes through the CLI on this machine:
-#  1. voronoi.diagram with 1k and 10k sites on armadillo refined twice by Loop (832k triangles),
-#     for a geodesic metric, the SEG normal lift and Labelle-Shewchuk: time, output size, orphans;
+#  1. voronoi.diagram with 1k and 10k sites on an ellipsoid of 1.31M triangles and on armadillo
+#     refined twice by Loop (832k), for a geodesic metric, the SEG normal lift and
+#     Labelle-Shewchuk: time, output size, orphans;
 #  2. voronoi.fit_embedding on distance graphs of 11, 100 and 1000 edges: time, relative error;
 #  3. remesh.enet at 5k and 20k vertices on armadillo, fandisk and elephant under the curvature,
 #     anisotropic and seg metrics: time, Hausdorff (relative to the diagonal), minimum angle,
@@ -26,11 +27,13 @@ timed() { # label command... : prints the label, the seconds and the command's r
   echo "$label $(awk "BEGIN { print $t1 - $t0 }")"
 }
 
-echo "== voronoi.diagram on armadillo, Loop x2"
 "$build/bin/delone_bench_loop_refine" "$meshes/armadillo.off" "$tmp/arm2.ply" 2 >/dev/null
+$py "$here/bench/make_ellipsoid.py" 8 "$tmp/ellipsoid8.off"
+for model in ellipsoid8.off arm2.ply; do
+echo "== voronoi.diagram on $model"
 for sites in 1000 10000; do
   for metric in euclidean seg labelle_shewchuk; do
-    line=$(timed "$metric $sites" "$cli" run voronoi.diagram -i "$tmp/arm2.ply" -o "$tmp/vd.ply" --set metric=$metric \
+    line=$(timed "$metric $sites" "$cli" run voronoi.diagram -i "$tmp/$model" -o "$tmp/vd.ply" --set metric=$metric \
       --set site_count=$sites --progress none --report "$tmp/vd.json")
     $py - "$line" "$tmp/vd.json" <<'PY'
 import json, sys
@@ -40,6 +43,7 @@ print(f"  {metric:17s} {sites:>6s} sites: {float(seconds):6.2f} s, surface {repo
       f"output {report['output']['triangles']} triangles, orphan cells {report['orphan_cells']}")
 PY
   done
+done
 done
 
 echo "== voronoi.fit_embedding"
