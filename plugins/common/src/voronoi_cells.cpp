@@ -111,7 +111,14 @@ std::vector<uint32_t> labelle_shewchuk_cells(const SurfaceMesh& mesh, const std:
 }
 
 void refine_cell_boundaries(SurfaceMesh& mesh, std::vector<double>& data, size_t k,
-                            std::vector<CellLabel>& labels, const CellQuery& label_of, int rounds) {
+                            std::vector<CellLabel>& labels, const CellQuery& label_of, int rounds,
+                            double shortest) {
+  auto length = [&](uint32_t a, uint32_t b) {
+    double s = 0;
+    for (size_t c = 0; c < k; ++c)
+      s += (data[k * a + c] - data[k * b + c]) * (data[k * a + c] - data[k * b + c]);
+    return std::sqrt(s);
+  };
   for (int round = 0; round < rounds; ++round) {
     // The edges to split, each given its midpoint's index.
     std::unordered_map<uint64_t, uint32_t> mid;
@@ -120,6 +127,7 @@ void refine_cell_boundaries(SurfaceMesh& mesh, std::vector<double>& data, size_t
       for (int j = 0; j < 3; ++j) {
         const uint32_t a = mesh.triangles[3 * t + j], b = mesh.triangles[3 * t + (j + 1) % 3];
         if (labels[a].site == labels[b].site) continue;
+        if (shortest > 0 && length(a, b) <= shortest) continue;
         const uint64_t key = a < b ? (uint64_t(a) << 32 | b) : (uint64_t(b) << 32 | a);
         mid.emplace(key, UINT32_MAX);
       }

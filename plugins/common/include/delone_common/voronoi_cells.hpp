@@ -54,11 +54,13 @@ std::vector<uint32_t> labelle_shewchuk_cells(const SurfaceMesh& mesh, const std:
 // triangles around it as in red-green refinement (one, two or three of their edges split), so
 // that cell boundaries are resolved finer than the mesh. For metrics that can be evaluated
 // anywhere (SEG, Labelle-Shewchuk): `data` holds k values per vertex (the embedding, or the
-// position), interpolated linearly at a midpoint, where `label_of(values)` labels it. Windings
-// are kept.
+// position), interpolated linearly at a midpoint, where `label_of(values)` labels it. Edges no
+// longer than `shortest` (in data's units; 0: none) are left: a mesh already that fine near the
+// boundaries needs no more. Windings are kept.
 using CellQuery = std::function<CellLabel(const double* values)>;
 void refine_cell_boundaries(SurfaceMesh& mesh, std::vector<double>& data, size_t k,
-                            std::vector<CellLabel>& labels, const CellQuery& label_of, int rounds);
+                            std::vector<CellLabel>& labels, const CellQuery& label_of, int rounds,
+                            double shortest = 0);
 
 // A piece of a cell away from its site in which no vertex is deeper in the cell than the edges
 // around it are long (margin <= the longest incident edge, `edge_length(u, v)` in the metric's
