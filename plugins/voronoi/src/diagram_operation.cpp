@@ -19,6 +19,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -317,23 +318,43 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
   const size_t orphan_cells_before = pieces.orphan_cells();
 
   size_t rounds = 0, added = 0;
+  bool stuck = false;
   const bool repair = p.at("repair_orphans");
+  const PointIndex surface_index(surface.positions);
   if (repair) {
     const size_t max_rounds = p.at("repair_rounds");
     while (!pieces.orphan_pieces.empty() && rounds < max_rounds) {
       host.progress(0.6 + 0.2 * double(rounds) / double(max_rounds), "orphans");
       ++rounds;
-      // Paper 002 section 5: a site added where the orphan lies, at its point farthest from
-      // its site (on the surface's nearest vertex: the point may be a boundary midpoint).
-      std::vector<double> where;
-      for (uint32_t v : pieces.orphan_vertices)
-        for (int c = 0; c < 3; ++c)
-          where.push_back(cells_mesh.positions[3 * size_t(v) + c]);
+      // Paper 002 section 5: a site added where the orphan lies: at the piece's surface vertex
+      // farthest from its site, or where the piece holds none (it lies between the surface's
+      // vertices, on boundary midpoints), at the nearest surface vertex to its farthest point
+      // that is not a site yet.
       std::set<uint32_t> existing(site_vertex.begin(), site_vertex.end());
+      std::vector<uint32_t> best(pieces.piece_site.size(), UINT32_MAX);
+      for (uint32_t v = 0; v < base_vertices; ++v) {
+        const uint32_t q = pieces.piece[v];
+        if (q == UINT32_MAX || existing.count(v)) continue;
+        if (best[q] == UINT32_MAX || d.distance[v] > d.distance[best[q]]) best[q] = v;
+      }
       const size_t before = site_vertex.size();
-      for (uint32_t v : nearest_vertices(surface, where))
-        if (existing.insert(v).second) site_vertex.push_back(v), ++added;
-      if (site_vertex.size() == before) break; // every orphan's nearest vertex is a site already
+      for (size_t i = 0; i < pieces.orphan_pieces.size(); ++i) {
+        uint32_t v = best[pieces.orphan_pieces[i]];
+        if (v == UINT32_MAX) {
+          const uint32_t far = pieces.orphan_vertices[i];
+          std::array<uint32_t, 16> idx{};
+          std::array<double, 16> d2{};
+          const size_t found =
+              surface_index.knn(cells_mesh.positions.data() + 3 * size_t(far), 16, idx.data(), d2.data());
+          for (size_t j = 0; j < found && v == UINT32_MAX; ++j)
+            if (!existing.count(idx[j])) v = idx[j];
+        }
+        if (v != UINT32_MAX && existing.insert(v).second) site_vertex.push_back(v), ++added;
+      }
+      if (site_vertex.size() == before) {
+        stuck = true; // no vertex of the surface is left to put a site on near the orphans
+        break;
+      }
       d = compute(site_vertex);
       pieces = cell_pieces(cells_mesh, d.owner, site_vertex, d.distance);
     }
@@ -421,7 +442,11 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
       {"orphans", orphans_now},
       {"orphans_found", {{"cells", orphan_cells_before}, {"list", orphans_found}}},
       {"repair",
-       {{"asked", repair}, {"rounds", rounds}, {"sites_added", added}, {"orphans_left", orphans_left}}},
+       {{"asked", repair},
+        {"rounds", rounds},
+        {"sites_added", added},
+        {"orphans_left", orphans_left},
+        {"stuck", stuck}}},
       {"boundary_refinement", geodesic ? 0 : refinement},
       {"unresolved_vertices_settled", settled},
       {"surface",
@@ -436,7 +461,9 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
   host.report({{"voronoi", report}});
   check_guarantee(host, p, !repair || orphans_left == 0,
                   "voronoi.diagram: " + std::to_string(orphans_left) + " cells are still orphans after " +
-                      std::to_string(rounds) + " repair rounds; raise repair_rounds or resolution");
+                      std::to_string(rounds) + " repair rounds; " +
+                      (stuck ? "their pieces have no surface vertex left for a site: a finer input"
+                             : "raise repair_rounds"));
   *output = guard.release();
   host.progress(1, "done");
 }
