@@ -57,7 +57,10 @@ bool DeloneGltfIOPlugin::open(const QString&, const QString& fileName, MeshModel
     if (cb) cb(100, "Done");
     return true;
   } catch (const std::exception& e) {
+    // MeshLab's dialog shows errorMsg(); meshlabserver prints only that loading failed, so
+    // the reason goes to the console too.
     errorMessage = QString::fromStdString(e.what());
+    qWarning("Delone glTF: %s", e.what());
     return false;
   }
 }
@@ -86,6 +89,7 @@ bool DeloneGltfIOPlugin::save(const QString&, const QString& fileName, MeshModel
     return true;
   } catch (const std::exception& e) {
     errorMessage = QString::fromStdString(e.what());
+    qWarning("Delone glTF: %s", e.what());
     return false;
   }
 }

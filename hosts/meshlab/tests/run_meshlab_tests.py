@@ -367,8 +367,13 @@ def tests(a, tmp):
     with open(bad, "wb") as f:
         f.write(b"glTF\x02\x00\x00\x00\x10\x00")
     rc, out = ml.server(["-i", bad, "-o", t("bad_out.ply")])
-    check(rc != 0 and not os.path.exists(t("bad_out.ply")) and "bad.glb" in out,
+    check(rc != 0 and not os.path.exists(t("bad_out.ply")) and
+          "Delone glTF: glTF '" + bad + "' is not a binary glTF (no 'glTF' header)" in out,
           "a truncated .glb is refused with Delone's reader's message")
+    infinite = "/usr/share/assimp/models/glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb"
+    rc, out = ml.server(["-i", infinite, "-o", t("bad_out.ply")])
+    check(rc != 0 and not os.path.exists(t("bad_out.ply")) and "POSITION 0 is not finite" in out,
+          "a glb with infinite coordinates is refused, naming them")
 
 
 if __name__ == "__main__":
