@@ -228,6 +228,25 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
     for (const MetricTensor& m : tensors)
       stretch = std::max(stretch, std::sqrt(m[0] + m[3] + m[5])); // sqrt(trace) >= sqrt(lambda_max)
   size_t settled = 0;
+  // The surface's area and how long its edges are in the closed-form metrics' data (the
+  // embedding, or the position) per model unit, on average: the same for every round of repair.
+  double surface_area = 0, data_per_model = 0;
+  if (!geodesic) {
+    const std::vector<double>& base = metric == "seg" ? seg.embedding.coordinates : surface.positions;
+    const size_t kb = metric == "seg" ? seg.embedding.dimension : 3;
+    for (size_t t = 0; t < surface.triangle_count(); ++t) {
+      const auto v = surface.triangle(t);
+      surface_area += triangle_area(surface.vertex(v[0]), surface.vertex(v[1]), surface.vertex(v[2]));
+      for (int j = 0; j < 3; ++j) {
+        const uint32_t a = v[size_t(j)], b = v[size_t((j + 1) % 3)];
+        double s2 = 0;
+        for (size_t c = 0; c < kb; ++c)
+          s2 += (base[kb * a + c] - base[kb * b + c]) * (base[kb * a + c] - base[kb * b + c]);
+        data_per_model += std::sqrt(s2) / std::max(1e-300, norm(sub(surface.vertex(a), surface.vertex(b))));
+      }
+    }
+    data_per_model /= double(std::max<size_t>(1, 3 * surface.triangle_count()));
+  }
   auto compute = [&](const std::vector<uint32_t>& sv) {
     Diagram d;
     cells_mesh = surface;
@@ -264,25 +283,9 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
       query = [&](const double* x) { return tensor_sites->label({x[0], x[1], x[2]}); };
     }
     tbb::parallel_for(size_t(0), base_vertices, [&](size_t v) { labels[v] = query(data.data() + k * v); });
-    // Boundaries are resolved to a sixteenth of the cells' spacing (sqrt(area / sites), measured
-    // in the data's units by the mean edge): finer inputs are not refined further.
-    double mean_edge = 0, area = 0;
-    for (size_t t = 0; t < surface.triangle_count(); ++t) {
-      const auto v = surface.triangle(t);
-      area += triangle_area(surface.vertex(v[0]), surface.vertex(v[1]), surface.vertex(v[2]));
-      for (int j = 0; j < 3; ++j) {
-        const uint32_t a = v[size_t(j)], b = v[size_t((j + 1) % 3)];
-        double s2 = 0, e2 = 0;
-        for (size_t c = 0; c < k; ++c)
-          s2 += (data[k * a + c] - data[k * b + c]) * (data[k * a + c] - data[k * b + c]);
-        for (int c = 0; c < 3; ++c)
-          e2 += (surface.positions[3 * a + c] - surface.positions[3 * b + c]) *
-                (surface.positions[3 * a + c] - surface.positions[3 * b + c]);
-        mean_edge += std::sqrt(s2) / std::max(1e-300, std::sqrt(e2)); // data units per model unit
-      }
-    }
-    mean_edge /= double(std::max<size_t>(1, 3 * surface.triangle_count()));
-    const double spacing = mean_edge * std::sqrt(area / double(std::max<size_t>(1, sv.size())));
+    // Boundaries are resolved to a sixteenth of the cells' spacing, sqrt(area / sites) in the
+    // data's units: finer inputs are not refined further.
+    const double spacing = data_per_model * std::sqrt(surface_area / double(std::max<size_t>(1, sv.size())));
     refine_cell_boundaries(cells_mesh, data, k, labels, query, refinement, spacing / 16);
     // An edge's length in the units of the distances: the embedded length for seg (distances to
     // a lifted site change no faster along it); for labelle_shewchuk its length stretched by
