@@ -19,7 +19,7 @@ set(DELONE_ASSIMP_GLTF /usr/share/assimp/models/glTF2)
 set(DELONE_TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/tests/plugins)
 
 # Plugins that misbehave on purpose: another ABI major, a throwing operation, a slow one.
-foreach(p wrong_abi misbehaving)
+foreach(p wrong_abi misbehaving faulty)
   add_library(delone_test_${p} MODULE plugins/${p}_plugin.cpp)
   delone_strict(delone_test_${p})
   target_link_libraries(delone_test_${p} PRIVATE delone_headers)
@@ -106,6 +106,13 @@ add_test(NAME cli.end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:delone_cli> ${DELONE_MESHES}
           ${DELONE_TEST_PLUGIN_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/validator)
 set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 600)
+
+# delone batch: folders, patterns, manifests; faulty jobs failing alone; kill -9 and --resume;
+# shards, merge, the Slurm recipe, progress lines, usage errors.
+add_test(NAME cli.batch
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch_test.sh $<TARGET_FILE:delone_cli> ${DELONE_MESHES}
+          ${DELONE_TEST_PLUGIN_DIR})
+set_tests_properties(cli.batch PROPERTIES TIMEOUT 600)
 
 # Every glTF Delone writes passes the Khronos validator with no errors and no warnings.
 add_test(NAME gltf.khronos_validator

@@ -102,6 +102,9 @@ DELONE_API delone_status delone_run(delone_engine engine, const char* op_id, con
     delone_status s;
     try {
       s = op->desc.run(&ctx, normalized.c_str(), inputs, input_count, &produced);
+    } catch (const std::bad_alloc&) {
+      fail(DELONE_ERROR_OUT_OF_MEMORY, "operation '" + std::string(op_id) + "' (plugin '" + op->plugin +
+                                           "') ran out of memory");
     } catch (const std::exception& e) {
       fail(DELONE_ERROR_INTERNAL, "operation '" + std::string(op_id) + "' (plugin '" + op->plugin +
                                       "') failed with an exception: " + e.what());

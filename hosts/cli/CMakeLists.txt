@@ -5,7 +5,14 @@ add_executable(delone_cli
   src/exit_codes.cpp
   src/cli_parameters.cpp
   src/progress_display.cpp
-  src/commands.cpp)
+  src/commands.cpp
+  src/child_process.cpp
+  src/batch_jobs.cpp
+  src/batch_progress.cpp
+  src/batch_runner.cpp
+  src/batch_summary.cpp
+  src/slurm_script.cpp
+  src/batch_command.cpp)
 delone_strict(delone_cli)
 target_link_libraries(delone_cli PRIVATE delone::delone CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(delone_cli PROPERTIES OUTPUT_NAME delone

@@ -7,18 +7,25 @@
 namespace delone::cli {
 
 nlohmann::json parameters_from_cli(const nlohmann::json& schema, const std::string& params_file,
-                                   const std::vector<std::string>& sets) {
+                                   const std::vector<std::string>& sets, const std::string& params_json) {
   nlohmann::json params = nlohmann::json::object();
+  if (!params_json.empty()) {
+    params = nlohmann::json::parse(params_json, nullptr, false);
+    if (!params.is_object()) throw std::invalid_argument("--params-json must hold a JSON object");
+  }
   if (!params_file.empty()) {
     std::ifstream in(params_file);
     if (!in) throw std::invalid_argument("cannot open parameter file '" + params_file + "'");
+    nlohmann::json file;
     try {
-      params = nlohmann::json::parse(in);
+      file = nlohmann::json::parse(in);
     } catch (const std::exception& e) {
       throw std::invalid_argument("parameter file '" + params_file + "' is not valid JSON: " + e.what());
     }
-    if (!params.is_object())
+    if (!file.is_object())
       throw std::invalid_argument("parameter file '" + params_file + "' must hold a JSON object");
+    for (const auto& [k, v] : file.items())
+      params[k] = v;
   }
   const nlohmann::json props = schema.value("properties", nlohmann::json::object());
   for (const std::string& s : sets) {

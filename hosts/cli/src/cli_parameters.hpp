@@ -9,9 +9,10 @@
 
 namespace delone::cli {
 
-// Throws std::invalid_argument with a message naming the offending key or file.
+// --params-json, then --params (a file), then each --set, later ones overriding. Throws
+// std::invalid_argument with a message naming the offending key or file.
 nlohmann::json parameters_from_cli(const nlohmann::json& schema, const std::string& params_file,
-                                   const std::vector<std::string>& sets);
+                                   const std::vector<std::string>& sets, const std::string& params_json = "");
 
 // A help page generated from the schema.
 std::string help_from_schema(const std::string& id, const std::string& title, const std::string& description,

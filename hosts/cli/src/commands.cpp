@@ -98,7 +98,8 @@ int command_run(const Engine& engine, const RunArgs& args, Job& job) {
   }
   nlohmann::json params;
   try {
-    params = parameters_from_cli(nlohmann::json::parse(info.schema_json), args.params_file, args.sets);
+    params = parameters_from_cli(nlohmann::json::parse(info.schema_json), args.params_file, args.sets,
+                                 args.params_json);
     engine.validate(args.op, params.dump());
   } catch (const std::exception& e) {
     return report_error(e.what(), kUsage);

@@ -16,6 +16,7 @@ struct RunArgs {
   std::string output;
   std::vector<std::string> sets;
   std::string params_file;
+  std::string params_json;
   std::string report_file;
   std::string output_format;
   ProgressMode progress = ProgressMode::Auto;

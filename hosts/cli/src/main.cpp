@@ -1,4 +1,6 @@
 // delone: the batch converter and out-of-process host of the Delone engine.
+#include "batch_command.hpp"
+#include "batch_runner.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
@@ -29,6 +31,7 @@ void on_signal(int sig) {
     return;
   }
   if (delone_job job = running_job.load()) delone_job_cancel(job);
+  delone::cli::batch_interrupted = true;
 }
 
 // The heap on transparent huge pages: on this kind of VM a fresh 4 KB page costs about 10 us
@@ -87,11 +90,62 @@ int main(int argc, char** argv) {
   run->add_option("-o,--output", run_args.output, "Output mesh (written atomically)");
   run->add_option("--set", run_args.sets, "Parameter key=value (repeatable)");
   run->add_option("--params", run_args.params_file, "JSON file with parameters (--set overrides)");
+  run->add_option("--params-json", run_args.params_json,
+                  "Parameters as a JSON object (--params, --set override)");
   run->add_option("--report", run_args.report_file, "Write the report JSON here instead of stdout");
   run->add_option("--format", run_args.output_format, "Output format, overriding the extension");
   run->add_option("--progress", progress, "auto (bar on a terminal), bar, json (lines on stderr), none");
   run->add_flag("--ascii", run_args.ascii, "PLY/STL output as ASCII");
   run->add_flag("--embed", run_args.embed, ".gltf output with embedded buffers");
+
+  BatchArgs batch_args;
+  auto* batch = app.add_subcommand(
+      "batch",
+      "Run an operation over many files: in parallel child processes, each with a timeout and memory limit");
+  batch->add_option("SOURCE", batch_args.sources, "Folders, glob patterns ('in/*.off', quoted) or files");
+  batch->add_option("--manifest", batch_args.manifest,
+                    "JSON lines, one job each: input (path or list), output, op, params, report");
+  batch->add_flag("-r,--recursive", batch_args.recursive,
+                  "Folders: include their subfolders ({rel} keeps the tree)");
+  batch->add_option("--op", batch_args.op, "Operation for folders and patterns (a manifest's default)");
+  batch->add_option("--set", batch_args.sets, "Parameter key=value for --op (repeatable)");
+  batch->add_option("--params", batch_args.params_file, "JSON file with parameters for --op");
+  batch->add_option(
+      "-o,--output", batch_args.output_pattern,
+      "Output pattern: {stem} {name} {ext} {dir} {rel} {index}, or a folder ({rel}.glb; {rel}.json "
+      "for report-only operations)");
+  batch->add_option("--report", batch_args.report_pattern,
+                    "Report pattern (default: the output's name + .report.json)");
+  batch->add_option("--summary", batch_args.summary,
+                    "Summary file, one JSON line per job (default delone-batch-summary.jsonl)");
+  batch->add_option("-j,--jobs", batch_args.jobs, "Jobs at a time (default 1)");
+  batch->add_option("--timeout", batch_args.timeout,
+                    "Seconds per job before it is cancelled, then killed (0: none)");
+  batch->add_option(
+      "--memory", batch_args.memory,
+      "Address-space limit per job: 4G, 512M, 'none', or 'auto' (physical memory / jobs; default)");
+  batch->add_flag("--resume", batch_args.resume,
+                  "Skip jobs whose output and report are complete and newer than the inputs");
+  batch->add_option("--shard", batch_args.shard,
+                    "Run shard i of N (i/N, 0 <= i < N): the jobs whose index is i mod N");
+  batch->add_option("--progress", batch_args.progress,
+                    "auto (bar on a terminal), bar, json (lines on stderr), none");
+  batch->add_flag("--slurm", batch_args.slurm, "Submit the batch as a Slurm job array (one shard per task)");
+  batch->add_flag("--slurm-script-only", batch_args.slurm_no_submit,
+                  "With --slurm: write the sbatch script, do not submit");
+  batch->add_option(
+      "--slurm-dir", batch_args.slurm_dir,
+      "With --slurm: folder for the manifest, script, logs and summaries (default delone-slurm)");
+  batch->add_option("--slurm-tasks", batch_args.slurm_tasks,
+                    "With --slurm: array tasks (default min(jobs, 16))");
+  batch->add_option("--sbatch-arg", batch_args.sbatch_args,
+                    "With --slurm: an extra #SBATCH argument (repeatable)");
+  std::vector<std::string> merge_inputs;
+  std::string merge_output;
+  auto* merge = batch->add_subcommand(
+      "merge", "Join the summaries of a batch's shards; exit 4 if a job failed or is missing");
+  merge->add_option("SUMMARY", merge_inputs, "Summary files")->required();
+  merge->add_option("-o,--output", merge_output, "Write the merged summary here");
 
   std::string conv_in, conv_out;
   bool conv_ascii = false, conv_embed = false, conv_local = false;
@@ -116,6 +170,7 @@ int main(int argc, char** argv) {
   }
 
   if (convert->parsed()) return command_convert(conv_in, conv_out, conv_ascii, conv_embed, conv_local);
+  if (merge->parsed()) return command_batch_merge(merge_inputs, merge_output);
 
   try {
     run_args.progress = parse_progress_mode(progress);
@@ -130,6 +185,13 @@ int main(int argc, char** argv) {
     if (ops->parsed()) return command_ops(engine, ops_json);
     if (help->parsed()) return command_help(engine, help_op);
     if (info->parsed()) return command_info(engine, info_file, info_json);
+    if (batch->parsed()) {
+      if (!plugin_dir.empty()) batch_args.engine_args = {"--plugin-dir", plugin_dir};
+      if (no_default_plugins) batch_args.engine_args.push_back("--no-default-plugins");
+      std::signal(SIGINT, on_signal);
+      std::signal(SIGTERM, on_signal);
+      return command_batch(engine, batch_args);
+    }
     if (run->parsed()) {
       delone::Job job;
       running_job = job.get();
