@@ -114,6 +114,11 @@ add_test(NAME cli.batch
           ${DELONE_TEST_PLUGIN_DIR})
 set_tests_properties(cli.batch PROPERTIES TIMEOUT 600)
 
+# delone batch --slurm on a single-node Slurm cluster the test starts and stops (slurm-wlm, munge).
+add_test(NAME batch.slurm
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:delone_cli> ${DELONE_MESHES})
+set_tests_properties(batch.slurm PROPERTIES TIMEOUT 900)
+
 # Every glTF Delone writes passes the Khronos validator with no errors and no warnings.
 add_test(NAME gltf.khronos_validator
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validator/validate_outputs.sh $<TARGET_FILE:delone_cli>
