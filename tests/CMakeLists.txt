@@ -119,6 +119,13 @@ add_test(NAME batch.slurm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:delone_cli> ${DELONE_MESHES})
 set_tests_properties(batch.slurm PROPERTIES TIMEOUT 900)
 
+# The bad-input corpus through convert, info and every operation: handled or refused with a
+# clear message, never a crash, hang, internal error, exhausted memory or partial output.
+add_test(NAME bad_input.corpus
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/bad_corpus.sh $<TARGET_FILE:delone_cli>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
+set_tests_properties(bad_input.corpus PROPERTIES TIMEOUT 900)
+
 # Every glTF Delone writes passes the Khronos validator with no errors and no warnings.
 add_test(NAME gltf.khronos_validator
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validator/validate_outputs.sh $<TARGET_FILE:delone_cli>

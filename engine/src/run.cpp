@@ -5,13 +5,38 @@
 #include "parameter_schema.hpp"
 #include "run_context.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace delone {
 Operation& find_operation(const delone_engine_t& engine, const char* id);
 nlohmann::json parse_params(const char* params_json, const std::string& op_id);
 
 namespace {
+
+// Geometry squares lengths (areas, distances, circumspheres): coordinates beyond 1e150
+// overflow and a model smaller than 1e-150 underflows to nothing, so every operation would
+// compute infinities or zeros. Refused here once, with the fix, instead of in each plugin.
+void check_input_scale(const MeshData& m, size_t index) {
+  double lo[3], hi[3], largest = 0;
+  for (int k = 0; k < 3; ++k)
+    lo[k] = hi[k] = m.positions[k];
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    const double x = m.positions[i];
+    largest = std::max(largest, std::abs(x));
+    lo[i % 3] = std::min(lo[i % 3], x);
+    hi[i % 3] = std::max(hi[i % 3], x);
+  }
+  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  if (largest > 1e150)
+    fail(DELONE_ERROR_BAD_INPUT, "input " + std::to_string(index) + " has coordinates up to " +
+                                     nlohmann::json(largest).dump() +
+                                     ": beyond 1e150 squared lengths overflow; scale the model down");
+  if (extent > 0 && extent < 1e-150)
+    fail(DELONE_ERROR_BAD_INPUT, "input " + std::to_string(index) + " is " + nlohmann::json(extent).dump() +
+                                     " across: below 1e-150 squared lengths underflow; scale the model up");
+}
 
 nlohmann::json describe_mesh(const delone_mesh_t& m) {
   nlohmann::json j = {{"vertices", m.data.vertex_count()}, {"triangles", m.data.triangle_count()}};
@@ -91,6 +116,7 @@ DELONE_API delone_status delone_run(delone_engine engine, const char* op_id, con
         fail(DELONE_ERROR_INVALID_ARGUMENT, "input " + std::to_string(i) + " is null");
       if (inputs[i]->data.vertex_count() == 0)
         fail(DELONE_ERROR_BAD_INPUT, "input " + std::to_string(i) + " is empty (no vertices)");
+      check_input_scale(inputs[i]->data, i);
     }
     if ((op->desc.flags & DELONE_OP_NEEDS_TRIANGLES) && inputs[0]->data.triangles.empty())
       fail(DELONE_ERROR_BAD_INPUT,
@@ -103,8 +129,8 @@ DELONE_API delone_status delone_run(delone_engine engine, const char* op_id, con
     try {
       s = op->desc.run(&ctx, normalized.c_str(), inputs, input_count, &produced);
     } catch (const std::bad_alloc&) {
-      fail(DELONE_ERROR_OUT_OF_MEMORY, "operation '" + std::string(op_id) + "' (plugin '" + op->plugin +
-                                           "') ran out of memory");
+      fail(DELONE_ERROR_OUT_OF_MEMORY,
+           "operation '" + std::string(op_id) + "' (plugin '" + op->plugin + "') ran out of memory");
     } catch (const std::exception& e) {
       fail(DELONE_ERROR_INTERNAL, "operation '" + std::string(op_id) + "' (plugin '" + op->plugin +
                                       "') failed with an exception: " + e.what());

@@ -55,8 +55,12 @@ struct Reader {
     if (!is_float && !allow_int && !acc.normalized) bad(what + " must be float or normalized integers");
     if (components_out) *components_out = components;
     if (integer_out) *integer_out = !is_float && !acc.normalized;
-    std::vector<double> out(acc.count * components, 0.0);
-    if (acc.bufferView < 0) return out; // all zeros, as the spec says
+    if (acc.bufferView < 0) {
+      // All zeros, as the spec says; but a count no buffer backs must not claim the machine.
+      if (acc.count > (size_t(1) << 28))
+        bad(what + " declares " + std::to_string(acc.count) + " elements and has no buffer view");
+      return std::vector<double>(acc.count * components, 0.0);
+    }
     if (acc.bufferView >= static_cast<int>(model.bufferViews.size()))
       bad(what + " refers to buffer view " + std::to_string(acc.bufferView) + ", which does not exist");
     const tinygltf::BufferView& view = model.bufferViews[acc.bufferView];
@@ -72,6 +76,7 @@ struct Reader {
         bad(what + " reads past the end of its buffer (needs " + std::to_string(end) + " bytes, buffer has " +
             std::to_string(data.size()) + ")");
     }
+    std::vector<double> out(acc.count * components, 0.0); // only once the buffer is known to hold it
     for (size_t i = 0; i < acc.count; ++i) {
       const unsigned char* p = data.data() + begin + i * stride;
       for (int c = 0; c < components; ++c) {
@@ -388,8 +393,12 @@ void prescan(const std::string& path, bool binary) {
       std::memcpy(&v, bytes.data() + at, 4);
       return v;
     };
-    if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0)
+    const size_t magic = std::min<size_t>(bytes.size(), 4);
+    if (bytes.compare(0, magic, std::string("glTF", magic)) != 0 || bytes.empty())
       fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "' is not a binary glTF (no 'glTF' header)");
+    if (bytes.size() < 20)
+      fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "' is truncated: " + std::to_string(bytes.size()) +
+                                       " bytes, shorter than a GLB header and its first chunk header (20)");
     if (u32(4) != 2)
       fail(DELONE_ERROR_UNSUPPORTED, "glTF '" + path + "' is binary glTF version " + std::to_string(u32(4)) +
                                          "; only version 2 is supported");
@@ -408,7 +417,12 @@ void prescan(const std::string& path, bool binary) {
   try {
     doc = nlohmann::json::parse(json_text);
   } catch (const nlohmann::json::parse_error& e) {
-    fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "' is not valid JSON: " + e.what());
+    // nlohmann's own prefix ("[json.exception.parse_error.101] parse error at ...") is for
+    // programmers; the user reads where and what.
+    std::string what = e.what();
+    if (const size_t at = what.find("] "); what.rfind("[json.exception.", 0) == 0 && at != std::string::npos)
+      what.erase(0, at + 2);
+    fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "' is not valid JSON: " + what);
   }
   if (!doc.is_object())
     fail(DELONE_ERROR_BAD_INPUT, "glTF '" + path + "': the top level is not a JSON object");

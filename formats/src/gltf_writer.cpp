@@ -97,7 +97,20 @@ tinygltf::Model build(const MeshData& mesh) {
   tinygltf::Primitive prim;
   prim.mode = mesh.triangles.empty() ? TINYGLTF_MODE_POINTS : TINYGLTF_MODE_TRIANGLES;
 
-  // POSITION: glTF stores float; doubles are rounded to nearest.
+  // POSITION: glTF stores float; doubles are rounded to nearest. A model float cannot hold
+  // (beyond its range, or so small that it would flush to zero) is refused, not mangled.
+  double largest = 0;
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    if (std::abs(mesh.positions[i]) > std::numeric_limits<float>::max())
+      fail(DELONE_ERROR_UNSUPPORTED,
+           "vertex " + std::to_string(i / 3) + " has the coordinate " +
+               nlohmann::json(mesh.positions[i]).dump() +
+               ", beyond the range of glTF's 32-bit floats; write .ply, .obj or .off");
+    largest = std::max(largest, std::abs(mesh.positions[i]));
+  }
+  if (largest > 0 && largest < 1e-30)
+    fail(DELONE_ERROR_UNSUPPORTED, "the model's coordinates are at most " + nlohmann::json(largest).dump() +
+                                       ", too small for glTF's 32-bit floats; write .ply, .obj or .off");
   std::vector<float> pos(mesh.positions.begin(), mesh.positions.end());
   std::vector<double> lo(3, std::numeric_limits<double>::infinity());
   std::vector<double> hi(3, -std::numeric_limits<double>::infinity());
@@ -246,7 +259,12 @@ tinygltf::Model build(const MeshData& mesh) {
 } // namespace
 
 void write_gltf(const MeshData& mesh, const std::string& path, bool binary, bool embed) {
-  tinygltf::Model model = build(mesh);
+  tinygltf::Model model;
+  try {
+    model = build(mesh);
+  } catch (const Error& e) {
+    fail(e.status(), "cannot write '" + path + "': " + e.what());
+  }
   tinygltf::TinyGLTF writer;
   std::ostringstream out;
   if (binary) {

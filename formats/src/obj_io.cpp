@@ -55,7 +55,7 @@ MeshData read_obj(const std::string& path, std::vector<std::string>& warnings) {
       while (lines.peek()) {
         const std::string_view t = lines.token();
         if (n == out.size()) break;
-        if (!parse_number(t, out[n])) bad(ln, "'" + std::string(t) + "' is not a number");
+        if (!parse_number(t, out[n])) bad(ln, not_a_number(t));
         ++n;
       }
       return n;

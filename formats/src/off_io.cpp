@@ -72,7 +72,7 @@ MeshData read_off(const std::string& path, std::vector<std::string>& warnings) {
     while (lines.peek()) {
       const std::string_view t = lines.token();
       double value;
-      if (!parse_number(t, value)) bad(lines.number(), "'" + std::string(t) + "' is not a number");
+      if (!parse_number(t, value)) bad(lines.number(), not_a_number(t));
       x.push_back(value);
     }
     const size_t need = 3 + (normal ? 3 : 0) + (colour ? 3 : 0) + (st ? 2 : 0);

@@ -86,8 +86,8 @@ public:
       const std::string_view token = lines_.token();
       if (!parse_number(token, out))
         fail(DELONE_ERROR_BAD_INPUT, "ply '" + path_ + "' line " +
-                                         std::to_string(line_base_ + lines_.number()) + ": '" +
-                                         std::string(token) + "' is not a number");
+                                         std::to_string(line_base_ + lines_.number()) + ": " +
+                                         not_a_number(token));
       return true;
     }
     const size_t n = size_of(t);
@@ -259,7 +259,7 @@ MeshData read_ply(const std::string& path, std::vector<std::string>& warnings) {
     if (e.name == "face") declared_faces = e.count;
   }
   auto truncated = [&](const std::string& element, long long index) {
-    bad("is truncated: its header declares " + std::to_string(declared_vertices) + " vertices and " +
+    bad("truncated: its header declares " + std::to_string(declared_vertices) + " vertices and " +
         std::to_string(declared_faces) + " faces, the data ends in " + element + " " + std::to_string(index));
   };
 

@@ -104,7 +104,7 @@ MeshData read_stl(const std::string& path, std::vector<std::string>&) {
     auto numbers = [&](double* out, int n, const char* what) {
       for (int k = 0; k < n; ++k) {
         const std::string_view t = lines.token();
-        if (!parse_number(t, out[k])) bad(std::string(what) + ": '" + std::string(t) + "' is not a number");
+        if (!parse_number(t, out[k])) bad(std::string(what) + ": " + not_a_number(t));
       }
     };
     int corner = 0;

@@ -114,6 +114,17 @@ inline bool parse_number(std::string_view token, double& out) {
   return ec == std::errc() && end == token.data() + token.size();
 }
 
+// Why `token` did not parse as a number, for the reader's message.
+inline std::string not_a_number(std::string_view token) {
+  double v = 0;
+  std::string_view t = token;
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (ec == std::errc::result_out_of_range && end == t.data() + t.size())
+    return "'" + std::string(token) + "' is beyond the range of a double";
+  return "'" + std::string(token) + "' is not a number";
+}
+
 inline bool parse_integer(std::string_view token, long long& out) {
   if (token.empty()) return false;
   if (token.front() == '+') token.remove_prefix(1);

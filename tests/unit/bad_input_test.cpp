@@ -39,7 +39,11 @@ TEST(BadInput, TruncatedGlb) {
                         " bytes, the file has " + std::to_string(bytes.size() / 2));
   const std::string tiny = write_file("tiny.glb", "glTF");
   expect_read_error(tiny, DELONE_ERROR_BAD_INPUT,
-                    "glTF '" + tiny + "' is not a binary glTF (no 'glTF' header)");
+                    "glTF '" + tiny +
+                        "' is truncated: 4 bytes, shorter than a GLB header and its first chunk header (20)");
+  const std::string other = write_file("other.glb", "PK\x03\x04 a zip file");
+  expect_read_error(other, DELONE_ERROR_BAD_INPUT,
+                    "glTF '" + other + "' is not a binary glTF (no 'glTF' header)");
 }
 
 TEST(BadInput, BadJson) {

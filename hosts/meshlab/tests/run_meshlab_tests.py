@@ -368,7 +368,7 @@ def tests(a, tmp):
         f.write(b"glTF\x02\x00\x00\x00\x10\x00")
     rc, out = ml.server(["-i", bad, "-o", t("bad_out.ply")])
     check(rc != 0 and not os.path.exists(t("bad_out.ply")) and
-          "Delone glTF: glTF '" + bad + "' is not a binary glTF (no 'glTF' header)" in out,
+          "Delone glTF: glTF '" + bad + "' is truncated: 10 bytes, shorter than a GLB header and its first chunk header (20)" in out,
           "a truncated .glb is refused with Delone's reader's message")
     infinite = "/usr/share/assimp/models/glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb"
     rc, out = ml.server(["-i", infinite, "-o", t("bad_out.ply")])

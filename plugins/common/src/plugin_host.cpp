@@ -48,10 +48,14 @@ std::vector<float> Host::read_float_attribute(delone_mesh mesh, const char* name
 delone_mesh Host::create(const SurfaceMesh& m) const {
   delone_mesh out = nullptr;
   check(s_->mesh_create(&out), "creating a mesh");
-  if (s_->mesh_set_positions(out, m.positions.data(), m.vertex_count()) != DELONE_OK ||
-      s_->mesh_set_triangles(out, m.triangles.data(), m.triangle_count()) != DELONE_OK) {
+  try {
+    check(s_->mesh_set_positions(out, m.positions.data(), m.vertex_count()),
+          "setting the output's positions");
+    check(s_->mesh_set_triangles(out, m.triangles.data(), m.triangle_count()),
+          "setting the output's triangles");
+  } catch (...) {
     s_->mesh_destroy(out);
-    throw PluginError(DELONE_ERROR_INTERNAL, "cannot fill the output mesh");
+    throw;
   }
   return out;
 }
