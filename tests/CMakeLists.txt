@@ -42,6 +42,7 @@ include(GoogleTest)
 # Tests of the public ABI link libdelone.so like any host.
 add_executable(delone_abi_tests
   unit/mesh_api_test.cpp
+  unit/abi_misuse_test.cpp
   unit/formats_roundtrip_test.cpp
   unit/assimp_gltf_test.cpp
   unit/bad_input_test.cpp
