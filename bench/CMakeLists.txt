@@ -56,3 +56,7 @@ if(TARGET delone_meshlab_exchange)
   target_link_libraries(delone_bench_meshlab_exchange PRIVATE delone_meshlab_exchange delone::delone
     ${MESHLAB_COMMON_LIBRARY} Eigen3::Eigen Qt5::Core Qt5::Widgets Qt5::OpenGL Qt5::Xml GLEW::GLEW)
 endif()
+
+add_executable(delone_bench_cancellation cancellation_bench.cpp)
+target_link_libraries(delone_bench_cancellation PRIVATE delone::delone)
+delone_strict(delone_bench_cancellation)

@@ -13,6 +13,6 @@ add_library(delone_formats STATIC
 delone_strict(delone_formats)
 target_include_directories(delone_formats PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/engine/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../engine/include>)
 target_link_libraries(delone_formats PUBLIC nlohmann_json::nlohmann_json
   PRIVATE TinyGLTF::TinyGLTF Eigen3::Eigen)

@@ -18,7 +18,7 @@ packages=(
   libmuparser-dev libteem-dev libopenvdb-dev libimath-dev
   python3-numpy blender
   meshlab qtbase5-dev libqt5opengl5-dev libglew-dev xvfb xauth dpkg-dev
-  slurm-wlm munge clang libclang-rt-14-dev
+  slurm-wlm munge clang libclang-rt-14-dev time
 )
 # Node.js and npm run the Khronos glTF validator; a machine that has them already keeps its own.
 command -v node >/dev/null 2>&1 || packages+=(nodejs)

@@ -101,6 +101,8 @@ DELONE_API delone_status delone_run(delone_engine engine, const char* op_id, con
       fail(DELONE_ERROR_INVALID_ARGUMENT, "delone_run_options.struct_size too small");
     ctx.engine = engine;
     if (options) ctx.options = *options;
+    ctx.last_report_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(ctx.start.time_since_epoch()).count();
+    ctx.stage = "starting";
     op = &find_operation(*engine, op_id);
     params = validate_params(op->schema, parse_params(params_json, op_id), op_id);
     if (const auto limit = params.find("time_limit"); limit != params.end() && limit->is_number())

@@ -29,7 +29,13 @@ struct delone_context_t {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   std::atomic<bool> timed_out{false};
   std::string stage; // the last stage reported, for the time limit's message
+  // When the host last heard of the run (steady-clock nanoseconds): a plugin's cancellation
+  // polls between its progress reports forward the last fraction and stage again once this is
+  // kHeartbeat old, so a host hears from a run at least that often while the plugin polls.
+  std::atomic<int64_t> last_report_ns{0};
 };
+
+inline constexpr std::chrono::milliseconds kHeartbeat{100};
 
 struct delone_report_t {
   std::string json;

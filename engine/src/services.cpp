@@ -15,9 +15,26 @@ struct delone_oracle_t {
 namespace delone {
 namespace {
 
+int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+// The host's callback with the last fraction and stage, if it has not been called for
+// kHeartbeat; whoever wins the exchange calls it, the other threads go on.
+void heartbeat(delone_context* ctx) {
+  if (!ctx->options.progress) return;
+  const int64_t now = now_ns(), due = std::chrono::nanoseconds(kHeartbeat).count();
+  int64_t last = ctx->last_report_ns.load(std::memory_order_relaxed);
+  if (now - last < due || !ctx->last_report_ns.compare_exchange_strong(last, now)) return;
+  std::lock_guard<std::mutex> lock(ctx->mutex);
+  if (ctx->options.progress(ctx->options.user, ctx->last_fraction, ctx->stage.c_str())) ctx->cancelled = true;
+}
+
 int ctx_cancelled(delone_context* ctx) {
   if (!ctx) return 0;
   if (ctx->options.job && ctx->options.job->cancelled.load()) ctx->cancelled = true;
+  if (!ctx->cancelled.load()) heartbeat(ctx);
   return ctx->cancelled.load() ? 1 : 0;
 }
 
@@ -38,6 +55,8 @@ int ctx_progress(delone_context* ctx, double fraction, const char* stage) {
   }
   if (ctx->options.progress) {
     std::lock_guard<std::mutex> lock(ctx->mutex);
+    ctx->last_fraction = std::max(ctx->last_fraction, fraction);
+    ctx->last_report_ns.store(now_ns(), std::memory_order_relaxed);
     if (ctx->options.progress(ctx->options.user, fraction, stage ? stage : "")) ctx->cancelled = true;
   }
   return ctx->cancelled.load() ? 1 : 0;

@@ -3,6 +3,7 @@ add_library(delone_plugin_common STATIC
   src/plugin_host.cpp
   src/mesh_topology.cpp
   src/mesh_repair.cpp
+  src/mesh_invariants.cpp
   src/input_repair.cpp
   src/attribute_transfer.cpp
   src/triangle_quality.cpp

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <string>
 #include <thread>
 
 using namespace delone;
@@ -106,6 +107,53 @@ TEST_F(Run, ConcurrentRunsOnDifferentMeshes) {
     const auto q = nlohmann::json::parse(results[i].report_json)["quality"];
     const double r = 1.0 + i;
     EXPECT_NEAR(q["area"].get<double>(), 4 * M_PI * r * r, 0.02 * 4 * M_PI * r * r);
+  }
+}
+
+// Eight runs of four operations on eight CGAL meshes, at once in one engine, give the bytes
+// the same runs give one after another (positions, triangles, every attribute, the report but
+// for its timings).
+TEST(RunLoad, EightConcurrentRunsGiveTheSerialBytes) {
+  Engine e(test::plugin_dir().c_str(), DELONE_ENGINE_NO_DEFAULT_PLUGINS);
+  const char* names[] = {"fandisk", "elephant", "knot1", "cactus", "bunny00", "armadillo", "bull", "camel"};
+  const char* ops[][2] = {{"remesh.enet", R"({"vertices": 1500})"},
+                          {"surface.mesh", R"({"size": 0.02, "distance": 0.002})"},
+                          {"normals.estimate", "{}"},
+                          {"voronoi.diagram", R"({"site_count": 200})"}};
+  std::vector<Mesh> meshes;
+  for (const char* n : names)
+    meshes.push_back(Mesh::read(test::mesh_path(std::string(n) + ".off")));
+  const auto fingerprint = [](const RunResult& r) {
+    std::string bytes = std::string(delone_status_name(r.status)) + r.message;
+    if (r.has_output) {
+      const auto p = r.output.positions();
+      const auto t = r.output.triangles();
+      bytes.append(reinterpret_cast<const char*>(p.data()), p.size() * sizeof(double));
+      bytes.append(reinterpret_cast<const char*>(t.data()), t.size() * sizeof(uint32_t));
+      for (const auto& a : r.output.attributes()) {
+        bytes += a.name;
+        const auto v = r.output.attribute<uint32_t>(a.name, a.domain); // the raw 4-byte values
+        bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(uint32_t));
+      }
+    }
+    nlohmann::json report = nlohmann::json::parse(r.report_json);
+    report.erase("timings");
+    return bytes + report.dump();
+  };
+  std::vector<std::string> serial(8), concurrent(8);
+  for (int i = 0; i < 8; ++i)
+    serial[i] = fingerprint(e.run(ops[i % 4][0], ops[i % 4][1], {&meshes[i]}));
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 8; ++i)
+    threads.emplace_back(
+        [&, i] { concurrent[i] = fingerprint(e.run(ops[i % 4][0], ops[i % 4][1], {&meshes[i]})); });
+  for (auto& t : threads)
+    t.join();
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_EQ(serial[i].rfind("ok", 0), 0u)
+        << ops[i % 4][0] << " on " << names[i] << ": " << serial[i].substr(0, 200);
+    EXPECT_TRUE(serial[i] == concurrent[i])
+        << ops[i % 4][0] << " on " << names[i] << " differs when run concurrently";
   }
 }
 

@@ -251,6 +251,9 @@ EmbeddingFit fit_embedding(const DistanceGraph& g, const EmbeddingFitOptions& o)
           w *= 10;
         }
       }
+      if (o.progress)
+        o.progress((double(s) + double(it + 1) / double(o.iterations)) /
+                   double(std::max<size_t>(1, o.starts)));
       if (!moved || step.norm() < o.tolerance * (1 + c.norm())) break;
     }
     double abs_error = 0;
@@ -415,6 +418,9 @@ SurfaceEmbeddingFit fit_surface_embedding(const std::vector<double>& positions,
           w *= 10;
         }
       }
+      if (o.progress)
+        o.progress((double(s) + double(it + 1) / double(o.iterations)) /
+                   double(std::max<size_t>(1, o.starts)));
       if (!moved || step.norm() < o.tolerance * (1 + y.norm())) break;
     }
     double abs_error = 0;

@@ -21,12 +21,15 @@ OneSidedDistance one_sided_distance(const Host& host, const SurfaceMesh& from, d
     delone_oracle* o;
     ~Release() { s.oracle_release(o); }
   } release{s, oracle};
+  if (progress_span > 0) host.progress(progress_base, stage);
   const std::vector<double> points = sample_surface(from, samples, seed);
+  if (progress_span > 0) host.progress(progress_base, stage);
   const size_t n = points.size() / 3;
   OneSidedDistance r;
   r.samples = n;
   std::vector<delone_closest> closest;
-  const size_t chunk = 1 << 16;
+  // Small enough that progress (and so cancellation) comes every few tens of milliseconds.
+  const size_t chunk = 1 << 14;
   double sum = 0, sum2 = 0;
   for (size_t begin = 0; begin < n; begin += chunk) {
     const size_t count = std::min(chunk, n - begin);

@@ -1,4 +1,5 @@
 #include <delone_common/edge_sort.hpp>
+#include <delone_common/mesh_invariants.hpp>
 #include <delone_common/mesh_repair.hpp>
 #include <delone_common/union_find.hpp>
 
@@ -546,6 +547,10 @@ RepairedMesh repair_mesh(const SurfaceMesh& input, const RepairOptions& o) {
   counts.output_vertices = r.mesh.vertex_count();
   counts.output_triangles = r.mesh.triangle_count();
   r.counts = counts;
+  DELONE_CHECK_MESH(r.mesh,
+                    kNoDegenerateFaces | (o.split_non_manifold ? kManifold : 0u) |
+                        (o.split_non_manifold && o.orient ? kOriented : 0u),
+                    "mesh repair");
   return r;
 }
 

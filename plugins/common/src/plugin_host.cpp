@@ -1,3 +1,4 @@
+#include <delone_common/mesh_invariants.hpp>
 #include <delone_common/plugin_host.hpp>
 
 #include <algorithm>
@@ -46,6 +47,7 @@ std::vector<float> Host::read_float_attribute(delone_mesh mesh, const char* name
 }
 
 delone_mesh Host::create(const SurfaceMesh& m) const {
+  DELONE_CHECK_MESH(m, kIndicesInRange, "building an output mesh");
   delone_mesh out = nullptr;
   check(s_->mesh_create(&out), "creating a mesh");
   try {

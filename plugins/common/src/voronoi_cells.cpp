@@ -1,3 +1,4 @@
+#include <delone_common/mesh_invariants.hpp>
 #include <delone_common/voronoi_cells.hpp>
 
 #include <delone_common/point_neighbors.hpp>
@@ -335,6 +336,7 @@ CellMesh cut_along_cells(const SurfaceMesh& mesh, const std::vector<uint32_t>& o
     emit(ab, b, c, owner[b]);
     emit(ab, c, ca, owner[b]);
   }
+  DELONE_CHECK_MESH(out.mesh, kNoDegenerateFaces, "cutting along the cells");
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <delone_common/attribute_transfer.hpp>
 #include <delone_common/hausdorff_distance.hpp>
 #include <delone_common/input_repair.hpp>
+#include <delone_common/mesh_invariants.hpp>
 #include <delone_common/plugin_host.hpp>
 #include <delone_common/seg_parameters.hpp>
 #include <delone_common/triangle_quality.hpp>
@@ -190,6 +191,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
                         std::to_string(r.repair_rounds) +
                         " repair rounds; raise vertices, resolution or repair_rounds");
 
+    if (r.repaired && topology_kept)
+      DELONE_CHECK_MESH(r.mesh, kManifold | kOriented, "the epsilon-net's dual");
     if (r.angle_repair.reverted)
       host.log(DELONE_LOG_WARNING,
                "remesh.enet: the small-angle repair was undone (it changed the topology, on parts "

@@ -103,9 +103,12 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
   const SurfaceMesh& m = r.fine.mesh;
   stage("graph", 0);
   r.metric_area = metric_area(m, r.fine.metric);
+  stage("graph", 0.2);
   r.graph = build_metric_graph(m, r.fine.metric, r.fine.constrained);
+  stage("graph", 0.6);
   const size_t n = m.vertex_count();
   auto sampler = std::make_unique<FarthestPointSampler>(r.graph);
+  stage("graph", 1);
   constexpr double inf = std::numeric_limits<double>::infinity();
   r.seed_sites = r.greedy_sites = r.repair_sites = r.repair_rounds = r.error_sites = 0;
   r.orphans_repaired = r.non_disk_repaired = r.non_manifold_repaired = 0;

@@ -7,6 +7,7 @@
 #include <delone_common/feature_curves.hpp>
 #include <delone_common/hausdorff_distance.hpp>
 #include <delone_common/input_repair.hpp>
+#include <delone_common/mesh_invariants.hpp>
 #include <delone_common/mesh_topology.hpp>
 #include <delone_common/normal_estimation.hpp>
 #include <delone_common/normal_orientation.hpp>
@@ -366,6 +367,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
                         std::to_string(t.non_manifold_edges) + " non-manifold edges, " +
                         std::to_string(t.non_manifold_vertices) + " non-manifold vertices, minimum angle " +
                         std::to_string(q.min_angle) + ")" + hint);
+    DELONE_CHECK_MESH(r.mesh, kManifold | kOriented | (open_input ? 0u : kClosed),
+                      "restricted Delaunay refinement");
     TransferredMesh carried;
     carried.mesh = r.mesh;
     if (kind == "mesh")

@@ -120,6 +120,7 @@ void fit_on_surface(const Host& host, const nlohmann::json& p, delone_mesh input
   o.starts = p.at("starts");
   o.seed = p.at("seed");
   host.progress(0, "fit");
+  o.progress = [&](double f) { host.progress(0.9 * f, "fit"); };
   double worst = 1;
   std::vector<size_t> violations;
   SurfaceEmbeddingFit fit;
@@ -179,13 +180,15 @@ delone_status run(delone_context* ctx, const char* params, const delone_mesh* in
     o.iterations = p.at("iterations");
     o.starts = p.at("starts");
     o.seed = p.at("seed");
-    host.progress(0, "fit");
+    host.progress(0, "polygon inequality");
+    o.progress = [&](double f) { host.progress(0.1 + 0.7 * f, "fit"); };
     EmbeddingFit fit;
     double worst = 1;
     std::vector<size_t> violations;
     try {
       check_graph(g);
       violations = polygon_inequality_violations(g, &worst);
+      host.progress(0.1, "fit");
       fit = fit_embedding(g, o);
     } catch (const std::invalid_argument& e) {
       throw PluginError(DELONE_ERROR_INVALID_ARGUMENT, std::string("voronoi.fit_embedding: ") + e.what());

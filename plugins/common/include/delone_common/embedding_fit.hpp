@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,8 @@ struct EmbeddingFitOptions {
   size_t starts = 5;       // random starts
   uint64_t seed = 1;
   double tolerance = 1e-10; // |c - c0| below this ends a start
+  // Called after every Gauss-Newton step with the fraction of the fit done; may throw to stop.
+  std::function<void(double)> progress;
 };
 
 struct EmbeddingFit {
@@ -78,6 +81,7 @@ struct SurfaceFitOptions {
   size_t starts = 3; // fields start uniform in +-0.3 mean target length
   uint64_t seed = 1;
   double tolerance = 1e-10;
+  std::function<void(double)> progress; // as EmbeddingFitOptions::progress
 };
 
 struct SurfaceEmbeddingFit {
