@@ -32,6 +32,12 @@ while IFS=$'\t' read -r f code message; do
   [ "$rc" -eq "$([ "$code" -eq 3 ] && echo 3 || echo 0)" ] || fail "info $f exited $rc: $out"
 done <expected.tsv
 
+if [ "${READERS_ONLY:-0}" = 1 ]; then
+  [ "$failed" -eq 0 ] && echo "bad corpus (readers): passed" || echo "bad corpus (readers): $failed failure(s)"
+  [ "$failed" -eq 0 ]
+  exit
+fi
+
 # Every operation on every file.
 python3 - "$cli" "$work" $files <<'PY'
 import json, os, subprocess, sys

@@ -16,7 +16,8 @@ constexpr uint32_t kNone = 0xffffffffu;
 } // namespace
 
 MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<MetricTensor>& metric,
-                               const std::vector<uint64_t>& constrained) {
+                               const std::vector<uint64_t>& constrained,
+                               const std::function<void(double)>& progress) {
   const size_t n = mesh.vertex_count(), nt = mesh.triangle_count();
   // Mesh edges only: shortcuts across faces would shorten paths but let a cell jump over its
   // neighbour's vertices, making pieces the dual cannot see.
@@ -26,6 +27,7 @@ MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<Metric
       half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
                          mesh.triangles[3 * t + (j + 2) % 3]};
   sort_edge_pairs(half, n);
+  if (progress) progress(0.4);
   std::vector<std::pair<uint64_t, uint8_t>> edges; // key, bit 0: constrained, bit 1: boundary
   edges.reserve(2 * half.size());
   for (size_t i = 0; i < half.size();) {
@@ -45,6 +47,7 @@ MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<Metric
           weight[i] = metric_length(metric[a], metric[b], sub(mesh.vertex(a), mesh.vertex(b)));
         }
       });
+  if (progress) progress(0.7);
   MetricGraph g;
   g.offset.assign(n + 1, 0);
   for (const auto& [e, kind] : edges) {
@@ -135,6 +138,7 @@ size_t FarthestPointSampler::insert(uint32_t v) {
     ++changed;
     settled_.push_back(u);
     relax(u, d);
+    if (poll_ && (changed & 0xFFFF) == 0) poll_();
   }
   // The farthest vertex is a local maximum of the distance field, and only the new cell and
   // its rim can have become one: only those enter the lazy max-heap (far fewer than all the

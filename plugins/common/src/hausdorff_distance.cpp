@@ -21,9 +21,11 @@ OneSidedDistance one_sided_distance(const Host& host, const SurfaceMesh& from, d
     delone_oracle* o;
     ~Release() { s.oracle_release(o); }
   } release{s, oracle};
-  if (progress_span > 0) host.progress(progress_base, stage);
-  const std::vector<double> points = sample_surface(from, samples, seed);
-  if (progress_span > 0) host.progress(progress_base, stage);
+  const auto keep_alive = [&] {
+    if (progress_span > 0) host.progress(progress_base, stage);
+  };
+  keep_alive();
+  const std::vector<double> points = sample_surface(from, samples, seed, keep_alive);
   const size_t n = points.size() / 3;
   OneSidedDistance r;
   r.samples = n;

@@ -40,6 +40,8 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
                              uint32_t(3 * t + j)};
     });
     sort_edge_pairs(half, mesh.vertex_count());
+    // A pass over a large mesh takes about a second: its steps report too.
+    if (progress) progress(std::min(1.0, (double(pass) + 0.3) / 8));
     slot_edge.resize(3 * nt);
     keys.clear();
     for (size_t i = 0; i < half.size(); ++i) {
@@ -92,6 +94,7 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
       r.limited = true;
       break;
     }
+    if (progress) progress(std::min(1.0, (double(pass) + 0.6) / 8));
     // Midpoints in edge order (sorted keys: deterministic).
     mesh.positions.reserve(mesh.positions.size() + 3 * marked);
     metric.reserve(metric.size() + marked);
@@ -125,6 +128,7 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
     double kept = 0;
     for (size_t e = 0; e < ne; ++e)
       if (!split[e]) kept = std::max(kept, edge_length[e]);
+    if (progress) progress(std::min(1.0, (double(pass) + 0.8) / 8));
     out.clear();
     out.reserve(mesh.triangles.size() * 2);
     fresh.clear();

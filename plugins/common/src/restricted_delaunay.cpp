@@ -671,7 +671,7 @@ public:
         // A split segment: the facet is asked again (its centre may now be free to go in).
         if (got == Inserted::split) queue_.push(e);
         evaluate_created();
-        if (progress && ++since_report == 1000) {
+        if (progress && ++since_report == 250) {
           since_report = 0;
           progress(std::min(0.95, double(dt_.number_of_vertices()) / double(criteria_.max_points)));
         }

@@ -6,7 +6,8 @@
 
 namespace delone {
 
-std::vector<double> sample_surface(const SurfaceMesh& mesh, size_t random_samples, uint64_t seed) {
+std::vector<double> sample_surface(const SurfaceMesh& mesh, size_t random_samples, uint64_t seed,
+                                   const std::function<void()>& poll) {
   const size_t nf = mesh.triangle_count();
   std::vector<double> out;
   if (nf == 0) {
@@ -34,6 +35,7 @@ std::vector<double> sample_surface(const SurfaceMesh& mesh, size_t random_sample
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   out.reserve(out.size() + 3 * random_samples);
   for (size_t i = 0; i < random_samples; ++i) {
+    if (poll && (i & 0xFFFF) == 0xFFFF) poll();
     const double r = uni(rng) * total;
     const size_t f = std::min<size_t>(nf - 1, std::lower_bound(cumulative.begin(), cumulative.end(), r) -
                                                   cumulative.begin());

@@ -99,15 +99,23 @@ std::vector<uint32_t> lloyd_step(const SurfaceMesh& m, const std::vector<MetricT
 }
 
 // One greedy net on the fine surface and its repaired dual, into r.
-void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
+void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& report_stage) {
   const SurfaceMesh& m = r.fine.mesh;
+  // The sampler's insertions can sweep the whole graph: it re-reports the current stage.
+  const char* current = "graph";
+  const StageFn stage = [&](const char* name, double f) {
+    current = name;
+    report_stage(name, f);
+  };
   stage("graph", 0);
   r.metric_area = metric_area(m, r.fine.metric);
   stage("graph", 0.2);
-  r.graph = build_metric_graph(m, r.fine.metric, r.fine.constrained);
+  r.graph = build_metric_graph(m, r.fine.metric, r.fine.constrained,
+                               [&](double f) { stage("graph", 0.2 + 0.4 * f); });
   stage("graph", 0.6);
   const size_t n = m.vertex_count();
   auto sampler = std::make_unique<FarthestPointSampler>(r.graph);
+  sampler->set_poll([&] { report_stage(current, 0); });
   stage("graph", 1);
   constexpr double inf = std::numeric_limits<double>::infinity();
   r.seed_sites = r.greedy_sites = r.repair_sites = r.repair_rounds = r.error_sites = 0;
@@ -148,7 +156,7 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
           r.greedy_radius = d;
         }
       }
-      if ((s.sites().size() & 511) == 0) stage("farthest point", double(s.sites().size()) / double(target));
+      if ((s.sites().size() & 63) == 0) stage("farthest point", double(s.sites().size()) / double(target));
     }
   };
   stage("farthest point", 0);
@@ -208,12 +216,14 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& stage) {
   for (size_t it = 0; it < o.smoothing && dual.manifold(); ++it) {
     stage("smoothing", double(it) / double(o.smoothing));
     std::vector<uint32_t> moved = lloyd_step(m, r.fine.metric, r.graph, *sampler);
+    stage("smoothing", (double(it) + 0.4) / double(o.smoothing));
     // Two sites may move onto one vertex: keep the first.
     std::fill(is_site.begin(), is_site.end(), 0);
     std::vector<uint32_t> unique;
     for (uint32_t v : moved)
       if (!is_site[v]) is_site[v] = 1, unique.push_back(v);
     sampler->reset(unique);
+    stage("smoothing", (double(it) + 0.7) / double(o.smoothing));
     dual = voronoi_dual(m, r.graph, sampler->owner(), sampler->distance(), sampler->sites());
     repair();
   }
@@ -373,6 +383,7 @@ EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_e
       keep[s] = r.graph.vertex_constrained[r.sites[s]];
     VertexFitOptions fo;
     fo.min_angle = o.min_angle;
+    fo.progress = [&](double f) { stage("fit", f); };
     r.fit = fit_vertices(r.mesh, r.owner, r.fine.mesh, keep, fo);
   }
   const SurfaceMesh& m = r.fine.mesh;

@@ -119,10 +119,15 @@ public:
   VertexFitStats run() {
     VertexFitStats stats;
     const size_t ns = out_.vertex_count(), nt = out_.triangle_count();
+    const auto report = [&](double f) {
+      if (o_.progress) o_.progress(f);
+    };
     assign();
+    report(0.1);
     slot_.assign(nt, none);
     in_region_.assign(nt, 0);
     measure_edge_midpoints();
+    report(0.3);
     // Only the vertices whose triangles hold a large error take part: the Hausdorff distance
     // is set there, and the sweeps then cost a fraction of the whole mesh.
     const double worst = *std::max_element(triangle_error_.begin(), triangle_error_.end());
@@ -137,12 +142,15 @@ public:
     std::vector<uint8_t> is_active(ns, 0);
     activate(chosen, active, region, is_active);
     stats.error_before = *std::max_element(triangle_error_.begin(), triangle_error_.end());
-    for (int i = 0; i < o_.sweeps && !active.empty(); ++i)
+    for (int i = 0; i < o_.sweeps && !active.empty(); ++i) {
       sweep(active, region);
+      report(0.3 + 0.3 * double(i + 1) / double(o_.sweeps));
+    }
     // Then the worst spot, again and again: its vertices tried elsewhere in their cells, their
     // neighbours settling around them, until the largest error stops falling.
     for (int round = 0, stalled = 0; round < o_.spot_rounds && stalled < 2; ++round) {
       const double before = *std::max_element(triangle_error_.begin(), triangle_error_.end());
+      report(0.6 + 0.4 * double(round) / double(o_.spot_rounds));
       const std::vector<uint32_t> moved = relocate(active, region, is_active);
       if (moved.empty()) break;
       stats.relocated += moved.size();

@@ -10,6 +10,7 @@
 #include <delone_common/surface_mesh.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace delone::remesh {
@@ -22,8 +23,9 @@ struct VertexFitOptions {
   double active_share = 0.6; // vertices whose triangles' error is above this share of the worst move
   int spot_rounds = 40;      // of moving the worst spot's vertices within their cells
   double spot_share = 0.95;  // of the worst error: the triangles of the worst spot,
-  size_t spot_triangles = 64; // at most this many, worst first
-  size_t spot_candidates = 4; // fine vertices of a cell measured both ways, of the best ranked
+  size_t spot_triangles = 64;           // at most this many, worst first
+  size_t spot_candidates = 4;           // fine vertices of a cell measured both ways, of the best ranked
+  std::function<void(double)> progress; // between steps, with the fraction done (may throw)
 };
 
 struct VertexFitStats {

@@ -312,6 +312,7 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
 
   host.progress(0.5, "cells");
   Diagram d = compute(site_vertex);
+  host.progress(0.5, "cells");
   CellPieces pieces = cell_pieces(cells_mesh, d.owner, site_vertex, d.distance);
   lap("cells");
   nlohmann::json orphans_found = nlohmann::json::array();

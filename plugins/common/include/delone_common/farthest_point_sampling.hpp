@@ -7,6 +7,7 @@
 #include <delone_common/radix_heap.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace delone {
@@ -24,8 +25,10 @@ struct MetricGraph {
   size_t vertex_count() const { return offset.empty() ? 0 : offset.size() - 1; }
 };
 
+// `progress`, if set, hears the fraction done between the build's steps (it may throw).
 MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<MetricTensor>& metric,
-                               const std::vector<uint64_t>& constrained);
+                               const std::vector<uint64_t>& constrained,
+                               const std::function<void(double)>& progress = {});
 
 // Incremental multi-source Dijkstra: inserting a site relaxes only the vertices it is now the
 // nearest site of, and a lazy max-heap of settled distances yields the farthest vertex.
@@ -42,6 +45,9 @@ public:
   // Restricts farthest() to vertices with mask[v] != 0 (nullptr: every vertex); the mask must
   // outlive its use.
   void set_candidates(const std::vector<uint8_t>* mask);
+  // Called every 65536 vertices an insertion settles (one insertion can sweep the whole
+  // graph); it may throw to stop the sampler, which is then not to be used again.
+  void set_poll(std::function<void()> poll) { poll_ = std::move(poll); }
   double covering_radius() { return dist_[farthest()]; }
 
   const std::vector<uint32_t>& sites() const { return sites_; }
@@ -63,6 +69,7 @@ private:
   RadixHeap queue_;                              // Dijkstra's queue, reused
   std::vector<std::pair<double, uint32_t>> far_; // lazy max-heap of (distance, vertex)
   std::vector<uint32_t> settled_;                // the last insertion's new cell
+  std::function<void()> poll_;
 };
 
 // The Voronoi cells (owner, distance) of `sites` after some of them changed: dirty[s] for a
