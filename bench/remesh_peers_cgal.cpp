@@ -86,13 +86,20 @@ int main(int argc, char** argv) {
   const double target = std::stod(argv[3]);
   SurfaceMesh sm;
   Polyhedron poly;
-  if (!CGAL::IO::read_polygon_mesh(argv[1], sm) || !CGAL::is_triangle_mesh(sm) ||
-      !CGAL::IO::read_polygon_mesh(argv[1], poly)) {
+  // Only the structure the mode uses stays in memory (peak memory is measured too).
+  if (!CGAL::IO::read_polygon_mesh(argv[1], sm) || !CGAL::is_triangle_mesh(sm)) {
     std::fprintf(stderr, "cannot read a triangle mesh from %s\n", argv[1]);
     return 1;
   }
   // First guess: an equilateral triangulation of the area with `target` vertices.
   const double area = PMP::area(sm);
+  if (mode != "isotropic") {
+    sm = SurfaceMesh();
+    if (!CGAL::IO::read_polygon_mesh(argv[1], poly)) {
+      std::fprintf(stderr, "cannot read a triangle mesh from %s\n", argv[1]);
+      return 1;
+    }
+  }
   double length = std::sqrt(area / (0.866 * target));
   auto once = [&](double l, const char* out) -> Run {
     if (mode == "isotropic") return isotropic(sm, l, out);

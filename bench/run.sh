@@ -28,3 +28,8 @@ bash "$here/bench/remesh_large.sh" "$build"
 echo
 echo "## mesh.repair vs CGAL PMP soup repair"
 bash "$here/bench/repair_bench.sh" "$build"
+echo
+echo "## Batch runs and reliability (issue 21): cancellation and progress, peak memory, batch throughput"
+"$build/bin/delone_bench_cancellation" "$meshes" || true
+bash "$here/bench/memory_bench.sh" "$build"
+bash "$here/bench/batch_bench.sh" "$build"
