@@ -56,9 +56,16 @@ struct Reader {
     if (components_out) *components_out = components;
     if (integer_out) *integer_out = !is_float && !acc.normalized;
     if (acc.bufferView < 0) {
-      // All zeros, as the spec says; but a count no buffer backs must not claim the machine.
-      if (acc.count > (size_t(1) << 28))
-        bad(what + " declares " + std::to_string(acc.count) + " elements and has no buffer view");
+      // All zeros, as the spec says; but a count no data backs must not claim the machine (a
+      // 600-byte file declaring millions of zero positions, found by fuzz_glb). A real
+      // file's other accessors have as many elements as its positions, which its buffers hold.
+      size_t data_bytes = 4096;
+      for (const tinygltf::Buffer& b : model.buffers)
+        data_bytes += b.data.size();
+      if (acc.count > data_bytes)
+        bad(what + " declares " + std::to_string(acc.count) +
+            " elements with no buffer view (all zeros), more " + "than its " +
+            std::to_string(data_bytes - 4096) + " bytes of buffers could describe");
       return std::vector<double>(acc.count * components, 0.0);
     }
     if (acc.bufferView >= static_cast<int>(model.bufferViews.size()))

@@ -4,7 +4,8 @@
 # OBJ models, CGAL's meshes converted by the delone CLI into every format, the bad-input
 # corpus, and each operation's schema and defaults. Every input in regressions/<target>/ is
 # replayed first (what fuzzing once found stays fixed). A crash, sanitizer report, leak,
-# timeout (10 s an input) or 2 GB of memory fails the run and prints the input.
+# timeout (10 s an input) or 2 GB of memory fails the run and prints the input. The seed is
+# fixed (FUZZ_SEED, default 1) so a CI run is repeatable; longer campaigns vary it.
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -69,7 +70,7 @@ run_one() {
       echo "FAIL: fuzz_$t: a regression input fails again"; tail -30 "$log.replay"; return 1
     fi
   fi
-  "$bin" "$work/corpus/$t" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+  "$bin" "$work/corpus/$t" -seed="${FUZZ_SEED:-1}" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$work/artifacts/$t-" >"$log" 2>&1
   local rc=$?
   local runs

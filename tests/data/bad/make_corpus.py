@@ -63,6 +63,12 @@ put("glb_json_length_lies.glb", glb(json_len_delta=100000))
 put("glb_bin_chunk_missing.glb", glb(drop_bin=True))
 put("glb_accessor_count_lies.glb", glb(count=4000000))
 put("glb_absurd_accessor_count.glb", glb(count=4294967295))
+def zero_positions(doc):  # no buffer view: 4M positions "all zeros" in a 600-byte file (fuzz_glb)
+    del doc["accessors"][0]["bufferView"]
+    doc["accessors"][0]["count"] = 4000000
+
+
+put("glb_zero_accessor_of_4m_positions.glb", glb(json_extra=zero_positions))
 put("glb_index_out_of_range.glb", glb(tris=[(0, 1, 2), (0, 1, 9)] + T[2:]))
 put("glb_nan_position.glb", glb(positions=[(0, 0, 0), (1, 0, 0), (0, float("nan"), 0), (0, 0, 1)]))
 put("glb_inf_position.glb", glb(positions=[(0, 0, 0), (float("inf"), 0, 0), (0, 1, 0), (0, 0, 1)]))
