@@ -72,7 +72,8 @@ add_executable(delone_internal_tests
   unit/plugin_host_test.cpp
   unit/curvature_and_nets_test.cpp
   unit/seg_voronoi_test.cpp
-  unit/embedding_fit_test.cpp)
+  unit/embedding_fit_test.cpp
+  unit/parameter_schema_test.cpp)
 delone_strict(delone_internal_tests)
 target_link_libraries(delone_internal_tests PRIVATE delone_internal delone_plugin_common delone_remesh_core
   delone_test_support

@@ -2,6 +2,7 @@
 
 #include <delone_formats/error.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace delone {
@@ -54,6 +55,8 @@ void check_value(const std::string& key, const nlohmann::json& prop, const nlohm
   if (type == "integer" || type == "number") {
     const double d = v.get<double>();
     if (!std::isfinite(d)) fail(DELONE_ERROR_INVALID_ARGUMENT, where + ": must be finite");
+    if (type == "integer" && v.is_number_float() && std::abs(d) >= 9.2e18)
+      fail(DELONE_ERROR_INVALID_ARGUMENT, where + ": " + v.dump() + " is too large for an integer");
     if (prop.contains("minimum") && d < prop["minimum"].get<double>())
       fail(DELONE_ERROR_INVALID_ARGUMENT,
            where + ": " + v.dump() + " is below the minimum " + prop["minimum"].dump());
@@ -86,22 +89,44 @@ void check_value(const std::string& key, const nlohmann::json& prop, const nlohm
   }
 }
 
+// The keywords check_value reads have the types it reads them as (a plugin's schema is
+// untrusted input: fuzz_parameters found a string "minimum" escaping as a JSON type error).
+void check_property(const std::string& key, const nlohmann::json& prop, const std::string& op_id) {
+  const auto bad = [&](const std::string& what) {
+    fail(DELONE_ERROR_INVALID_ARGUMENT, "schema of '" + op_id + "': property '" + key + "' " + what);
+  };
+  if (!prop.is_object()) bad("is not an object");
+  const auto type_it = prop.find("type");
+  const std::string type = type_it != prop.end() && type_it->is_string() ? type_it->get<std::string>() : "";
+  bool known = false;
+  for (const char* t : kTypes)
+    known |= (type == t);
+  if (!known) bad("has unsupported type '" + (type_it == prop.end() ? std::string() : type_it->dump()) + "'");
+  for (const char* bound : {"minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum"})
+    if (const auto b = prop.find(bound); b != prop.end() && !b->is_number())
+      bad(std::string("has a ") + bound + " that is not a number");
+  for (const char* count : {"minItems", "maxItems"})
+    if (const auto c = prop.find(count); c != prop.end() && !c->is_number_unsigned())
+      bad(std::string("has a ") + count + " that is not a count");
+  if (const auto e = prop.find("enum"); e != prop.end() && !e->is_array())
+    bad("has an enum that is not a list");
+  if (const auto i = prop.find("items"); i != prop.end()) check_property(key + "[]", *i, op_id);
+}
+
 } // namespace
 
 void check_schema(const nlohmann::json& schema, const std::string& op_id) {
   if (!schema.is_object() || schema.value("type", "") != "object")
     fail(DELONE_ERROR_INVALID_ARGUMENT, "schema of '" + op_id + "' is not an object schema");
+  if (const auto r = schema.find("required");
+      r != schema.end() &&
+      (!r->is_array() || !std::all_of(r->begin(), r->end(), [](const auto& k) { return k.is_string(); })))
+    fail(DELONE_ERROR_INVALID_ARGUMENT, "schema of '" + op_id + "': required is not a list of names");
   if (!schema.contains("properties")) return;
   if (!schema["properties"].is_object())
     fail(DELONE_ERROR_INVALID_ARGUMENT, "schema of '" + op_id + "': properties is not an object");
   for (const auto& [key, prop] : schema["properties"].items()) {
-    const std::string type = prop.is_object() ? prop.value("type", "") : "";
-    bool known = false;
-    for (const char* t : kTypes)
-      known |= (type == t);
-    if (!known)
-      fail(DELONE_ERROR_INVALID_ARGUMENT,
-           "schema of '" + op_id + "': property '" + key + "' has unsupported type '" + type + "'");
+    check_property(key, prop, op_id);
     if (prop.contains("default")) check_value(key, prop, prop["default"], op_id + " (its default)");
   }
 }

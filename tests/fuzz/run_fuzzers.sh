@@ -19,7 +19,7 @@ export TMPDIR="$work"
 CC=clang CXX=clang++ cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=None >/dev/null || exit 1
 cmake --build "$build" --parallel "$(nproc)" >"$work/build.log" 2>&1 || { tail -40 "$work/build.log"; exit 1; }
 
-targets=(glb gltf obj off ply stl xyz parameters)
+targets=(${FUZZ_TARGETS:-glb gltf obj off ply stl xyz parameters}) # FUZZ_TARGETS picks some
 for t in "${targets[@]}"; do mkdir -p "$work/corpus/$t"; done
 seed() { # target file
   local size
@@ -78,8 +78,11 @@ run_one() {
   if [ "$rc" -ne 0 ]; then
     echo "FAIL: fuzz_$t exited $rc after ${runs:-?} runs"
     grep -m1 -A30 "ERROR\|runtime error\|Timeout\|out-of-memory\|deadly signal" "$log"
+    mkdir -p "$build/findings"
     for a in "$work/artifacts/$t-"*; do
-      [ -f "$a" ] && echo "input ($(stat -c %s "$a") bytes, base64): $(base64 -w0 "$a" | head -c 2000)"
+      [ -f "$a" ] || continue
+      cp "$a" "$build/findings/"
+      echo "input ($(stat -c %s "$a") bytes) kept as $build/findings/$(basename "$a"); base64: $(base64 -w0 "$a" | head -c 4000)"
     done
     return 1
   fi
