@@ -22,6 +22,7 @@ cmake --build "$build" --parallel "$(nproc)" >"$work/build.log" 2>&1 || { tail -
 targets=(${FUZZ_TARGETS:-glb gltf obj off ply stl xyz parameters}) # FUZZ_TARGETS picks some
 for t in "${targets[@]}"; do mkdir -p "$work/corpus/$t"; done
 seed() { # target file
+  [ -d "$work/corpus/$1" ] || return 0
   local size
   size=$(stat -c %s "$2")
   [ "$size" -le 65536 ] && cp "$2" "$work/corpus/$1/$(basename "$2")"
