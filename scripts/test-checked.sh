@@ -2,8 +2,7 @@
 # Runs the checked build's tests (build it first with scripts/build-checked.sh): the unit
 # tests of plugins/common and the engine, the ABI tests but the long end-to-end suites (at
 # -O0 under the sanitizers those take tens of minutes; the Release build runs them), every
-# geometry operation once on a small mesh (their invariant checks on), and the bad-input
-# corpus through the checked CLI's convert and info. Any sanitizer report, failed
+# geometry operation once on a small mesh (their invariant checks on). Any sanitizer report, failed
 # assertion or broken invariant fails it.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -35,5 +34,6 @@ run voronoi.diagram -i "$meshes/elephant.off" -o "$tmp/cells.glb" --set site_cou
 run normals.estimate -i "$meshes/elephant.off" -o "$tmp/normals.ply"
 run mesh.repair -i "$here/tests/data/bad/nonmanifold_edge_three_triangles.off" -o "$tmp/repaired.glb"
 run measure.hausdorff -i "$meshes/fandisk.off" -i "$tmp/remeshed.glb" --set samples=20000
-echo "== checked: bad-input corpus through convert and info"
-READERS_ONLY=1 bash "$here/tests/sweep/bad_corpus.sh" "$build/bin/delone" "$here/tests/data/bad"
+# The readers under the sanitizers are the fuzzers' (tests/fuzz, seeded with the bad corpus);
+# READERS_ONLY=1 bash tests/sweep/bad_corpus.sh build-checked/bin/delone tests/data/bad runs the
+# corpus through this CLI's convert and info as well (1.5 minutes).

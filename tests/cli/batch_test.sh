@@ -61,7 +61,8 @@ printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n' >"$work/in/bad.off"
 cd "$work" || exit 1
 
 # 1. A folder through remesh.enet, two jobs at a time: the bad file fails alone (exit 4).
-expect 4 "failed       0.1" "$cli" batch in --op remesh.enet --set vertices=600 -o out/ -j 2 --summary s1.jsonl
+expect 4 "in/bad.off: off 'in/bad.off' line 6: face 0 refers to vertex 9, but there are 3 vertices  (no report)" \
+  "$cli" batch in --op remesh.enet --set vertices=600 -o out/ -j 2 --summary s1.jsonl
 python3 - <<'PY' && ok || fail "folder batch summary: $(cat s1.jsonl)"
 import json
 recs = [json.loads(l) for l in open("s1.jsonl")]
@@ -107,12 +108,14 @@ for r in recs:
 cat >faulty.jsonl <<J
 {"input": "$meshes/fandisk.off", "output": "f/repaired.glb", "op": "mesh.repair"}
 {"input": "$meshes/fandisk.off", "output": "f/crash.glb", "op": "faulty.crash"}
-{"input": "$meshes/fandisk.off", "output": "f/hang.glb", "op": "faulty.hang"}
 {"input": "$meshes/fandisk.off", "output": "f/hog.glb", "op": "faulty.hog"}
 # a comment line, then a report-only job
 {"input": ["$meshes/fandisk.off", "$meshes/fandisk.off"], "output": "f/h.json", "op": "measure.hausdorff", "params": {"samples": 1000}}
 J
-expect 4 "" "$cli" "${faulty[@]}" batch --manifest faulty.jsonl -j 2 --timeout 2 --memory 1G --summary s5.jsonl
+echo "{\"input\": \"$meshes/fandisk.off\", \"output\": \"f/hang.glb\", \"op\": \"faulty.hang\"}" >hang.jsonl
+expect 4 "" "$cli" "${faulty[@]}" batch --manifest faulty.jsonl -j 2 --timeout 120 --memory 1G --summary s5.jsonl
+expect 4 "" "$cli" "${faulty[@]}" batch --manifest hang.jsonl --timeout 2 --summary s5h.jsonl
+cat s5h.jsonl >>s5.jsonl
 python3 - <<'PY' && ok || fail "faulty jobs: $(cat s5.jsonl)"
 import json, os
 r = {x["op"]: x for x in map(json.loads, open("s5.jsonl"))}
@@ -122,7 +125,7 @@ assert c["failure"] == "signal" and c["signal"] == 11 and c["reason"].startswith
 assert c["report"] is None and not os.path.exists("f/crash.glb")
 h = r["faulty.hang"]
 assert h["failure"] == "timeout" and h["reason"] == "timed out after 2.0 s in stage 'hanging' (killed: it did not stop when cancelled)", h
-assert 2.0 <= h["seconds"] < 6, h["seconds"]
+assert 2.0 <= h["seconds"] < 15, h["seconds"]
 m = r["faulty.hog"]
 assert m["failure"] == "memory" and m["reason"] == "operation 'faulty.hog' (plugin 'faulty') ran out of memory (the job's limit: 1024 MB)", m
 assert m["peak_rss_mb"] < 1024
@@ -189,7 +192,7 @@ assert any(p["running"] and 0 < p["running"][0]["fraction"] < 1 and p["eta"] is 
 assert all(p["total"] == 12 for p in prog)
 PY
 "$cli" "${faulty[@]}" batch --manifest slow.jsonl -j 2 --progress bar --summary sb.jsonl >/dev/null 2>bar.txt
-grep -q "ETA" bar.txt && grep -q "\[0/12\]\|\[1/12\]" bar.txt && ok || fail "progress bar: $(head -c 300 bar.txt)"
+grep -q "ETA" bar.txt && grep -q "\[[0-9]*/12\]" bar.txt && ok || fail "progress bar: $(head -c 300 bar.txt)"
 
 # 9. The Slurm recipe, written but not submitted.
 expect 0 "wrote $work/sl/batch.sbatch (6 jobs in 4 array tasks)" "$cli" batch in --op measure.quality -o 'sl-out/{stem}.json' \

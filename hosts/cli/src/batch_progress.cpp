@@ -86,7 +86,8 @@ void BatchProgress::job_done(const nlohmann::json& record) {
   const std::string output = record.value("output", "");
   const auto r = record.find("report");
   const std::string report_path = r != record.end() && r->is_string() ? r->get<std::string>() : "";
-  const std::string report = report_path.empty() ? "no report: the process died" : "report " + report_path;
+  // A job that ends before its run (an unreadable input) or dies writes no report.
+  const std::string report = report_path.empty() ? "no report" : "report " + report_path;
   if (status == "ok" || status == "skipped") {
     std::printf("%-9s %7.2f s  %s -> %s  (%s)\n", status.c_str(), record.value("seconds", 0.0),
                 inputs.c_str(), output.empty() ? report_path.c_str() : output.c_str(), report.c_str());
