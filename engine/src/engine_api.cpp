@@ -54,7 +54,7 @@ nlohmann::json parse_params(const char* params_json, const std::string& op_id) {
   if (!params_json || !*params_json) return nlohmann::json::object();
   try {
     return nlohmann::json::parse(params_json);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) { // parse_error, or out_of_range for 1e99999
     fail(DELONE_ERROR_INVALID_ARGUMENT, "parameters of '" + op_id + "' are not valid JSON: " + e.what());
   }
 }

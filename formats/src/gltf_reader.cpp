@@ -423,7 +423,7 @@ void prescan(const std::string& path, bool binary) {
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) { // parse_error, or out_of_range for 1e99999
     // nlohmann's own prefix ("[json.exception.parse_error.101] parse error at ...") is for
     // programmers; the user reads where and what.
     std::string what = e.what();

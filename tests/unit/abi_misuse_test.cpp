@@ -172,6 +172,9 @@ TEST(AbiMisuse, NullEngineOperationAndStrings) {
   EXPECT_EQ(delone_validate_params(e, "measure.quality", "{}", nullptr), DELONE_OK); // validation only
   EXPECT_NE(delone_validate_params(e, "measure.quality", "{\"nope\": 1}", nullptr), DELONE_OK);
   EXPECT_NE(delone_validate_params(e, "measure.quality", "{not json", &normalized), DELONE_OK);
+  // A number beyond a double is a parse error too (nlohmann throws out_of_range for it).
+  expect_invalid(delone_validate_params(e, "measure.quality", "{\"a\": 1e99999}", &normalized),
+                 "are not valid JSON");
   EXPECT_EQ(normalized, nullptr);
   delone_report report = nullptr;
   EXPECT_NE(delone_run(e, nullptr, "{}", &t.m, 1, nullptr, nullptr, &report), DELONE_OK);

@@ -92,7 +92,7 @@ std::vector<BatchJob> from_manifest(const BatchSources& s, const ProducesMesh& p
     nlohmann::json j;
     try {
       j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) { // parse_error, or out_of_range for 1e99999
       throw std::invalid_argument(where() + "not JSON (" + e.what() + ")");
     }
     if (!j.is_object()) throw std::invalid_argument(where() + "expected a JSON object");

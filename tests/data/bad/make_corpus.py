@@ -93,6 +93,7 @@ put("gltf_corrupt_data_uri.gltf", json.dumps({
     "bufferViews": [{"buffer": 0, "byteLength": 48}],
     "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"}],
     "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}]}))
+put("gltf_number_overflow.gltf", '{"asset": {"version": "2.0"}, "accessors": [{"count": 4, "max": [1e99999]}]}')  # fuzz_gltf
 put("gltf_no_meshes.gltf", json.dumps({"asset": {"version": "2.0"}}))
 
 # OBJ
