@@ -31,16 +31,21 @@ void heartbeat(delone_context* ctx) {
   if (ctx->options.progress(ctx->options.user, ctx->last_fraction, ctx->stage.c_str())) ctx->cancelled = true;
 }
 
+bool cancel_requested(delone_context* ctx) {
+  if (ctx->options.job && ctx->options.job->cancelled.load()) ctx->cancelled = true;
+  return ctx->cancelled.load();
+}
+
 int ctx_cancelled(delone_context* ctx) {
   if (!ctx) return 0;
-  if (ctx->options.job && ctx->options.job->cancelled.load()) ctx->cancelled = true;
-  if (!ctx->cancelled.load()) heartbeat(ctx);
+  if (!cancel_requested(ctx)) heartbeat(ctx);
   return ctx->cancelled.load() ? 1 : 0;
 }
 
 int ctx_progress(delone_context* ctx, double fraction, const char* stage) {
   if (!ctx) return 0;
-  if (ctx_cancelled(ctx)) return 1;
+  // No heartbeat here: this call reports the new fraction itself.
+  if (cancel_requested(ctx)) return 1;
   fraction = std::clamp(fraction, 0.0, 1.0);
   if (ctx->time_limit > 0 &&
       std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx->start).count() >
