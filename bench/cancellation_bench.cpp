@@ -4,15 +4,21 @@
 // measuring the time from the cancelling answer to the run's return. Targets: every gap and
 // every latency at most 200 ms. Prints a table; exits 1 if a target is missed.
 //
-//   delone_bench_cancellation MESHES_DIR [target_ms]
+// Then 19 cancels from another thread at evenly spaced moments: the worst latency of those
+// ("timed max") bounds what a user pressing Cancel at any moment waits.
+//
+//   delone_bench_cancellation MESHES_DIR [target_ms [OP,OP,...]]
 #include <delone/delone.hpp>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -39,8 +45,16 @@ Cadence run_whole(const delone::Engine& e, const Case& c, const std::vector<cons
   const auto start = Clock::now();
   auto last = start;
   std::string last_stage = "(start)";
-  const auto r = e.run(c.op, c.params, in, [&](double, const char* stage) {
+  double last_fraction = 0;
+  // DELONE_BENCH_TRACE=ms prints every gap longer than that, with the fractions around it.
+  const char* trace = std::getenv("DELONE_BENCH_TRACE");
+  const double trace_ms = trace ? std::atof(trace) : -1;
+  const auto r = e.run(c.op, c.params, in, [&](double f, const char* stage) {
     const auto now = Clock::now();
+    if (trace_ms >= 0 && ms(now - last) > trace_ms)
+      std::fprintf(stderr, "  gap %.0f ms: %s %.4f -> %s %.4f\n", ms(now - last), last_stage.c_str(), last_fraction,
+                   stage, f);
+    last_fraction = f;
     if (ms(now - last) > out.max_gap_ms) {
       out.max_gap_ms = ms(now - last);
       out.gap_stage = last_stage + " -> " + stage;
@@ -86,6 +100,33 @@ double cancel_latency(const delone::Engine& e, const Case& c, const std::vector<
   return ms(end - asked);
 }
 
+// The worst latency of `count` cancels sent from another thread at evenly spaced moments of a
+// run that takes `total_ms` (the progress-driven cancels above land where an operation
+// reports; these land anywhere, between its polls too). -1 if no run was still going.
+double worst_timed_cancel(const delone::Engine& e, const Case& c, const std::vector<const delone::Mesh*>& in,
+                          double total_ms, int count, double& at_ms) {
+  double worst = -1;
+  for (int k = 1; k <= count; ++k) {
+    const double when = total_ms * k / (count + 1);
+    delone::Job job;
+    std::atomic<bool> sent{false};
+    Clock::time_point asked{};
+    std::thread timer([&] {
+      std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(when));
+      asked = Clock::now();
+      sent = true;
+      job.cancel();
+    });
+    const auto r = e.run(c.op, c.params, in, [](double, const char*) { return false; }, {}, &job);
+    const auto end = Clock::now();
+    timer.join();
+    if (r.status != DELONE_ERROR_CANCELLED || !sent) continue;
+    const double latency = ms(end - asked);
+    if (latency > worst) worst = latency, at_ms = when;
+  }
+  return worst;
+}
+
 // A distance graph of the square (1000 edges between near neighbours, lengths those of a
 // surface in R^5), as bench/voronoi_bench.sh fits.
 std::string square_graph_params() {
@@ -127,11 +168,12 @@ std::string square_graph_params() {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s MESHES_DIR [target_ms]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s MESHES_DIR [target_ms [OP,OP,...]]\n", argv[0]);
     return 2;
   }
   const std::string dir = argv[1];
   const double target = argc > 2 ? std::atof(argv[2]) : 200.0;
+  const std::string only = argc > 3 ? "," + std::string(argv[3]) + "," : "";
   const delone::Engine engine;
   const std::string arm = dir + "/armadillo.off", eleph = dir + "/refined_elephant.off";
   const std::vector<Case> cases = {
@@ -145,9 +187,10 @@ int main(int argc, char** argv) {
       {"voronoi.fit_embedding", square_graph_params(), {}},
   };
   bool ok = true;
-  std::printf("%-22s %9s %10s  %-44s %8s %8s %8s\n", "operation", "run (ms)", "max gap", "where", "cancel10",
-              "cancel50", "cancel90");
+  std::printf("%-22s %9s %10s  %-44s %8s %8s %8s %9s\n", "operation", "run (ms)", "max gap", "where", "cancel10",
+              "cancel50", "cancel90", "timed max");
   for (const Case& c : cases) {
+    if (!only.empty() && only.find("," + c.op + ",") == std::string::npos) continue;
     std::vector<delone::Mesh> meshes;
     for (const auto& p : c.inputs)
       meshes.push_back(delone::Mesh::read(p));
@@ -160,14 +203,18 @@ int main(int argc, char** argv) {
     const double at[3] = {0.1, 0.5, 0.9};
     for (int i = 0; i < 3; ++i)
       lat[i] = cancel_latency(engine, c, in, at[i], stages[i]);
-    std::printf("%-22s %9.0f %10.0f  %-44.44s %8.0f %8.0f %8.0f%s\n", c.op.c_str(), whole.total_ms,
-                whole.max_gap_ms, whole.gap_stage.c_str(), lat[0], lat[1], lat[2],
+    double timed_at = 0;
+    const double timed = worst_timed_cancel(engine, c, in, whole.total_ms, 19, timed_at);
+    std::printf("%-22s %9.0f %10.0f  %-44.44s %8.0f %8.0f %8.0f %9.0f%s\n", c.op.c_str(), whole.total_ms,
+                whole.max_gap_ms, whole.gap_stage.c_str(), lat[0], lat[1], lat[2], timed,
                 whole.status == DELONE_OK
                     ? ""
                     : (" (" + std::string(delone_status_name(whole.status)) + ")").c_str());
     const double worst = std::max({lat[0], lat[1], lat[2]});
-    if (whole.max_gap_ms > target || worst > target || std::min({lat[0], lat[1], lat[2]}) < 0) {
+    if (whole.max_gap_ms > target || worst > target || timed > target ||
+        std::min({lat[0], lat[1], lat[2]}) < 0) {
       ok = false;
+      if (timed > target) std::printf("    timed cancel at %.0f ms: %.0f ms\n", timed_at, timed);
       for (int i = 0; i < 3; ++i)
         if (lat[i] > target || lat[i] < 0)
           std::printf("    cancel at %.0f%%: %.0f ms, in stage '%s'\n", at[i] * 100, lat[i],

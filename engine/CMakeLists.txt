@@ -9,6 +9,7 @@ set(DELONE_ENGINE_SOURCES
   src/mesh_api.cpp
   src/parameter_schema.cpp
   src/plugin_loader.cpp
+  src/progress_pump.cpp
   src/engine_api.cpp
   src/services.cpp
   src/run.cpp

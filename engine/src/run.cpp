@@ -3,11 +3,13 @@
 #include "error_state.hpp"
 #include "mesh_handle.hpp"
 #include "parameter_schema.hpp"
+#include "progress_pump.hpp"
 #include "run_context.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 
 namespace delone {
 Operation& find_operation(const delone_engine_t& engine, const char* id);
@@ -101,7 +103,6 @@ DELONE_API delone_status delone_run(delone_engine engine, const char* op_id, con
       fail(DELONE_ERROR_INVALID_ARGUMENT, "delone_run_options.struct_size too small");
     ctx.engine = engine;
     if (options) ctx.options = *options;
-    ctx.last_report_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(ctx.start.time_since_epoch()).count();
     ctx.stage = "starting";
     op = &find_operation(*engine, op_id);
     params = validate_params(op->schema, parse_params(params_json, op_id), op_id);
@@ -127,9 +128,17 @@ DELONE_API delone_status delone_run(delone_engine engine, const char* op_id, con
     std::unique_lock<std::mutex> serial(op->serial, std::defer_lock);
     if (!(op->desc.flags & DELONE_OP_CONCURRENT)) serial.lock();
     const std::string normalized = params.dump();
-    delone_status s;
+    delone_status s = DELONE_ERROR_INTERNAL;
+    std::exception_ptr thrown;
+    run_pumped(&ctx, [&] {
+      try {
+        s = op->desc.run(&ctx, normalized.c_str(), inputs, input_count, &produced);
+      } catch (...) {
+        thrown = std::current_exception();
+      }
+    });
     try {
-      s = op->desc.run(&ctx, normalized.c_str(), inputs, input_count, &produced);
+      if (thrown) std::rethrow_exception(thrown);
     } catch (const std::bad_alloc&) {
       fail(DELONE_ERROR_OUT_OF_MEMORY,
            "operation '" + std::string(op_id) + "' (plugin '" + op->plugin + "') ran out of memory");

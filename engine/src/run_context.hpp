@@ -7,8 +7,10 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <mutex>
 #include <string>
+#include <vector>
 
 struct delone_job_t {
   std::atomic<int> cancelled{0};
@@ -23,18 +25,25 @@ struct delone_context_t {
   nlohmann::json timings = nlohmann::json::object();
   std::string error;
   delone_status error_status = DELONE_OK;
-  double last_fraction = 0;
   // An operation whose schema has `time_limit` stops at the first progress call past it.
   double time_limit = 0; // seconds; 0: none
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   std::atomic<bool> timed_out{false};
   std::string stage; // the last stage reported, for the time limit's message
-  // When the host last heard of the run (steady-clock nanoseconds): a plugin's cancellation
-  // polls between its progress reports forward the last fraction and stage again once this is
-  // kHeartbeat old, so a host hears from a run at least that often while the plugin polls.
-  std::atomic<int64_t> last_report_ns{0};
+  // Reports on their way to the calling thread (progress_pump.hpp), under `mutex`.
+  struct Event {
+    bool is_log = false;
+    delone_log_level level = DELONE_LOG_INFO;
+    double fraction = 0;
+    std::string text; // the stage, or the log message
+  };
+  bool pumped = false; // set before the operation starts, cleared after it ends
+  bool finished = false;
+  std::vector<Event> events;
+  std::condition_variable wake;
 };
 
+// The longest the host waits to hear from a run with a progress callback.
 inline constexpr std::chrono::milliseconds kHeartbeat{100};
 
 struct delone_report_t {

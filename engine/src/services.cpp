@@ -2,6 +2,7 @@
 #include "engine_handle.hpp"
 #include "error_state.hpp"
 #include "mesh_handle.hpp"
+#include "progress_pump.hpp"
 #include "run_context.hpp"
 #include "surface_oracle.hpp"
 
@@ -15,62 +16,31 @@ struct delone_oracle_t {
 namespace delone {
 namespace {
 
-int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
-// The host's callback with the last fraction and stage, if it has not been called for
-// kHeartbeat; whoever wins the exchange calls it, the other threads go on.
-void heartbeat(delone_context* ctx) {
-  if (!ctx->options.progress) return;
-  const int64_t now = now_ns(), due = std::chrono::nanoseconds(kHeartbeat).count();
-  int64_t last = ctx->last_report_ns.load(std::memory_order_relaxed);
-  if (now - last < due || !ctx->last_report_ns.compare_exchange_strong(last, now)) return;
-  std::lock_guard<std::mutex> lock(ctx->mutex);
-  if (ctx->options.progress(ctx->options.user, ctx->last_fraction, ctx->stage.c_str())) ctx->cancelled = true;
-}
-
+// A host's cancel, or the run's time limit (checked at every poll, not only at reports).
 bool cancel_requested(delone_context* ctx) {
   if (ctx->options.job && ctx->options.job->cancelled.load()) ctx->cancelled = true;
+  if (!ctx->cancelled.load() && ctx->time_limit > 0 &&
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx->start).count() > ctx->time_limit) {
+    ctx->timed_out = true;
+    ctx->cancelled = true;
+  }
   return ctx->cancelled.load();
 }
 
 int ctx_cancelled(delone_context* ctx) {
-  if (!ctx) return 0;
-  if (!cancel_requested(ctx)) heartbeat(ctx);
-  return ctx->cancelled.load() ? 1 : 0;
+  return ctx && cancel_requested(ctx) ? 1 : 0;
 }
 
 int ctx_progress(delone_context* ctx, double fraction, const char* stage) {
   if (!ctx) return 0;
-  // No heartbeat here: this call reports the new fraction itself.
   if (cancel_requested(ctx)) return 1;
-  fraction = std::clamp(fraction, 0.0, 1.0);
-  if (ctx->time_limit > 0 &&
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx->start).count() >
-          ctx->time_limit) {
-    ctx->timed_out = true;
-    ctx->cancelled = true;
-    return 1;
-  }
-  {
-    std::lock_guard<std::mutex> lock(ctx->mutex);
-    ctx->stage = stage ? stage : "";
-  }
-  if (ctx->options.progress) {
-    std::lock_guard<std::mutex> lock(ctx->mutex);
-    ctx->last_fraction = std::max(ctx->last_fraction, fraction);
-    ctx->last_report_ns.store(now_ns(), std::memory_order_relaxed);
-    if (ctx->options.progress(ctx->options.user, fraction, stage ? stage : "")) ctx->cancelled = true;
-  }
+  post_progress(ctx, std::clamp(fraction, 0.0, 1.0), stage);
   return ctx->cancelled.load() ? 1 : 0;
 }
 
 void ctx_log(delone_context* ctx, delone_log_level level, const char* message) {
   if (!ctx || !ctx->options.log || !message) return;
-  std::lock_guard<std::mutex> lock(ctx->mutex);
-  ctx->options.log(ctx->options.user, level, message);
+  post_log(ctx, level, message);
 }
 
 void ctx_stage_time(delone_context* ctx, const char* stage, double seconds) {
