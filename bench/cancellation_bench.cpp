@@ -52,8 +52,8 @@ Cadence run_whole(const delone::Engine& e, const Case& c, const std::vector<cons
   const auto r = e.run(c.op, c.params, in, [&](double f, const char* stage) {
     const auto now = Clock::now();
     if (trace_ms >= 0 && ms(now - last) > trace_ms)
-      std::fprintf(stderr, "  gap %.0f ms: %s %.4f -> %s %.4f\n", ms(now - last), last_stage.c_str(), last_fraction,
-                   stage, f);
+      std::fprintf(stderr, "  gap %.0f ms: %s %.4f -> %s %.4f\n", ms(now - last), last_stage.c_str(),
+                   last_fraction, stage, f);
     last_fraction = f;
     if (ms(now - last) > out.max_gap_ms) {
       out.max_gap_ms = ms(now - last);
@@ -111,17 +111,28 @@ double worst_timed_cancel(const delone::Engine& e, const Case& c, const std::vec
     delone::Job job;
     std::atomic<bool> sent{false};
     Clock::time_point asked{};
+    std::string stage = "(start)", at_cancel;
     std::thread timer([&] {
       std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(when));
       asked = Clock::now();
       sent = true;
       job.cancel();
     });
-    const auto r = e.run(c.op, c.params, in, [](double, const char*) { return false; }, {}, &job);
+    const auto r = e.run(
+        c.op, c.params, in,
+        [&](double, const char* s) {
+          if (sent && at_cancel.empty()) at_cancel = stage;
+          stage = s;
+          return false;
+        },
+        {}, &job);
     const auto end = Clock::now();
     timer.join();
     if (r.status != DELONE_ERROR_CANCELLED || !sent) continue;
     const double latency = ms(end - asked);
+    if (std::getenv("DELONE_BENCH_TRACE"))
+      std::fprintf(stderr, "  timed cancel at %.0f ms (stage %s): %.0f ms\n", when,
+                   at_cancel.empty() ? stage.c_str() : at_cancel.c_str(), latency);
     if (latency > worst) worst = latency, at_ms = when;
   }
   return worst;
@@ -187,8 +198,8 @@ int main(int argc, char** argv) {
       {"voronoi.fit_embedding", square_graph_params(), {}},
   };
   bool ok = true;
-  std::printf("%-22s %9s %10s  %-44s %8s %8s %8s %9s\n", "operation", "run (ms)", "max gap", "where", "cancel10",
-              "cancel50", "cancel90", "timed max");
+  std::printf("%-22s %9s %10s  %-44s %8s %8s %8s %9s\n", "operation", "run (ms)", "max gap", "where",
+              "cancel10", "cancel50", "cancel90", "timed max");
   for (const Case& c : cases) {
     if (!only.empty() && only.find("," + c.op + ",") == std::string::npos) continue;
     std::vector<delone::Mesh> meshes;

@@ -37,6 +37,8 @@ struct delone_context_t {
     double fraction = 0;
     std::string text; // the stage, or the log message
   };
+  std::atomic<int64_t> last_poll_ns{0}; // for DELONE_TRACE_POLLS
+  double trace_fraction = 0;
   bool pumped = false; // set before the operation starts, cleared after it ends
   bool finished = false;
   std::vector<Event> events;

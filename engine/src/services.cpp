@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 
 struct delone_oracle_t {
   std::shared_ptr<delone::SurfaceOracle> oracle;
@@ -16,11 +18,37 @@ struct delone_oracle_t {
 namespace delone {
 namespace {
 
+// DELONE_TRACE_POLLS=ms (for plugin authors): every stretch longer than that in which the
+// operation neither reported nor polled is printed to stderr with its stage, since such a
+// stretch is how long a cancel can wait.
+void trace_poll(delone_context* ctx, double fraction = -1) {
+  static const double threshold_ms = [] {
+    const char* v = std::getenv("DELONE_TRACE_POLLS");
+    return v ? std::atof(v) : -1.0;
+  }();
+  if (threshold_ms < 0) return;
+  const int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                          std::chrono::steady_clock::now().time_since_epoch())
+                          .count();
+  const int64_t last = ctx->last_poll_ns.exchange(now);
+  const double prev = ctx->trace_fraction;
+  if (fraction >= 0) ctx->trace_fraction = fraction;
+  if (last == 0) return;
+  if (double(now - last) / 1e6 > threshold_ms) {
+    std::lock_guard<std::mutex> lock(ctx->mutex);
+    std::fprintf(stderr, "delone: %.0f ms without a poll, until stage '%s' %.5f (%.5f) %.3f s into the run\n",
+                 double(now - last) / 1e6, ctx->stage.c_str(), prev, fraction,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx->start).count());
+  }
+}
+
 // A host's cancel, or the run's time limit (checked at every poll, not only at reports).
-bool cancel_requested(delone_context* ctx) {
+bool cancel_requested(delone_context* ctx, double fraction = -1) {
+  trace_poll(ctx, fraction);
   if (ctx->options.job && ctx->options.job->cancelled.load()) ctx->cancelled = true;
   if (!ctx->cancelled.load() && ctx->time_limit > 0 &&
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx->start).count() > ctx->time_limit) {
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx->start).count() >
+          ctx->time_limit) {
     ctx->timed_out = true;
     ctx->cancelled = true;
   }
@@ -33,7 +61,7 @@ int ctx_cancelled(delone_context* ctx) {
 
 int ctx_progress(delone_context* ctx, double fraction, const char* stage) {
   if (!ctx) return 0;
-  if (cancel_requested(ctx)) return 1;
+  if (cancel_requested(ctx, fraction)) return 1;
   post_progress(ctx, std::clamp(fraction, 0.0, 1.0), stage);
   return ctx->cancelled.load() ? 1 : 0;
 }

@@ -216,7 +216,9 @@ DELONE_API void delone_job_cancel(delone_job job); /* async-signal-safe */
 DELONE_API int delone_job_cancelled(delone_job job);
 DELONE_API void delone_job_destroy(delone_job job);
 
-/* Called on the running thread. Return non-zero to cancel. `stage` names the stage. */
+/* Called on the thread that called delone_run (the operation itself runs on another while a
+ * host callback is set), at least every 100 ms until the run returns. Return non-zero to
+ * cancel. `stage` names the stage. */
 typedef int (*delone_progress_fn)(void* user, double fraction, const char* stage);
 
 typedef enum delone_log_level {
@@ -225,6 +227,7 @@ typedef enum delone_log_level {
   DELONE_LOG_WARNING = 2,
   DELONE_LOG_ERROR = 3
 } delone_log_level;
+/* Called on the thread that called delone_run too, in order with the progress calls. */
 typedef void (*delone_log_fn)(void* user, delone_log_level level, const char* message);
 
 typedef struct delone_run_options {

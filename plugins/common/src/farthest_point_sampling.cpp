@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
+#include <thread>
 
 namespace delone {
 namespace {
@@ -21,16 +22,20 @@ MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<Metric
   const size_t n = mesh.vertex_count(), nt = mesh.triangle_count();
   // Mesh edges only: shortcuts across faces would shorten paths but let a cell jump over its
   // neighbour's vertices, making pieces the dual cannot see.
-  std::vector<std::pair<uint64_t, uint32_t>> half(3 * nt); // edge, apex
-  for (size_t t = 0; t < nt; ++t)
+  std::vector<std::pair<uint64_t, uint32_t>> half; // edge, apex
+  fresh_resize(half, 3 * nt, progress, 0);
+  for (size_t t = 0; t < nt; ++t) {
     for (int j = 0; j < 3; ++j)
       half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
                          mesh.triangles[3 * t + (j + 2) % 3]};
-  sort_edge_pairs(half, n);
+    tick(progress, t, 0);
+  }
+  sort_edge_pairs(half, n, progress, 0.2);
   if (progress) progress(0.4);
   std::vector<std::pair<uint64_t, uint8_t>> edges; // key, bit 0: constrained, bit 1: boundary
   edges.reserve(2 * half.size());
-  for (size_t i = 0; i < half.size();) {
+  for (size_t i = 0, step = 0; i < half.size(); ++step) {
+    tick(progress, step, 0.4);
     size_t j = i;
     while (j < half.size() && half[j].first == half[i].first)
       ++j;
@@ -50,9 +55,10 @@ MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<Metric
   if (progress) progress(0.7);
   MetricGraph g;
   g.offset.assign(n + 1, 0);
-  for (const auto& [e, kind] : edges) {
-    ++g.offset[(e >> 32) + 1];
-    ++g.offset[(e & 0xffffffffu) + 1];
+  for (size_t i = 0; i < edges.size(); ++i) {
+    ++g.offset[(edges[i].first >> 32) + 1];
+    ++g.offset[(edges[i].first & 0xffffffffu) + 1];
+    tick(progress, i, 0.7);
   }
   for (size_t i = 0; i < n; ++i)
     g.offset[i + 1] += g.offset[i];
@@ -72,6 +78,7 @@ MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<Metric
     g.edge_boundary[fill[a]++] = boundary;
     g.target[fill[b]] = a, g.weight[fill[b]] = w, g.edge_constrained[fill[b]] = c,
     g.edge_boundary[fill[b]++] = boundary;
+    tick(progress, i, 0.8);
   }
   return g;
 }
@@ -91,8 +98,9 @@ bool walkable(const MetricGraph& g, uint32_t e) {
 // edges to vertices keep(w) accepts, handing the cell on.
 template <class Keep>
 void settle(const MetricGraph& g, RadixHeap& queue, std::vector<double>& dist, std::vector<uint32_t>& owner,
-            Keep keep) {
-  while (!queue.empty()) {
+            Keep keep, const std::function<void()>& poll = {}) {
+  for (size_t step = 0; !queue.empty(); ++step) {
+    if (poll && (step & kTickMask) == kTickMask) poll();
     const auto [d, u] = queue.pop();
     if (d > dist[u]) continue;
     for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e) {
@@ -149,7 +157,9 @@ size_t FarthestPointSampler::insert(uint32_t v) {
       std::push_heap(far_.begin(), far_.end());
     }
   };
-  for (uint32_t u : settled_) {
+  for (size_t i = 0; i < settled_.size(); ++i) {
+    const uint32_t u = settled_[i];
+    if (poll_ && (i & kTickMask) == kTickMask) poll_();
     offer(u);
     for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e)
       if (owner_[g_.target[e]] != site) offer(g_.target[e]);
@@ -171,6 +181,11 @@ void FarthestPointSampler::reset(const std::vector<uint32_t>& sites) {
   // within a half is either already there or relaxed again. (The Lloyd step's full reset on
   // 1M triangles: the smoothing stage 0.31 -> 0.20 s.)
   const uint32_t n = uint32_t(dist_.size()), cut = n / 2;
+  // The poll may be called on this thread only: the half this thread settles polls.
+  const std::thread::id caller = std::this_thread::get_id();
+  const std::function<void()> poll_here = [&] {
+    if (poll_ && std::this_thread::get_id() == caller) poll_();
+  };
   auto half = [&](uint32_t lo, uint32_t hi) {
     RadixHeap queue;
     // Pushed last first: the first site comes out first among the zero keys.
@@ -180,11 +195,14 @@ void FarthestPointSampler::reset(const std::vector<uint32_t>& sites) {
         owner_[sites[s]] = s;
         queue.push(0.0, sites[s]);
       }
-    settle(g_, queue, dist_, owner_, [&](uint32_t w) { return w >= lo && w < hi; });
+    settle(
+        g_, queue, dist_, owner_, [&](uint32_t w) { return w >= lo && w < hi; }, poll_here);
   };
   tbb::parallel_invoke([&] { half(0, cut); }, [&] { half(cut, n); });
+  if (poll_) poll_();
   queue_.clear();
   for (uint32_t u = 0; u < n; ++u) {
+    if (poll_ && (u & kTickMask) == kTickMask) poll_();
     if (dist_[u] == kInf) continue;
     for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e) {
       const uint32_t w = g_.target[e];
@@ -197,7 +215,7 @@ void FarthestPointSampler::reset(const std::vector<uint32_t>& sites) {
       }
     }
   }
-  settle(g_, queue_, dist_, owner_, every_vertex);
+  settle(g_, queue_, dist_, owner_, every_vertex, poll_);
   rebuild_heap();
 }
 
@@ -236,8 +254,10 @@ bool FarthestPointSampler::local_max(uint32_t u) const { // among the candidates
 void FarthestPointSampler::rebuild_heap() {
   // The local maxima only: after a reset a few per cell, not every vertex to be popped stale.
   far_.clear();
-  for (uint32_t i = 0; i < dist_.size(); ++i)
+  for (uint32_t i = 0; i < dist_.size(); ++i) {
     if ((!mask_ || (*mask_)[i]) && local_max(i)) far_.push_back({dist_[i], i});
+    if (poll_ && (i & kTickMask) == kTickMask) poll_();
+  }
   std::make_heap(far_.begin(), far_.end());
 }
 
@@ -249,56 +269,60 @@ void FarthestPointSampler::set_candidates(const std::vector<uint8_t>* mask) {
 uint32_t FarthestPointSampler::farthest() {
   if (dist_.empty()) return 0;
   // Unreached vertices (another component, a constraint curve without a site) come first.
-  for (;;) {
+  for (size_t step = 0;; ++step) {
     if (far_.empty()) return 0; // no candidate at all
     const auto [d, u] = far_.front();
     if (d == dist_[u]) return u;
+    if (poll_ && (step & kTickMask) == kTickMask) poll_(); // after an insertion swept most of the graph
     std::pop_heap(far_.begin(), far_.end());
     far_.pop_back();
   }
 }
 
-std::vector<double> nearest_site_distances(const MetricGraph& g, const std::vector<uint32_t>& sites) {
+std::vector<double> nearest_site_distances(const MetricGraph& g, const std::vector<uint32_t>& sites,
+                                           const ProgressFn& poll) {
   const size_t n = g.vertex_count();
   std::vector<int32_t> site_of(n, -1);
   for (size_t s = 0; s < sites.size(); ++s)
     site_of[sites[s]] = int32_t(s);
   std::vector<double> result(sites.size(), kInf);
   tbb::enumerable_thread_specific<std::vector<double>> scratch;
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, sites.size(), 64),
-                    [&](const tbb::blocked_range<size_t>& r) {
-                      // One distance array per thread, reset sparsely after each site.
-                      std::vector<double>& dist = scratch.local();
-                      if (dist.size() != n) dist.assign(n, kInf);
-                      RadixHeap queue;
-                      for (size_t s = r.begin(); s != r.end(); ++s) {
-                        queue.clear();
-                        std::vector<uint32_t> seen;
-                        dist[sites[s]] = 0;
-                        seen.push_back(sites[s]);
-                        queue.push(0.0, sites[s]);
-                        while (!queue.empty()) {
-                          const auto [d, u] = queue.pop();
-                          if (d > dist[u]) continue;
-                          if (site_of[u] >= 0 && size_t(site_of[u]) != s) {
-                            result[s] = d;
-                            break;
-                          }
-                          for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e) {
-                            const uint32_t w = g.target[e];
-                            if (!walkable(g, e)) continue;
-                            const double nd = d + g.weight[e];
-                            if (nd < dist[w]) {
-                              if (dist[w] == kInf) seen.push_back(w);
-                              dist[w] = nd;
-                              queue.push(nd, w);
-                            }
-                          }
-                        }
-                        for (uint32_t u : seen)
-                          dist[u] = kInf;
-                      }
-                    });
+  parallel_for_polled(
+      sites.size(), 64, poll, 0,
+      [&](const tbb::blocked_range<size_t>& r) {
+        // One distance array per thread, reset sparsely after each site.
+        std::vector<double>& dist = scratch.local();
+        if (dist.size() != n) dist.assign(n, kInf);
+        RadixHeap queue;
+        for (size_t s = r.begin(); s != r.end(); ++s) {
+          queue.clear();
+          std::vector<uint32_t> seen;
+          dist[sites[s]] = 0;
+          seen.push_back(sites[s]);
+          queue.push(0.0, sites[s]);
+          while (!queue.empty()) {
+            const auto [d, u] = queue.pop();
+            if (d > dist[u]) continue;
+            if (site_of[u] >= 0 && size_t(site_of[u]) != s) {
+              result[s] = d;
+              break;
+            }
+            for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e) {
+              const uint32_t w = g.target[e];
+              if (!walkable(g, e)) continue;
+              const double nd = d + g.weight[e];
+              if (nd < dist[w]) {
+                if (dist[w] == kInf) seen.push_back(w);
+                dist[w] = nd;
+                queue.push(nd, w);
+              }
+            }
+          }
+          for (uint32_t u : seen)
+            dist[u] = kInf;
+        }
+      },
+      1024);
   return result;
 }
 

@@ -68,8 +68,9 @@ namespace {
 // Renumbers the fine vertices in Morton order: the refinement appends midpoints far (in
 // memory) from their neighbours, and the graph walks that follow (Dijkstra, cells, the dual)
 // then miss the cache on most steps (1M-triangle inputs: a quarter faster in this order).
-void reorder_spatially(FineSurface& fine) {
+void reorder_spatially(FineSurface& fine, const ProgressFn& poll) {
   const std::vector<uint32_t> order = morton_order(fine.mesh.positions);
+  if (poll) poll(1);
   std::vector<uint32_t> index(order.size());
   for (uint32_t i = 0; i < order.size(); ++i)
     index[order[i]] = i;
@@ -78,11 +79,14 @@ void reorder_spatially(FineSurface& fine) {
   for (uint32_t i = 0; i < order.size(); ++i) {
     std::copy_n(fine.mesh.positions.begin() + 3 * order[i], 3, positions.begin() + 3 * i);
     metric[i] = fine.metric[order[i]];
+    tick(poll, i, 1);
   }
   fine.mesh.positions.swap(positions);
   fine.metric.swap(metric);
-  for (uint32_t& v : fine.mesh.triangles)
-    v = index[v];
+  for (size_t i = 0; i < fine.mesh.triangles.size(); ++i) {
+    fine.mesh.triangles[i] = index[fine.mesh.triangles[i]];
+    tick(poll, i, 1);
+  }
   for (uint64_t& e : fine.constrained)
     e = edge_key(index[uint32_t(e >> 32)], index[uint32_t(e & 0xffffffffu)]);
   std::sort(fine.constrained.begin(), fine.constrained.end());
@@ -125,7 +129,7 @@ void finish_fine_surface(FineSurface& fine, const SurfaceMesh& input,
   fine.resolution = o.resolution > 0 ? o.resolution : (dense_input(fine.mesh.vertex_count(), target) ? 2 : 3);
   fine.refinement = refine_to_metric(fine.mesh, fine.metric, fine.constrained, eps / fine.resolution,
                                      o.max_samples, [&](double f) { stage("sampling", f); });
-  reorder_spatially(fine);
+  reorder_spatially(fine, [&](double f) { stage("sampling", f); });
 }
 
 } // namespace

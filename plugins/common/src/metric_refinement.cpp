@@ -22,7 +22,7 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
   };
   // The buffers live across passes: fresh ones per pass spent most of the refinement in
   // page faults on large inputs.
-  std::vector<std::pair<uint64_t, uint32_t>> half;
+  std::vector<std::pair<uint64_t, uint32_t>> half, sort_buffer;
   std::vector<uint32_t> slot_edge, start, work, mid, out;
   std::vector<uint64_t> keys, fixed_next;
   std::vector<uint8_t> split, longest;
@@ -31,27 +31,30 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
   half.reserve(6 * mesh.triangle_count()); // refinements here about double the triangles
   for (int pass = 0; pass < 64; ++pass) {
     const size_t nt = mesh.triangle_count();
+    // Serial loops poll with the pass's fraction so far.
+    auto at = [&](double part) { return std::min(1.0, (double(pass) + part) / 8); };
     // Edges of this pass, numbered through a sort: slot_edge[3 t + j] is the edge from corner j.
-    half.resize(3 * nt);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, nt, 4096), [&](const tbb::blocked_range<size_t>& range) {
+    fresh_resize(half, 3 * nt, progress, at(0));
+    parallel_for_polled(nt, 4096, progress, at(0), [&](const tbb::blocked_range<size_t>& range) {
       for (size_t t = range.begin(); t != range.end(); ++t)
         for (int j = 0; j < 3; ++j)
           half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
                              uint32_t(3 * t + j)};
     });
-    sort_edge_pairs(half, mesh.vertex_count());
+    sort_edge_pairs(half, mesh.vertex_count(), progress, at(0.1), &sort_buffer);
     // A pass over a large mesh takes about a second: its steps report too.
-    if (progress) progress(std::min(1.0, (double(pass) + 0.3) / 8));
-    slot_edge.resize(3 * nt);
+    if (progress) progress(at(0.3));
+    fresh_resize(slot_edge, 3 * nt, progress, at(0.3));
     keys.clear();
     for (size_t i = 0; i < half.size(); ++i) {
       if (i == 0 || half[i].first != half[i - 1].first) keys.push_back(half[i].first);
       slot_edge[half[i].second] = uint32_t(keys.size() - 1);
+      tick(progress, i, at(0.3));
     }
     const size_t ne = keys.size();
     split.assign(ne, 0);
     edge_length.resize(ne);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, ne, 4096), [&](const tbb::blocked_range<size_t>& range) {
+    parallel_for_polled(ne, 4096, progress, at(0.3), [&](const tbb::blocked_range<size_t>& range) {
       for (size_t e = range.begin(); e != range.end(); ++e) {
         edge_length[e] = length(uint32_t(keys[e] >> 32), uint32_t(keys[e] & 0xffffffffu));
         split[e] = edge_length[e] > max_length;
@@ -71,17 +74,23 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
         const double l = euclid2(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]);
         if (l > bl) bl = l, longest[t] = uint8_t(j);
       }
+      tick(progress, t, at(0.4));
     }
     start.assign(ne + 1, 0); // edge e's slots: half[start[e] .. start[e + 1])
-    for (size_t i = 0; i < half.size(); ++i)
+    for (size_t i = 0; i < half.size(); ++i) {
       ++start[slot_edge[half[i].second] + 1];
+      tick(progress, i, at(0.4));
+    }
     for (size_t e = 0; e < ne; ++e)
       start[e + 1] += start[e];
     work.clear();
-    for (size_t t = 0; t < nt; ++t)
+    for (size_t t = 0; t < nt; ++t) {
       if (split[slot_edge[3 * t]] || split[slot_edge[3 * t + 1]] || split[slot_edge[3 * t + 2]])
         work.push_back(uint32_t(t));
-    while (!work.empty()) {
+      tick(progress, t, at(0.5));
+    }
+    for (size_t step = 0; !work.empty(); ++step) {
+      tick(progress, step, at(0.5));
       const uint32_t t = work.back();
       work.pop_back();
       const uint32_t e = slot_edge[3 * t + longest[t]];
@@ -94,7 +103,7 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
       r.limited = true;
       break;
     }
-    if (progress) progress(std::min(1.0, (double(pass) + 0.6) / 8));
+    if (progress) progress(at(0.6));
     // Midpoints in edge order (sorted keys: deterministic).
     mesh.positions.reserve(mesh.positions.size() + 3 * marked);
     metric.reserve(metric.size() + marked);
@@ -102,6 +111,7 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
     fixed_next.clear();
     fixed_next.reserve(constrained.size() + marked);
     for (size_t e = 0; e < ne; ++e) {
+      tick(progress, e, at(0.6));
       const bool c = std::binary_search(constrained.begin(), constrained.end(), keys[e]);
       const uint32_t a = uint32_t(keys[e] >> 32), b = uint32_t(keys[e] & 0xffffffffu);
       if (!split[e]) {
@@ -128,12 +138,13 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
     double kept = 0;
     for (size_t e = 0; e < ne; ++e)
       if (!split[e]) kept = std::max(kept, edge_length[e]);
-    if (progress) progress(std::min(1.0, (double(pass) + 0.8) / 8));
+    if (progress) progress(at(0.8));
     out.clear();
     out.reserve(mesh.triangles.size() * 2);
     fresh.clear();
     auto emit = [&](uint32_t a, uint32_t b, uint32_t c) { out.insert(out.end(), {a, b, c}); };
     for (size_t t = 0; t < nt; ++t) {
+      tick(progress, t, at(0.8));
       const uint32_t* v = &mesh.triangles[3 * t];
       const uint32_t* e = &slot_edge[3 * t];
       if (!split[e[0]] && !split[e[1]] && !split[e[2]]) {
@@ -166,16 +177,21 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
     if (progress) progress(std::min(1.0, double(pass + 1) / 8));
     // Only the new triangles' edges can still be too long: when none is, no further pass
     // (which would sort every edge again only to find nothing to split).
-    const double made = tbb::parallel_reduce(
-        tbb::blocked_range<size_t>(0, fresh.size(), 4096), 0.0,
-        [&](const tbb::blocked_range<size_t>& range, double m) {
-          for (size_t i = range.begin(); i != range.end(); ++i)
-            for (int j = 0; j < 3; ++j)
-              m = std::max(
-                  m, length(mesh.triangles[3 * fresh[i] + j], mesh.triangles[3 * fresh[i] + (j + 1) % 3]));
-          return m;
-        },
-        [](double a, double b) { return std::max(a, b); });
+    double made = 0;
+    for (size_t lo = 0; lo < fresh.size(); lo += kTickMask + 1) {
+      made = std::max(
+          made, tbb::parallel_reduce(
+                    tbb::blocked_range<size_t>(lo, std::min(fresh.size(), lo + kTickMask + 1), 4096), 0.0,
+                    [&](const tbb::blocked_range<size_t>& range, double m) {
+                      for (size_t i = range.begin(); i != range.end(); ++i)
+                        for (int j = 0; j < 3; ++j)
+                          m = std::max(m, length(mesh.triangles[3 * fresh[i] + j],
+                                                 mesh.triangles[3 * fresh[i] + (j + 1) % 3]));
+                      return m;
+                    },
+                    [](double a, double b) { return std::max(a, b); }));
+      if (progress) progress(at(1));
+    }
     if (made <= max_length) {
       r.longest = std::max(kept, made);
       return r;

@@ -19,43 +19,48 @@ void flip(std::vector<double>& n, size_t i) {
 
 } // namespace
 
-OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const NeighborGraph& graph,
-                                      std::vector<double>& normals, const double* viewpoint,
-                                      const ProgressFn& progress) {
-  const size_t n = xyz.size() / 3;
-  OrientationSummary s;
-  // Hoppe's Riemannian graph needs only the nearest few neighbours; more edges cost time
-  // and add long jumps across thin parts.
-  const size_t kk = std::min<size_t>(graph.k, 16);
-  // Undirected adjacency: the k-NN relation is not symmetric, and a point that is only in
-  // others' lists must still be reached.
-  std::vector<uint32_t> degree(n + 1, 0);
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = 1; j < std::min(kk, graph.count(i)); ++j) {
-      const uint32_t o = graph.row(i)[j];
-      if (o == i) continue;
-      ++degree[i + 1];
-      ++degree[o + 1];
-    }
-  for (size_t i = 0; i < n; ++i)
-    degree[i + 1] += degree[i];
-  std::vector<uint32_t> adj(degree[n]);
-  {
-    std::vector<uint32_t> fill(degree.begin(), degree.end() - 1);
-    for (size_t i = 0; i < n; ++i)
-      for (size_t j = 1; j < std::min(kk, graph.count(i)); ++j) {
-        const uint32_t o = graph.row(i)[j];
-        if (o == i) continue;
-        adj[fill[i]++] = o;
-        adj[fill[o]++] = uint32_t(i);
-      }
-  }
-  if (progress) progress(0.2);
+namespace {
 
-  // Seeds: components in order of their highest point, found by scanning points by z. An
-  // outlier above the surface must not be the seed (its normal is noise and would flip the
-  // whole component), so points far from the measure (more than twice the median distance
-  // to their neighbours) are tried as seeds only after every other point.
+// The MST's graph: each point's first neighbours (up to 16, the point itself left out) and the
+// points that have it among theirs. The forward edges are read from the neighbour rows; only
+// the reverse ones are stored (half the memory of a symmetric copy: 300 MB at 5M points).
+struct Adjacency {
+  const NeighborGraph& graph;
+  size_t kk;
+  std::vector<uint32_t> start, from; // reverse edges of i: from[start[i] .. start[i + 1]), by source
+
+  // In the order a symmetric table filled by ascending source holds them: reverse edges from
+  // smaller sources, the point's own row, then reverse edges from larger sources.
+  template <class F> void for_each(uint32_t i, F&& f) const {
+    uint32_t e = start[i];
+    for (; e < start[i + 1] && from[e] < i; ++e)
+      f(from[e]);
+    const uint32_t* row = graph.row(i);
+    for (size_t j = 1; j < std::min(kk, graph.count(i)); ++j)
+      if (row[j] != i) f(row[j]);
+    for (; e < start[i + 1]; ++e)
+      f(from[e]);
+  }
+};
+
+Adjacency reverse_adjacency(const NeighborGraph& graph, size_t n) {
+  Adjacency a{graph, std::min<size_t>(graph.k, 16), std::vector<uint32_t>(n + 1, 0), {}};
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 1; j < std::min(a.kk, graph.count(i)); ++j)
+      if (const uint32_t o = graph.row(i)[j]; o != i) ++a.start[o + 1];
+  for (size_t i = 0; i < n; ++i)
+    a.start[i + 1] += a.start[i];
+  a.from.resize(a.start[n]);
+  std::vector<uint32_t> fill(a.start.begin(), a.start.end() - 1);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 1; j < std::min(a.kk, graph.count(i)); ++j)
+      if (const uint32_t o = graph.row(i)[j]; o != i) a.from[fill[o]++] = uint32_t(i);
+  return a;
+}
+
+// Sum of each point's squared neighbour distances (a distance to the measure, squared and
+// scaled by k): outliers are far from theirs.
+std::vector<double> squared_distance_sums(const NeighborGraph& graph, size_t n) {
   std::vector<double> dtm(n, 0.0);
   for (size_t i = 0; i < n; ++i) {
     double sum = 0;
@@ -63,6 +68,18 @@ OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const Neig
       sum += graph.d2[i * graph.k + j];
     dtm[i] = sum;
   }
+  return dtm;
+}
+
+OrientationSummary orient(const std::vector<double>& xyz, NeighborGraph& graph, bool release_distances,
+                          std::vector<double>& normals, const double* viewpoint, const ProgressFn& progress) {
+  const size_t n = xyz.size() / 3;
+  OrientationSummary s;
+  std::vector<double> dtm = squared_distance_sums(graph, n);
+  if (release_distances) graph.d2 = std::vector<float>();
+  const Adjacency adjacency = reverse_adjacency(graph, n);
+  if (progress) progress(0.2);
+
   std::vector<double> sorted_dtm = dtm;
   std::nth_element(sorted_dtm.begin(), sorted_dtm.begin() + n / 2, sorted_dtm.end());
   const double far = n ? 4.0 * sorted_dtm[n / 2] : 0.0; // squared: twice the RMS distance
@@ -102,15 +119,14 @@ OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const Neig
     size_t size = 1;
     members.push_back(seed);
     auto push_neighbours = [&](uint32_t i) {
-      for (uint32_t e = degree[i]; e < degree[i + 1]; ++e) {
-        const uint32_t o = adj[e];
-        if (visited[o] || !has_normal(normals, o)) continue;
+      adjacency.for_each(i, [&](uint32_t o) {
+        if (visited[o] || !has_normal(normals, o)) return;
         const double w = 1.0 - std::abs(dot3(&normals[3 * i], &normals[3 * o]));
         const int b = std::clamp(int(w * (kBuckets - 1) + 0.5), 0, kBuckets - 1);
         buckets[b].push_back((uint64_t(i) << 32) | o);
         lowest = std::min(lowest, b);
         ++queued;
-      }
+      });
     };
     push_neighbours(seed);
     while (queued) {
@@ -153,6 +169,21 @@ OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const Neig
   for (size_t i = 0; i < n; ++i)
     if (!visited[i]) ++s.unoriented;
   return s;
+}
+
+} // namespace
+
+OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const NeighborGraph& graph,
+                                      std::vector<double>& normals, const double* viewpoint,
+                                      const ProgressFn& progress) {
+  // Not released: const_cast only to share the body with the consuming overload.
+  return orient(xyz, const_cast<NeighborGraph&>(graph), false, normals, viewpoint, progress);
+}
+
+OrientationSummary orient_normals_mst(const std::vector<double>& xyz, NeighborGraph&& graph,
+                                      std::vector<double>& normals, const double* viewpoint,
+                                      const ProgressFn& progress) {
+  return orient(xyz, graph, true, normals, viewpoint, progress);
 }
 
 OrientationSummary orient_towards(const std::vector<double>& xyz, std::vector<double>& normals,

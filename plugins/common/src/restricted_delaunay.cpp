@@ -649,6 +649,10 @@ public:
       evaluate(all);
     }
     size_t since_report = 0;
+    double reported = 0; // the last fraction sent: repeated as a poll after the refinement
+    const auto poll = [&] {
+      if (progress) progress(reported);
+    };
     // Bad facets are refined worst first, strictly: after each insertion the new cells' facets
     // are evaluated and queued before the next pop. Batches of the worst 16-128 facets, their
     // new facets evaluated together in parallel, were no faster on 2 cores (within the
@@ -673,7 +677,8 @@ public:
         evaluate_created();
         if (progress && ++since_report == 250) {
           since_report = 0;
-          progress(std::min(0.95, double(dt_.number_of_vertices()) / double(criteria_.max_points)));
+          reported = std::min(0.95, double(dt_.number_of_vertices()) / double(criteria_.max_points));
+          progress(reported);
         }
       }
     };
@@ -690,6 +695,7 @@ public:
     bool facets_current = false;  // the last round inserted nothing: its facets are the output's
     bool manifold_done = !criteria_.manifold;
     for (int round = 0; criteria_.manifold && r.converged && round < 200; ++round) {
+      poll();
       if (r.manifold_steps > before_manifold) {
         r.converged = false;
         break;
@@ -768,6 +774,7 @@ public:
       size_t added = 0;
       begin_batch();
       for (size_t m = 0; m < chosen.size(); ++m) {
+        if ((m & 63) == 63) poll();
         Ch c;
         int i, j, k;
         if (!dt_.is_facet(triples[m][0], triples[m][1], triples[m][2], c, i, j, k)) continue;
@@ -787,10 +794,14 @@ public:
 
     // The output: restricted facets, oriented so the normal points to the outer side.
     r.min_angle = 180;
+    poll();
     if (!facets_current) facets = restricted_facets();
+    poll();
     for (auto v = dt_.finite_vertices_begin(); v != dt_.finite_vertices_end(); ++v)
       v->info() = UINT32_MAX;
-    for (const uint32_t id : facets) {
+    for (size_t n = 0; n < facets.size(); ++n) {
+      const uint32_t id = facets[n];
+      if ((n & 0x3FFF) == 0x3FFF) poll();
       const FacetEval& e = evals_[id];
       const Dt::Facet f = facet(id);
       uint32_t ids[3];
@@ -813,6 +824,7 @@ public:
       if (badness(e) > 1 + 1e-12) ++r.bad_facets;
     }
     if (r.bad_facets > 0) r.converged = false;
+    poll();
     orient_outward(r.mesh, facets);
     r.points = dt_.number_of_vertices();
     r.curve_samples = curve_samples_;

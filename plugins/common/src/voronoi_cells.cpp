@@ -113,7 +113,7 @@ std::vector<uint32_t> labelle_shewchuk_cells(const SurfaceMesh& mesh, const std:
 
 void refine_cell_boundaries(SurfaceMesh& mesh, std::vector<double>& data, size_t k,
                             std::vector<CellLabel>& labels, const CellQuery& label_of, int rounds,
-                            double shortest) {
+                            double shortest, const ProgressFn& poll) {
   auto length = [&](uint32_t a, uint32_t b) {
     double s = 0;
     for (size_t c = 0; c < k; ++c)
@@ -126,6 +126,7 @@ void refine_cell_boundaries(SurfaceMesh& mesh, std::vector<double>& data, size_t
     const size_t nt = mesh.triangle_count();
     for (size_t t = 0; t < nt; ++t)
       for (int j = 0; j < 3; ++j) {
+        if (j == 0) tick(poll, t, 0);
         const uint32_t a = mesh.triangles[3 * t + j], b = mesh.triangles[3 * t + (j + 1) % 3];
         if (labels[a].site == labels[b].site) continue;
         if (shortest > 0 && length(a, b) <= shortest) continue;
@@ -144,15 +145,21 @@ void refine_cell_boundaries(SurfaceMesh& mesh, std::vector<double>& data, size_t
     labels.resize(first + keys.size());
     for (size_t i = 0; i < keys.size(); ++i)
       mid[keys[i]] = uint32_t(first + i);
-    tbb::parallel_for(size_t(0), keys.size(), [&](size_t i) {
-      const uint32_t a = uint32_t(keys[i] >> 32), b = uint32_t(keys[i] & 0xffffffffu);
-      const size_t m = first + i;
-      for (int c = 0; c < 3; ++c)
-        mesh.positions[3 * m + c] = 0.5 * (mesh.positions[3 * a + c] + mesh.positions[3 * b + c]);
-      for (size_t c = 0; c < k; ++c)
-        data[k * m + c] = 0.5 * (data[k * a + c] + data[k * b + c]);
-      labels[m] = label_of(data.data() + k * m);
-    });
+    // Labels are nearest-site queries (microseconds each): a poll every 2048.
+    parallel_for_polled(
+        keys.size(), 16, poll, 0,
+        [&](const tbb::blocked_range<size_t>& r) {
+          for (size_t i = r.begin(); i != r.end(); ++i) {
+            const uint32_t a = uint32_t(keys[i] >> 32), b = uint32_t(keys[i] & 0xffffffffu);
+            const size_t m = first + i;
+            for (int c = 0; c < 3; ++c)
+              mesh.positions[3 * m + c] = 0.5 * (mesh.positions[3 * a + c] + mesh.positions[3 * b + c]);
+            for (size_t c = 0; c < k; ++c)
+              data[k * m + c] = 0.5 * (data[k * a + c] + data[k * b + c]);
+            labels[m] = label_of(data.data() + k * m);
+          }
+        },
+        2048);
     auto split = [&](uint32_t a, uint32_t b) {
       const uint64_t key = a < b ? (uint64_t(a) << 32 | b) : (uint64_t(b) << 32 | a);
       const auto it = mid.find(key);
@@ -161,6 +168,7 @@ void refine_cell_boundaries(SurfaceMesh& mesh, std::vector<double>& data, size_t
     std::vector<uint32_t> out;
     out.reserve(mesh.triangles.size() * 2);
     for (size_t t = 0; t < nt; ++t) {
+      tick(poll, t, 0);
       const uint32_t v[3] = {mesh.triangles[3 * t], mesh.triangles[3 * t + 1], mesh.triangles[3 * t + 2]};
       const uint32_t m[3] = {split(v[0], v[1]), split(v[1], v[2]), split(v[2], v[0])};
       const int count = (m[0] != UINT32_MAX) + (m[1] != UINT32_MAX) + (m[2] != UINT32_MAX);
@@ -206,11 +214,13 @@ size_t CellPieces::orphan_cells() const {
 }
 
 CellPieces cell_pieces(const SurfaceMesh& mesh, const std::vector<uint32_t>& owner,
-                       const std::vector<uint32_t>& site_vertex, const std::vector<double>& distance) {
+                       const std::vector<uint32_t>& site_vertex, const std::vector<double>& distance,
+                       const ProgressFn& poll) {
   const size_t n = mesh.vertex_count();
   UnionFind uf(n);
   for (size_t t = 0; t < mesh.triangle_count(); ++t)
     for (int j = 0; j < 3; ++j) {
+      if (j == 0) tick(poll, t, 0);
       const uint32_t a = mesh.triangles[3 * t + j], b = mesh.triangles[3 * t + (j + 1) % 3];
       if (owner[a] == owner[b]) uf.unite(a, b);
     }
@@ -219,6 +229,7 @@ CellPieces cell_pieces(const SurfaceMesh& mesh, const std::vector<uint32_t>& own
   c.pieces_of_site.assign(site_vertex.size(), 0);
   std::vector<uint32_t> root_piece(n, UINT32_MAX);
   for (uint32_t v = 0; v < n; ++v) {
+    tick(poll, v, 0);
     if (owner[v] == UINT32_MAX) continue;
     const uint32_t r = uf.find(v);
     if (root_piece[r] == UINT32_MAX) {
@@ -246,17 +257,19 @@ CellPieces cell_pieces(const SurfaceMesh& mesh, const std::vector<uint32_t>& own
 
 size_t settle_unresolved_pieces(const SurfaceMesh& mesh, std::vector<CellLabel>& labels,
                                 const std::vector<uint32_t>& site_vertex,
-                                const std::function<double(uint32_t, uint32_t)>& edge_length) {
+                                const std::function<double(uint32_t, uint32_t)>& edge_length,
+                                const ProgressFn& poll) {
   const size_t n = mesh.vertex_count();
   std::vector<uint32_t> owner(n);
   std::vector<double> distance(n);
   for (size_t v = 0; v < n; ++v)
     owner[v] = labels[v].site, distance[v] = labels[v].distance;
-  const CellPieces pieces = cell_pieces(mesh, owner, site_vertex, distance);
+  const CellPieces pieces = cell_pieces(mesh, owner, site_vertex, distance, poll);
   if (pieces.orphan_pieces.empty()) return 0;
   std::vector<double> longest(n, 0);
   for (size_t t = 0; t < mesh.triangle_count(); ++t)
     for (int j = 0; j < 3; ++j) {
+      if (j == 0) tick(poll, t, 0);
       const uint32_t a = mesh.triangles[3 * t + j], b = mesh.triangles[3 * t + (j + 1) % 3];
       const double l = edge_length(a, b);
       longest[a] = std::max(longest[a], l);
@@ -280,7 +293,7 @@ size_t settle_unresolved_pieces(const SurfaceMesh& mesh, std::vector<CellLabel>&
 }
 
 CellMesh cut_along_cells(const SurfaceMesh& mesh, const std::vector<uint32_t>& owner,
-                         const std::function<double(uint32_t, uint32_t)>& crossing) {
+                         const std::function<double(uint32_t, uint32_t)>& crossing, const ProgressFn& poll) {
   CellMesh out;
   out.mesh.positions = mesh.positions;
   out.vertex_source.resize(mesh.vertex_count());
@@ -310,6 +323,7 @@ CellMesh cut_along_cells(const SurfaceMesh& mesh, const std::vector<uint32_t>& o
     out.region.push_back(region);
   };
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    tick(poll, t, 0);
     const auto v = mesh.triangle(t);
     const uint32_t o0 = owner[v[0]], o1 = owner[v[1]], o2 = owner[v[2]];
     if (o0 == o1 && o1 == o2) {

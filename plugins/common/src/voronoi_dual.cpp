@@ -17,7 +17,7 @@ uint64_t key(uint32_t a, uint32_t b) {
 
 VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph,
                          const std::vector<uint32_t>& owner, const std::vector<double>& distance,
-                         const std::vector<uint32_t>& sites) {
+                         const std::vector<uint32_t>& sites, const ProgressFn& poll) {
   VoronoiDual d;
   const size_t n = fine.vertex_count(), ns = sites.size(), nt = fine.triangle_count();
   // Cells: pieces through same-owner edges, and their Euler characteristics V - E + F.
@@ -29,6 +29,7 @@ VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph,
   std::vector<uint64_t> adjacent;      // pairs of cells sharing a fine edge (Voronoi edges)
   for (uint32_t a = 0; a < n; ++a)
     for (uint32_t e = graph.offset[a]; e < graph.offset[a + 1]; ++e) {
+      tick(poll, e, 0);
       const uint32_t b = graph.target[e];
       if (b < a) continue; // each edge once
       if (owner[a] == owner[b] && owner[a] < ns) {
@@ -46,6 +47,7 @@ VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph,
 
   std::vector<std::array<uint32_t, 3>> tris;
   for (size_t t = 0; t < nt; ++t) {
+    tick(poll, t, 0);
     std::array<uint32_t, 3> o = {owner[fine.triangles[3 * t]], owner[fine.triangles[3 * t + 1]],
                                  owner[fine.triangles[3 * t + 2]]};
     if (o[0] >= ns || o[1] >= ns || o[2] >= ns) continue;
@@ -64,11 +66,13 @@ VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph,
   {
     std::vector<uint32_t> best(n, 0xffffffffu); // per piece root: farthest vertex
     for (uint32_t v = 0; v < n; ++v) {
+      tick(poll, v, 0);
       if (owner[v] >= ns) continue;
       const uint32_t r = pieces.find(v);
       if (best[r] == 0xffffffffu || distance[v] > distance[best[r]]) best[r] = v;
     }
     for (uint32_t v = 0; v < n; ++v) {
+      tick(poll, v, 0);
       if (owner[v] >= ns || pieces.find(v) != v) continue;
       if (pieces.find(sites[owner[v]]) == v) continue; // the site's own piece
       ++d.orphan_pieces;
@@ -136,7 +140,7 @@ VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph,
     std::vector<uint8_t> on_boundary(n, 0);
     for (uint32_t a = 0; a < n; ++a)
       for (uint32_t e = graph.offset[a]; e < graph.offset[a + 1]; ++e)
-        if (graph.edge_boundary[e])
+        if (tick(poll, e, 0); graph.edge_boundary[e])
           loops.unite(a, graph.target[e]), on_boundary[a] = on_boundary[graph.target[e]] = 1;
     struct Loop {
       uint32_t owners[3] = {0xffffffffu, 0xffffffffu, 0xffffffffu};
@@ -210,6 +214,7 @@ VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph,
   {
     std::vector<uint32_t> best(ns, 0xffffffffu);
     for (uint32_t v = 0; v < n; ++v) {
+      tick(poll, v, 0);
       const uint32_t s = owner[v];
       if (s >= ns || bad_cell[s] != 1) continue;
       if (best[s] == 0xffffffffu || distance[v] > distance[best[s]]) best[s] = v;

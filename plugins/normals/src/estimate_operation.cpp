@@ -122,7 +122,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
 
     nlohmann::json report = {{"method", method}, {"points", in.vertex_count()}};
     std::vector<double> normals;
-    SurfaceMesh out_mesh = in;
+    SurfaceMesh out_mesh; // a mesh split at creases (method faces); else the input itself
     std::vector<uint32_t> source;
     OrientationSummary summary;
     bool oriented = false;
@@ -148,9 +148,10 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       if (in.vertex_count() < 3)
         throw PluginError(DELONE_ERROR_BAD_INPUT, "normals.estimate needs at least 3 points");
       NeighborGraph graph;
-      const PointIndex index(in.positions);
       if (method != "poles" || orientation == "mst" || orientation == "auto") {
         StageTimer t(host, "neighbours");
+        // The tree goes once the graph is built (on 5M points, 200 MB the fit needs no more).
+        const PointIndex index(in.positions);
         graph = knn_graph(index, in.positions, k, [&](double f) { host.progress(0.3 * f, "neighbours"); });
         if (p.at("radius").get<double>() > 0)
           limit_to_radius(graph, p.at("radius").get<double>(), std::min<size_t>(6, k));
@@ -177,7 +178,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       StageTimer t(host, "orient");
       const std::vector<double> vp = p.at("viewpoint").get<std::vector<double>>();
       if (orientation == "mst" || orientation == "outward") {
-        summary = orient_normals_mst(in.positions, graph, normals, nullptr,
+        summary = orient_normals_mst(in.positions, std::move(graph), normals, nullptr,
                                      [&](double f) { host.progress(0.7 + 0.3 * f, "orient"); });
         oriented = true;
       } else if (orientation == "viewpoint") {
@@ -186,6 +187,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       }
     }
 
+    const SurfaceMesh& result = method == "faces" ? out_mesh : in;
     // Outward: for closed meshes, by the oracle's inside test (the "auto" choice for closed
     // meshes; open ones keep the orientation of their winding).
     const bool closed = is_mesh && compute_topology(in).closed();
@@ -195,11 +197,11 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
                           std::string("orientation 'outward' needs a closed triangle mesh; the input is ") +
                               (is_mesh ? "open" : "a point set") + " (use mst or viewpoint)");
       StageTimer t(host, "orient");
-      report["flipped_outward"] = make_outward(host, inputs[0], out_mesh.positions, normals, diagonal);
+      report["flipped_outward"] = make_outward(host, inputs[0], result.positions, normals, diagonal);
     }
     if (orientation == "viewpoint" && method == "faces") {
       const std::vector<double> vp = p.at("viewpoint").get<std::vector<double>>();
-      summary = orient_towards(out_mesh.positions, normals, vp.data());
+      summary = orient_towards(result.positions, normals, vp.data());
     }
 
     size_t missing = 0;
@@ -219,7 +221,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       report["reference"]["attribute"] = p.at("reference");
     }
 
-    delone_mesh out = host.create(out_mesh);
+    delone_mesh out = host.create(result);
     try {
       host.copy_attributes(inputs[0], out, DELONE_DOMAIN_VERTEX, source, "NORMAL");
       host.set_attribute(out, "NORMAL", DELONE_DOMAIN_VERTEX, 3, to_float(normals));

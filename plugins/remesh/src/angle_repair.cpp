@@ -43,8 +43,10 @@ public:
       for (int j = 0; j < 3; ++j)
         fan_[out_.triangles[3 * t + j]].push_back(t);
     cell_.resize(ns);
-    for (uint32_t v = 0; v < fine_.vertex_count(); ++v)
+    for (uint32_t v = 0; v < fine_.vertex_count(); ++v) {
       if (owner_[v] < ns) cell_[owner_[v]].push_back(v);
+      tick(o_.poll, v, 0);
+    }
     is_site_.assign(fine_.vertex_count(), 0);
     for (uint32_t v : sites_)
       is_site_[v] = 1;
@@ -52,14 +54,19 @@ public:
     vertex_alive_.assign(ns, 1);
     alive_vertices_ = ns;
     max_collapses_ = size_t(o_.collapse_share * double(ns));
-    const double worst = tbb::parallel_reduce(
-        tbb::blocked_range<uint32_t>(0, uint32_t(ns), 256), 0.0,
-        [&](const tbb::blocked_range<uint32_t>& r, double e) {
-          for (uint32_t s = r.begin(); s != r.end(); ++s)
-            e = std::max(e, cell_error(s));
-          return e;
-        },
-        [](double x, double y) { return std::max(x, y); });
+    double worst = 0;
+    for (uint32_t lo = 0; lo < ns; lo += 2048) { // a poll between blocks of cells
+      worst = std::max(
+          worst, tbb::parallel_reduce(
+                     tbb::blocked_range<uint32_t>(lo, uint32_t(std::min<size_t>(ns, lo + 2048)), 256), 0.0,
+                     [&](const tbb::blocked_range<uint32_t>& r, double e) {
+                       for (uint32_t s = r.begin(); s != r.end(); ++s)
+                         e = std::max(e, cell_error(s));
+                       return e;
+                     },
+                     [](double x, double y) { return std::max(x, y); }));
+      if (o_.poll) o_.poll(0);
+    }
     tolerance_ = o_.error_share * worst;
   }
 
@@ -87,7 +94,9 @@ private:
           bad.push_back({angle(t), t});
       std::sort(bad.begin(), bad.end());
       size_t changed = 0;
-      for (const auto& [a, t] : bad) {
+      for (size_t i = 0; i < bad.size(); ++i) {
+        const uint32_t t = bad[i].second;
+        if ((i & 63) == 63 && o_.poll) o_.poll(0);
         if (!triangle_alive_[t] || angle(t) >= o_.min_angle) continue;
         if (flip_one(t) || move_one(t) || collapse_an_edge(t) || split_an_edge(t)) ++changed;
       }

@@ -5,6 +5,8 @@
 // over and keep the approximation error of the cells it touches within bounds.
 #pragma once
 
+#include <delone_common/progress.hpp>
+
 #include <delone_common/farthest_point_sampling.hpp>
 #include <delone_common/surface_mesh.hpp>
 
@@ -20,6 +22,7 @@ struct AngleRepairOptions {
   double collapse_share = 0.25; // collapses may remove this share of the vertices; splits
                                 // of the worst-approximated cells' edges then restore the count
   int rounds = 12;
+  ProgressFn poll; // called with 0 now and then: a cancellation poll
 };
 
 struct AngleRepairStats {

@@ -35,37 +35,37 @@ namespace {
 // output triangle is almost always one of them). Only the fine vertices of sites with
 // dirty[s] != 0 are measured again (all where dirty is empty); the others keep their error.
 void local_errors(const SurfaceMesh& fine, const SurfaceMesh& out, const std::vector<uint32_t>& owner,
-                  const std::vector<uint8_t>& dirty, std::vector<double>& error) {
+                  const std::vector<uint8_t>& dirty, std::vector<double>& error, const ProgressFn& poll) {
   const size_t ns = out.vertex_count();
   const IndexGroups fan = group_indices(out.triangles, ns, 3);
   const SurfaceMesh& m = fine;
   error.resize(m.vertex_count(), 0);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, m.vertex_count(), 4096),
-                    [&](const tbb::blocked_range<size_t>& range) {
-                      for (size_t v = range.begin(); v != range.end(); ++v) {
-                        const uint32_t s = owner[v];
-                        if (s >= ns) {
-                          error[v] = 0;
-                          continue;
-                        }
-                        if (!dirty.empty() && !dirty[s]) continue;
-                        double best = std::numeric_limits<double>::infinity(), side = 0;
-                        const Vec3 p = m.vertex(v);
-                        for (uint32_t e = fan.begin(s); e < fan.end(s); ++e) {
-                          const auto t = out.triangle(fan.items[e]);
-                          const Vec3 a = out.vertex(t[0]), b = out.vertex(t[1]), c = out.vertex(t[2]);
-                          const Vec3 d = sub(p, closest_point_on_triangle(p, a, b, c));
-                          const double l = norm(d);
-                          if (l < best) best = l, side = dot(d, cross(sub(b, a), sub(c, a)));
-                        }
-                        error[v] = std::isfinite(best) ? (side < 0 ? -best : best) : 0;
-                      }
-                    });
+  parallel_for_polled(m.vertex_count(), 4096, poll, 0, [&](const tbb::blocked_range<size_t>& range) {
+    for (size_t v = range.begin(); v != range.end(); ++v) {
+      const uint32_t s = owner[v];
+      if (s >= ns) {
+        error[v] = 0;
+        continue;
+      }
+      if (!dirty.empty() && !dirty[s]) continue;
+      double best = std::numeric_limits<double>::infinity(), side = 0;
+      const Vec3 p = m.vertex(v);
+      for (uint32_t e = fan.begin(s); e < fan.end(s); ++e) {
+        const auto t = out.triangle(fan.items[e]);
+        const Vec3 a = out.vertex(t[0]), b = out.vertex(t[1]), c = out.vertex(t[2]);
+        const Vec3 d = sub(p, closest_point_on_triangle(p, a, b, c));
+        const double l = norm(d);
+        if (l < best) best = l, side = dot(d, cross(sub(b, a), sub(c, a)));
+      }
+      error[v] = std::isfinite(best) ? (side < 0 ? -best : best) : 0;
+    }
+  });
 }
 
 // One Lloyd step on the fine surface: the new site of each cell (constrained sites stay).
 std::vector<uint32_t> lloyd_step(const SurfaceMesh& m, const std::vector<MetricTensor>& metric,
-                                 const MetricGraph& g, const FarthestPointSampler& sampler) {
+                                 const MetricGraph& g, const FarthestPointSampler& sampler,
+                                 const ProgressFn& poll) {
   const size_t n = m.vertex_count(), ns = sampler.sites().size();
   std::vector<double> weight(n, 0);
   for (size_t t = 0; t < m.triangle_count(); ++t) {
@@ -74,6 +74,7 @@ std::vector<uint32_t> lloyd_step(const SurfaceMesh& m, const std::vector<MetricT
     const double area = 0.5 * norm(nrm) / 3;
     for (uint32_t i : v)
       weight[i] += area * metric_area_density(metric[i], nrm);
+    tick(poll, t, 0);
   }
   std::vector<std::array<double, 4>> centroid(ns, {0, 0, 0, 0});
   for (size_t v = 0; v < n; ++v) {
@@ -83,10 +84,12 @@ std::vector<uint32_t> lloyd_step(const SurfaceMesh& m, const std::vector<MetricT
     for (int c = 0; c < 3; ++c)
       centroid[s][size_t(c)] += weight[v] * p[size_t(c)];
     centroid[s][3] += weight[v];
+    tick(poll, v, 0);
   }
   std::vector<uint32_t> best(sampler.sites());
   std::vector<double> best_d(ns, std::numeric_limits<double>::infinity());
   for (uint32_t v = 0; v < n; ++v) {
+    tick(poll, v, 0);
     const uint32_t s = sampler.owner()[v];
     if (s >= ns || g.vertex_constrained[sampler.sites()[s]] || g.vertex_constrained[v] || centroid[s][3] <= 0)
       continue;
@@ -107,6 +110,8 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& report_sta
     current = name;
     report_stage(name, f);
   };
+  // A cancellation poll for the serial loops here (the stage's fraction unchanged).
+  const ProgressFn poll = [&](double) { report_stage(current, 0); };
   stage("graph", 0);
   r.metric_area = metric_area(m, r.fine.metric);
   stage("graph", 0.2);
@@ -115,7 +120,7 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& report_sta
   stage("graph", 0.6);
   const size_t n = m.vertex_count();
   auto sampler = std::make_unique<FarthestPointSampler>(r.graph);
-  sampler->set_poll([&] { report_stage(current, 0); });
+  sampler->set_poll([&] { poll(0); });
   stage("graph", 1);
   constexpr double inf = std::numeric_limits<double>::infinity();
   r.seed_sites = r.greedy_sites = r.repair_sites = r.repair_rounds = r.error_sites = 0;
@@ -156,7 +161,8 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& report_sta
           r.greedy_radius = d;
         }
       }
-      if ((s.sites().size() & 63) == 0) stage("farthest point", double(s.sites().size()) / double(target));
+      // The first insertions sweep much of the graph each (tens of milliseconds).
+      if ((s.sites().size() & 7) == 0) stage("farthest point", double(s.sites().size()) / double(target));
     }
   };
   stage("farthest point", 0);
@@ -187,7 +193,7 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& report_sta
 
   // The dual, repaired until it is a 2-manifold (paper 002 section 5: added sites remove orphans).
   stage("dual", 0);
-  VoronoiDual dual = voronoi_dual(m, r.graph, sampler->owner(), sampler->distance(), sampler->sites());
+  VoronoiDual dual = voronoi_dual(m, r.graph, sampler->owner(), sampler->distance(), sampler->sites(), poll);
   auto positions = [&] {
     SurfaceMesh out;
     out.positions.reserve(3 * sampler->sites().size());
@@ -206,7 +212,7 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& report_sta
       for (uint32_t v : dual.repairs)
         if (insert(*sampler, v)) ++r.repair_sites;
       stage("repair", double(round + 1) / double(o.repair_rounds));
-      dual = voronoi_dual(m, r.graph, sampler->owner(), sampler->distance(), sampler->sites());
+      dual = voronoi_dual(m, r.graph, sampler->owner(), sampler->distance(), sampler->sites(), poll);
     }
   };
   repair();
@@ -215,7 +221,7 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& report_sta
   // become rounder, so the dual's angles open up, and the covering radius changes little.
   for (size_t it = 0; it < o.smoothing && dual.manifold(); ++it) {
     stage("smoothing", double(it) / double(o.smoothing));
-    std::vector<uint32_t> moved = lloyd_step(m, r.fine.metric, r.graph, *sampler);
+    std::vector<uint32_t> moved = lloyd_step(m, r.fine.metric, r.graph, *sampler, poll);
     stage("smoothing", (double(it) + 0.4) / double(o.smoothing));
     // Two sites may move onto one vertex: keep the first.
     std::fill(is_site.begin(), is_site.end(), 0);
@@ -224,7 +230,7 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& report_sta
       if (!is_site[v]) is_site[v] = 1, unique.push_back(v);
     sampler->reset(unique);
     stage("smoothing", (double(it) + 0.7) / double(o.smoothing));
-    dual = voronoi_dual(m, r.graph, sampler->owner(), sampler->distance(), sampler->sites());
+    dual = voronoi_dual(m, r.graph, sampler->owner(), sampler->distance(), sampler->sites(), poll);
     repair();
   }
   // Error-driven insertion: the fine vertex farthest from the output in each of the worst
@@ -249,7 +255,7 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& report_sta
           dirty[c[0]] = dirty[c[1]] = dirty[c[2]] = 1;
       }
     }
-    local_errors(m, out, sampler->owner(), dirty, error);
+    local_errors(m, out, sampler->owner(), dirty, error, poll);
     measured = ns;
     // A candidate keeps half the greedy radius from every site, and no two are taken in
     // neighbouring cells in one round (one detail seen from both sides would give two sites).
@@ -263,6 +269,7 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& report_sta
     std::vector<double> hi(ns, 0), lo(ns, 0);
     std::vector<uint32_t> worst(ns, 0xffffffffu);
     for (uint32_t v = 0; v < n; ++v) {
+      tick(poll, v, 0);
       const uint32_t s = sampler->owner()[v];
       // Curve vertices are left to the curve sampling (a site beside curve sites on a straight
       // crease would make a flat triangle).
@@ -294,7 +301,7 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& report_sta
         blocked[t] = 1;
     }
     if (taken == 0) break;
-    dual = voronoi_dual(m, r.graph, sampler->owner(), sampler->distance(), sampler->sites());
+    dual = voronoi_dual(m, r.graph, sampler->owner(), sampler->distance(), sampler->sites(), poll);
     repair();
   }
   r.repaired = dual.manifold();
@@ -339,6 +346,7 @@ EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_e
     stage("angles", 0);
     AngleRepairOptions ao;
     ao.min_angle = o.min_angle;
+    ao.poll = [&](double) { stage("angles", 0); };
     // The repair's local moves are checked one by one; its result is checked whole as well:
     // on parts thinner than a cell (CAD assemblies) its collapses could pinch or join parts,
     // and a smaller angle is a better answer than a surface of another topology.
@@ -391,14 +399,17 @@ EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_e
   constexpr double inf = std::numeric_limits<double>::infinity();
   r.covering_radius = 0;
   r.epsilon.assign(r.sites.size(), 0.f);
+  stage("packing", 0);
   for (size_t v = 0; v < n; ++v) {
+    tick([&](double) { stage("packing", 0); }, v, 0);
     if (r.owner[v] >= r.sites.size() || r.distance[v] == inf) continue;
     r.covering_radius = std::max(r.covering_radius, r.distance[v]);
     float& e = r.epsilon[r.owner[v]];
     e = std::max(e, float(r.distance[v]));
   }
   stage("packing", 0);
-  const std::vector<double> nearest = nearest_site_distances(r.graph, r.sites);
+  const std::vector<double> nearest =
+      nearest_site_distances(r.graph, r.sites, [&](double) { stage("packing", 0); });
   r.packing_radius = nearest.empty() ? 0 : *std::min_element(nearest.begin(), nearest.end());
   return r;
 }

@@ -1,6 +1,7 @@
 #include "vertex_fit.hpp"
 
 #include <delone_common/index_groups.hpp>
+#include <delone_common/progress.hpp>
 #include <delone_common/triangle_distance.hpp>
 #include <delone_common/triangle_quality.hpp>
 
@@ -187,11 +188,14 @@ private:
   // the largest error.
   void sweep(const std::vector<uint32_t>& vs, const std::vector<uint32_t>& tris) {
     step_.assign(out_.vertex_count(), 0);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, vs.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
-      auto& l = lines_.local();
-      for (size_t i = r.begin(); i != r.end(); ++i)
-        step_[vs[i]] = o_.damping * best_step(vs[i], l);
-    });
+    parallel_for_polled(
+        vs.size(), 64, o_.progress, 0,
+        [&](const tbb::blocked_range<size_t>& r) {
+          auto& l = lines_.local();
+          for (size_t i = r.begin(); i != r.end(); ++i)
+            step_[vs[i]] = o_.damping * best_step(vs[i], l);
+        },
+        1024);
     const double ceiling = *std::max_element(triangle_error_.begin(), triangle_error_.end());
     apply(step_, tris);
     evaluate(tris);
@@ -237,9 +241,10 @@ private:
         }
       return none;
     };
-    tbb::parallel_for(
-        tbb::blocked_range<uint32_t>(0, uint32_t(nt), 256), [&](const tbb::blocked_range<uint32_t>& r) {
-          for (uint32_t t = r.begin(); t != r.end(); ++t) {
+    parallel_for_polled(
+        nt, 256, o_.progress, 0.1,
+        [&](const tbb::blocked_range<size_t>& r) {
+          for (uint32_t t = uint32_t(r.begin()); t != uint32_t(r.end()); ++t) {
             const auto c = out_.triangle(t);
             for (size_t j = 0; j < 3; ++j) {
               const uint32_t a = c[j], b = c[(j + 1) % 3];
@@ -254,7 +259,8 @@ private:
               at[3 * t + j] = std::abs(measure_sample(scale(0.5, add(position(a), position(b))), c, k, hint));
             }
           }
-        });
+        },
+        4096);
     for (size_t i = 0; i < 3 * nt; ++i)
       triangle_error_[i / 3] = std::max(triangle_error_[i / 3], from[i] == none ? at[i] : at[from[i]]);
   }
@@ -444,7 +450,7 @@ private:
     const size_t n = fine_.vertex_count(), ns = out_.vertex_count();
     triangle_.assign(n, none);
     contact_.resize(n);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const tbb::blocked_range<size_t>& r) {
+    parallel_for_polled(n, 4096, o_.progress, 0, [&](const tbb::blocked_range<size_t>& r) {
       std::vector<uint32_t> ring;
       for (size_t v = r.begin(); v != r.end(); ++v) {
         const uint32_t s = owner_[v];
@@ -515,8 +521,9 @@ private:
   // Contacts of the region's triangles (those with a slot_), on the current positions, and
   // their largest distance either way.
   void evaluate(const std::vector<uint32_t>& region) {
-    tbb::parallel_for(
-        tbb::blocked_range<size_t>(0, region.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
+    parallel_for_polled(
+        region.size(), 64, o_.progress, 0,
+        [&](const tbb::blocked_range<size_t>& r) {
           for (size_t i = r.begin(); i != r.end(); ++i) {
             const uint32_t t = region[i];
             const auto c = out_.triangle(t);
@@ -535,7 +542,8 @@ private:
             }
             triangle_error_[t] = worst;
           }
-        });
+        },
+        2048);
   }
 
   // The output point x of a triangle with corners c against the input: the distance to the

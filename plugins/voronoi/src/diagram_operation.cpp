@@ -247,6 +247,10 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
     }
     data_per_model /= double(std::max<size_t>(1, 3 * surface.triangle_count()));
   }
+  // The last report, which the loops below repeat as their cancellation poll.
+  double last_fraction = 0.5;
+  const char* last_stage = "cells";
+  const ProgressFn poll = [&](double) { host.progress(last_fraction, last_stage); };
   auto compute = [&](const std::vector<uint32_t>& sv) {
     Diagram d;
     cells_mesh = surface;
@@ -282,11 +286,17 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
       tensor_sites = std::make_unique<TensorSites>(positions, site_tensors);
       query = [&](const double* x) { return tensor_sites->label({x[0], x[1], x[2]}); };
     }
-    tbb::parallel_for(size_t(0), base_vertices, [&](size_t v) { labels[v] = query(data.data() + k * v); });
+    parallel_for_polled(
+        base_vertices, 16, poll, 0,
+        [&](const tbb::blocked_range<size_t>& r) {
+          for (size_t v = r.begin(); v != r.end(); ++v)
+            labels[v] = query(data.data() + k * v);
+        },
+        2048);
     // Boundaries are resolved to a sixteenth of the cells' spacing, sqrt(area / sites) in the
     // data's units: finer inputs are not refined further.
     const double spacing = data_per_model * std::sqrt(surface_area / double(std::max<size_t>(1, sv.size())));
-    refine_cell_boundaries(cells_mesh, data, k, labels, query, refinement, spacing / 16);
+    refine_cell_boundaries(cells_mesh, data, k, labels, query, refinement, spacing / 16, poll);
     // An edge's length in the units of the distances: the embedded length for seg (distances to
     // a lifted site change no faster along it); for labelle_shewchuk its length stretched by
     // both tensors at play at its first end (the margin d_second - d_site changes by at most
@@ -296,13 +306,16 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
       const MetricTensor& m = site_tensors[site];
       return std::sqrt(m[0] + m[3] + m[5]);
     };
-    settled = settle_unresolved_pieces(cells_mesh, labels, sv, [&](uint32_t a, uint32_t b) {
-      double s2 = 0;
-      for (size_t c = 0; c < k; ++c)
-        s2 += (data[k * a + c] - data[k * b + c]) * (data[k * a + c] - data[k * b + c]);
-      if (metric == "seg") return std::sqrt(s2);
-      return 0.5 * (stretch_of(labels[a].site) + stretch_of(labels[a].second)) * std::sqrt(s2);
-    });
+    settled = settle_unresolved_pieces(
+        cells_mesh, labels, sv,
+        [&](uint32_t a, uint32_t b) {
+          double s2 = 0;
+          for (size_t c = 0; c < k; ++c)
+            s2 += (data[k * a + c] - data[k * b + c]) * (data[k * a + c] - data[k * b + c]);
+          if (metric == "seg") return std::sqrt(s2);
+          return 0.5 * (stretch_of(labels[a].site) + stretch_of(labels[a].second)) * std::sqrt(s2);
+        },
+        poll);
     d.owner.resize(labels.size());
     d.distance.resize(labels.size());
     for (size_t v = 0; v < labels.size(); ++v)
@@ -313,7 +326,7 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
   host.progress(0.5, "cells");
   Diagram d = compute(site_vertex);
   host.progress(0.5, "cells");
-  CellPieces pieces = cell_pieces(cells_mesh, d.owner, site_vertex, d.distance);
+  CellPieces pieces = cell_pieces(cells_mesh, d.owner, site_vertex, d.distance, poll);
   lap("cells");
   nlohmann::json orphans_found = nlohmann::json::array();
   for (size_t s = 0; s < site_vertex.size(); ++s)
@@ -328,7 +341,8 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
   if (repair) {
     const size_t max_rounds = p.at("repair_rounds");
     while (!pieces.orphan_pieces.empty() && rounds < max_rounds) {
-      host.progress(0.6 + 0.2 * double(rounds) / double(max_rounds), "orphans");
+      last_fraction = 0.6 + 0.2 * double(rounds) / double(max_rounds), last_stage = "orphans";
+      host.progress(last_fraction, last_stage);
       ++rounds;
       // Paper 002 section 5: a site added where the orphan lies: at the piece's surface vertex
       // farthest from its site, or where the piece holds none (it lies between the surface's
@@ -360,13 +374,14 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
         break;
       }
       d = compute(site_vertex);
-      pieces = cell_pieces(cells_mesh, d.owner, site_vertex, d.distance);
+      pieces = cell_pieces(cells_mesh, d.owner, site_vertex, d.distance, poll);
     }
     lap("orphans");
   }
   const size_t orphans_left = pieces.orphan_cells();
 
   // The surface cut along the cell boundaries.
+  last_fraction = 0.85, last_stage = "cut";
   host.progress(0.85, "cut");
   auto crossing = [&](uint32_t u, uint32_t v) -> double {
     const uint32_t a = d.owner[u], b = d.owner[v];
@@ -402,8 +417,9 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
     if (!(length > 0)) return 0.5;
     return (d.distance[v] + length - d.distance[u]) / (2 * length);
   };
-  const CellMesh cut = cut_along_cells(cells_mesh, d.owner, crossing);
+  const CellMesh cut = cut_along_cells(cells_mesh, d.owner, crossing, poll);
   lap("cut");
+  host.progress(0.95, "output");
 
   const size_t ns = site_vertex.size();
   std::vector<double> area(ns, 0);
@@ -426,6 +442,7 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
     colours[4 * t + 3] = 1.0f;
   }
   host.set_attribute(out, "COLOR_0", DELONE_DOMAIN_FACE, 4, colours);
+  host.progress(0.97, "output");
 
   nlohmann::json sites = nlohmann::json::array();
   for (size_t s = 0; s < ns; ++s) {

@@ -4,6 +4,8 @@
 // several times faster than a comparison sort of millions of pairs.
 #pragma once
 
+#include <delone_common/progress.hpp>
+
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -12,6 +14,10 @@
 namespace delone {
 
 // keys: edge_key(a, b) (smaller vertex in the high half); vertex_count: above every vertex.
-void sort_edge_pairs(std::vector<std::pair<uint64_t, uint32_t>>& pairs, size_t vertex_count);
+// `poll` (optional) is ticked with `fraction` in the serial passes; `scratch` (optional) is a
+// buffer reused across calls (it ends holding the unsorted pairs' storage).
+void sort_edge_pairs(std::vector<std::pair<uint64_t, uint32_t>>& pairs, size_t vertex_count,
+                     const ProgressFn& poll = {}, double fraction = 0,
+                     std::vector<std::pair<uint64_t, uint32_t>>* scratch = nullptr);
 
 } // namespace delone

@@ -83,6 +83,7 @@ void update_cells(const MetricGraph& graph, const std::vector<uint32_t>& sites,
 
 // Distance from each site to the nearest other site (Dijkstra from the site, stopped at the
 // first other site it settles): the packing radius is the minimum. Infinite for a lone site.
-std::vector<double> nearest_site_distances(const MetricGraph& graph, const std::vector<uint32_t>& sites);
+std::vector<double> nearest_site_distances(const MetricGraph& graph, const std::vector<uint32_t>& sites,
+                                           const ProgressFn& poll = {});
 
 } // namespace delone

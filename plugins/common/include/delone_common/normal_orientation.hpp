@@ -22,6 +22,11 @@ struct OrientationSummary {
 OrientationSummary orient_normals_mst(const std::vector<double>& xyz, const NeighborGraph& graph,
                                       std::vector<double>& normals, const double* viewpoint = nullptr,
                                       const ProgressFn& progress = {});
+// The same, releasing the graph's distances once read (the largest part of the memory of
+// huge point sets); the graph's rows stay.
+OrientationSummary orient_normals_mst(const std::vector<double>& xyz, NeighborGraph&& graph,
+                                      std::vector<double>& normals, const double* viewpoint = nullptr,
+                                      const ProgressFn& progress = {});
 
 // Every normal turned towards the viewpoint (scanner position).
 OrientationSummary orient_towards(const std::vector<double>& xyz, std::vector<double>& normals,

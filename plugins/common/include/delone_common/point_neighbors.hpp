@@ -2,15 +2,13 @@
 // that normal estimation, orientation and later samplings are built on.
 #pragma once
 
+#include <delone_common/progress.hpp>
+
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <vector>
 
 namespace delone {
-
-// Called with the fraction done; may throw to cancel.
-using ProgressFn = std::function<void(double)>;
 
 class PointIndex {
 public:

@@ -4,6 +4,8 @@
 // section 5: added where an orphan piece lies), and the mesh cut along the cell boundaries.
 #pragma once
 
+#include <delone_common/progress.hpp>
+
 #include <delone_common/surface_mesh.hpp>
 #include <delone_common/surface_metric.hpp>
 
@@ -60,7 +62,7 @@ std::vector<uint32_t> labelle_shewchuk_cells(const SurfaceMesh& mesh, const std:
 using CellQuery = std::function<CellLabel(const double* values)>;
 void refine_cell_boundaries(SurfaceMesh& mesh, std::vector<double>& data, size_t k,
                             std::vector<CellLabel>& labels, const CellQuery& label_of, int rounds,
-                            double shortest = 0);
+                            double shortest = 0, const ProgressFn& poll = {});
 
 // A piece of a cell away from its site in which no vertex is deeper in the cell than the edges
 // around it are long (margin <= the longest incident edge, `edge_length(u, v)` in the metric's
@@ -68,7 +70,8 @@ void refine_cell_boundaries(SurfaceMesh& mesh, std::vector<double>& data, size_t
 // vertices go to their second-nearest site. Returns how many vertices were relabelled.
 size_t settle_unresolved_pieces(const SurfaceMesh& mesh, std::vector<CellLabel>& labels,
                                 const std::vector<uint32_t>& site_vertex,
-                                const std::function<double(uint32_t u, uint32_t v)>& edge_length);
+                                const std::function<double(uint32_t u, uint32_t v)>& edge_length,
+                                const ProgressFn& poll = {});
 
 // The connected pieces of each cell over the mesh's edges (vertices of one site joined by an
 // edge are one piece).
@@ -86,7 +89,8 @@ struct CellPieces {
 // `owner[v]` is the site index of vertex v, `site_vertex[s]` the vertex site s stands on, and
 // `distance[v]` the distance of v to its site (to choose each orphan's farthest vertex).
 CellPieces cell_pieces(const SurfaceMesh& mesh, const std::vector<uint32_t>& owner,
-                       const std::vector<uint32_t>& site_vertex, const std::vector<double>& distance);
+                       const std::vector<uint32_t>& site_vertex, const std::vector<double>& distance,
+                       const ProgressFn& poll = {});
 
 // The mesh cut along the cell boundaries: a triangle whose corners lie in two cells is split
 // where the boundary crosses its edges, one in three cells also at its centroid, each piece
@@ -99,6 +103,7 @@ struct CellMesh {
   std::vector<uint32_t> vertex_source; // per vertex: the input vertex it lies nearest to
 };
 CellMesh cut_along_cells(const SurfaceMesh& mesh, const std::vector<uint32_t>& owner,
-                         const std::function<double(uint32_t u, uint32_t v)>& crossing);
+                         const std::function<double(uint32_t u, uint32_t v)>& crossing,
+                         const ProgressFn& poll = {});
 
 } // namespace delone

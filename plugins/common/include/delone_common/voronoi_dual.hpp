@@ -5,6 +5,8 @@
 // between them, and boundary loops too few cells meet to keep the hole.
 #pragma once
 
+#include <delone_common/progress.hpp>
+
 #include <delone_common/farthest_point_sampling.hpp>
 
 #include <cstdint>
@@ -31,6 +33,6 @@ struct VoronoiDual {
 // `sites[s]` the fine vertex of site s; `graph` is the fine mesh's (for its edges).
 VoronoiDual voronoi_dual(const SurfaceMesh& fine, const MetricGraph& graph,
                          const std::vector<uint32_t>& owner, const std::vector<double>& distance,
-                         const std::vector<uint32_t>& sites);
+                         const std::vector<uint32_t>& sites, const ProgressFn& poll = {});
 
 } // namespace delone
