@@ -35,6 +35,7 @@ void pump(delone_context* ctx) {
     const bool done = ctx->finished;
     lock.unlock();
     for (const auto& e : batch) {
+      if (!e.is_log && ctx->cancelled) continue; // the host has said stop: no more progress
       deliver(ctx, e);
       if (!e.is_log) last = e, heard = clock::now();
     }

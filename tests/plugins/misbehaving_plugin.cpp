@@ -1,5 +1,6 @@
 // Operations that misbehave on purpose, to test the engine's guards: one throws, one never
-// returns a mesh, one fails, one runs until cancelled, one echoes its parameters.
+// returns a mesh, one fails, one runs until cancelled, one works without a word, one echoes its
+// parameters.
 #include <delone/plugin.h>
 
 #include <chrono>
@@ -41,6 +42,20 @@ delone_status run_slow(delone_context* ctx, const char* params, const delone_mes
   return DELONE_OK;
 }
 
+// Reports once from a thread of its own (as plugins do from TBB workers), logs from it, then
+// works `seconds` without a word or a poll: the host still hears from the run.
+delone_status run_silent(delone_context* ctx, const char* params, const delone_mesh*, size_t, delone_mesh*) {
+  double seconds = 0.6;
+  if (const char* p = std::strstr(params, "\"seconds\":")) seconds = std::atof(p + 10);
+  std::thread worker([&] {
+    services->progress(ctx, 0.25, "from a worker");
+    services->log(ctx, DELONE_LOG_INFO, "logged from a worker");
+  });
+  worker.join();
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  return DELONE_OK;
+}
+
 // Returns a copy of the input and puts the normalized parameters in the report.
 delone_status run_echo(delone_context* ctx, const char* params, const delone_mesh* inputs, size_t,
                        delone_mesh* output) {
@@ -75,6 +90,8 @@ delone_status run_attributes(delone_context*, const char*, const delone_mesh* in
 constexpr const char* kEmpty = R"({"type": "object", "properties": {}})";
 constexpr const char* kSlow = R"({"type": "object", "properties": {
   "seconds": {"type": "number", "default": 10, "minimum": 0, "maximum": 60}}})";
+constexpr const char* kSilent = R"({"type": "object", "properties": {
+  "seconds": {"type": "number", "default": 0.6, "minimum": 0, "maximum": 60}}})";
 constexpr const char* kEcho = R"({"type": "object", "required": ["mode"], "properties": {
   "count": {"type": "integer", "default": 5, "minimum": 1, "maximum": 100},
   "ratio": {"type": "number", "default": 0.5, "exclusiveMinimum": 0, "maximum": 1},
@@ -90,6 +107,8 @@ const delone_operation_desc operations[] = {
     {sizeof(delone_operation_desc), "test.fail", "Fails", "Fails with a message.", kEmpty, 0, 1, 1, run_fail},
     {sizeof(delone_operation_desc), "test.slow", "Slow", "Runs until cancelled.", kSlow, DELONE_OP_CONCURRENT,
      1, 1, run_slow},
+    {sizeof(delone_operation_desc), "test.silent", "Silent", "Works without reporting or polling.", kSilent,
+     DELONE_OP_CONCURRENT, 1, 1, run_silent},
     {sizeof(delone_operation_desc), "test.echo", "Echo", "Copies its input.", kEcho,
      DELONE_OP_PRODUCES_MESH | DELONE_OP_CONCURRENT, 1, 1, run_echo},
     {sizeof(delone_operation_desc), "test.attributes", "Attributes",

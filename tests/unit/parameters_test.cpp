@@ -75,7 +75,7 @@ TEST_F(Parameters, UnknownOperationListsTheAvailableOnes) {
   EXPECT_EQ(delone_validate_params(engine.get(), "remesh.nothing", "{}", &out), DELONE_ERROR_NOT_FOUND);
   EXPECT_EQ(std::string(delone_last_error()),
             "unknown operation 'remesh.nothing' (available: test.throw, "
-            "test.no_mesh, test.fail, test.slow, test.echo, test.attributes)");
+            "test.no_mesh, test.fail, test.slow, test.silent, test.echo, test.attributes)");
 }
 
 } // namespace

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 #include <thread>
@@ -65,6 +66,51 @@ TEST_F(Run, CancelFromAnotherThread) {
   EXPECT_EQ(r.status, DELONE_ERROR_CANCELLED);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
   EXPECT_TRUE(delone_job_cancelled(job.get()));
+}
+
+// The operation runs on a thread of its own; the host's callbacks come on the thread that
+// called run, in order, and at least every 100 ms (tolerance for a loaded machine: 300 ms)
+// though the plugin says nothing for 0.6 s and reported from a thread of its own.
+TEST_F(Run, CallbacksComeOnTheCallingThreadAndKeepComingWhileThePluginIsSilent) {
+  using clock = std::chrono::steady_clock;
+  const std::thread::id caller = std::this_thread::get_id();
+  std::vector<std::string> events;
+  bool all_on_caller = true;
+  double longest = 0;
+  size_t calls = 0;
+  auto last = clock::now();
+  RunResult r = engine.run(
+      "test.silent", R"({"seconds": 0.6})", {&mesh},
+      [&](double f, const char* stage) {
+        all_on_caller &= std::this_thread::get_id() == caller;
+        const auto now = clock::now();
+        longest = std::max(longest, std::chrono::duration<double>(now - last).count());
+        last = now;
+        ++calls;
+        if (events.empty() || events.back() != stage) events.push_back(stage);
+        EXPECT_DOUBLE_EQ(f, 0.25);
+        return false;
+      },
+      [&](delone_log_level, const char* message) {
+        all_on_caller &= std::this_thread::get_id() == caller;
+        events.push_back(std::string("log: ") + message);
+      });
+  ASSERT_EQ(r.status, DELONE_OK) << r.message;
+  EXPECT_TRUE(all_on_caller);
+  EXPECT_EQ(events,
+            (std::vector<std::string>{"from a worker", "log: logged from a worker", "from a worker"}));
+  EXPECT_GE(calls, 4u); // 0.6 s of silence: a repeat every 100 ms
+  EXPECT_LT(longest, 0.3);
+}
+
+TEST_F(Run, NoProgressAfterTheCallbackSaidStop) {
+  int calls = 0, after = 0;
+  RunResult r = engine.run("test.slow", R"({"seconds": 30})", {&mesh}, [&](double, const char*) {
+    if (calls >= 3) ++after;
+    return ++calls >= 3;
+  });
+  EXPECT_EQ(r.status, DELONE_ERROR_CANCELLED);
+  EXPECT_EQ(after, 0);
 }
 
 TEST_F(Run, LogMessagesReachTheSink) {
