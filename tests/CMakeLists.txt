@@ -87,6 +87,50 @@ target_compile_options(delone_c99_test PRIVATE -Wall -Wextra -Werror -pedantic)
 target_link_libraries(delone_c99_test PRIVATE delone::delone)
 add_test(NAME abi.c99 COMMAND delone_c99_test ${DELONE_MESHES}/fandisk.off)
 
+# Versioned structs: a copy of the headers whose structs have grown by one field (a later ABI
+# minor), a plugin and a host built against it with today's engine, and today's host against an
+# engine built from it (tests/abi/versioned_structs_host.cpp).
+set(DELONE_GROWN_INCLUDE ${PROJECT_BINARY_DIR}/grown_include)
+add_custom_command(
+  OUTPUT ${DELONE_GROWN_INCLUDE}/delone/delone.h ${DELONE_GROWN_INCLUDE}/delone/plugin.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${DELONE_GROWN_INCLUDE}/delone
+  COMMAND ${CMAKE_COMMAND} -DIN=${PROJECT_SOURCE_DIR}/engine/include/delone -DOUT=${DELONE_GROWN_INCLUDE}/delone
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/grow_headers.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/engine/include/delone/delone.h ${PROJECT_SOURCE_DIR}/engine/include/delone/plugin.h
+          ${CMAKE_CURRENT_SOURCE_DIR}/abi/grow_headers.cmake)
+add_custom_target(delone_grown_headers DEPENDS ${DELONE_GROWN_INCLUDE}/delone/delone.h
+                                               ${DELONE_GROWN_INCLUDE}/delone/plugin.h)
+add_library(delone_test_grown MODULE abi/grown_plugin.cpp)
+delone_strict(delone_test_grown)
+target_include_directories(delone_test_grown BEFORE PRIVATE ${DELONE_GROWN_INCLUDE})
+add_dependencies(delone_test_grown delone_grown_headers)
+set_target_properties(delone_test_grown PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DELONE_TEST_PLUGIN_DIR}/grown)
+get_target_property(delone_engine_sources delone_engine_objects SOURCES)
+list(TRANSFORM delone_engine_sources PREPEND ${PROJECT_SOURCE_DIR}/engine/)
+add_library(delone_grown SHARED ${delone_engine_sources})
+delone_strict(delone_grown)
+target_include_directories(delone_grown BEFORE PRIVATE ${DELONE_GROWN_INCLUDE} ${PROJECT_SOURCE_DIR}/engine/src)
+target_link_libraries(delone_grown PRIVATE delone_formats embree TBB::tbb nlohmann_json::nlohmann_json
+  ${CMAKE_DL_LIBS})
+target_link_options(delone_grown PRIVATE -Wl,--version-script=${PROJECT_SOURCE_DIR}/engine/delone.map)
+add_dependencies(delone_grown delone_grown_headers)
+set_target_properties(delone_grown PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/grown_engine)
+add_executable(delone_versioned_host_grown abi/versioned_structs_host.cpp)
+delone_strict(delone_versioned_host_grown)
+target_include_directories(delone_versioned_host_grown BEFORE PRIVATE ${DELONE_GROWN_INCLUDE})
+target_compile_definitions(delone_versioned_host_grown PRIVATE DELONE_GROWN_HEADERS)
+target_link_libraries(delone_versioned_host_grown PRIVATE delone::delone)
+add_dependencies(delone_versioned_host_grown delone_grown_headers)
+add_executable(delone_versioned_host_today abi/versioned_structs_host.cpp)
+delone_strict(delone_versioned_host_today)
+target_link_libraries(delone_versioned_host_today PRIVATE delone_headers delone_grown)
+foreach(pair "grown_host_today_engine;delone_versioned_host_grown" "today_host_grown_engine;delone_versioned_host_today")
+  list(GET pair 0 name)
+  list(GET pair 1 exe)
+  add_test(NAME abi.${name} COMMAND ${exe} ${DELONE_TEST_PLUGIN_DIR}/grown ${DELONE_TEST_PLUGIN_DIR}/misbehaving
+           ${DELONE_MESHES}/fandisk.off ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
+
 # Exported symbols against the checked-in lists, and the ABI against the committed baseline.
 get_property(delone_plugin_targets GLOBAL PROPERTY DELONE_PLUGIN_TARGETS)
 set(delone_plugin_files "")

@@ -2,6 +2,7 @@
 #include "engine_handle.hpp"
 #include "error_state.hpp"
 #include "parameter_schema.hpp"
+#include "versioned_struct.hpp"
 
 #include <dlfcn.h>
 
@@ -23,18 +24,17 @@ char* copy_string(const std::string& s) {
 
 void fill_info(const Operation& op, delone_operation_info* info) {
   if (!info) fail(DELONE_ERROR_INVALID_ARGUMENT, "operation info is null");
-  if (info->struct_size < sizeof(delone_operation_info))
-    fail(DELONE_ERROR_INVALID_ARGUMENT, "delone_operation_info.struct_size is " +
-                                            std::to_string(info->struct_size) + ", expected at least " +
-                                            std::to_string(sizeof(delone_operation_info)));
-  info->id = op.desc.id;
-  info->title = op.desc.title ? op.desc.title : op.desc.id;
-  info->description = op.desc.description ? op.desc.description : "";
-  info->schema_json = op.desc.schema_json;
-  info->plugin = op.plugin.c_str();
-  info->flags = op.desc.flags;
-  info->min_inputs = op.desc.min_inputs;
-  info->max_inputs = op.desc.max_inputs;
+  delone_operation_info i{};
+  i.struct_size = sizeof(i);
+  i.id = op.desc.id;
+  i.title = op.desc.title ? op.desc.title : op.desc.id;
+  i.description = op.desc.description ? op.desc.description : "";
+  i.schema_json = op.desc.schema_json;
+  i.plugin = op.plugin.c_str();
+  i.flags = op.desc.flags;
+  i.min_inputs = op.desc.min_inputs;
+  i.max_inputs = op.desc.max_inputs;
+  write_versioned(info, i, DELONE_OPERATION_INFO_SIZE_1_0, "delone_operation_info");
 }
 
 Operation& find_operation(const delone_engine_t& engine, const char* id) {
@@ -69,8 +69,12 @@ DELONE_API delone_status delone_engine_create(const delone_engine_options* optio
   return guarded([&] {
     if (!out) fail(DELONE_ERROR_INVALID_ARGUMENT, "output pointer is null");
     *out = nullptr;
-    if (options && options->struct_size < sizeof(delone_engine_options))
-      fail(DELONE_ERROR_INVALID_ARGUMENT, "delone_engine_options.struct_size too small");
+    delone_engine_options defaults{};
+    defaults.struct_size = sizeof(defaults);
+    const delone_engine_options o =
+        options ? read_versioned(*options, defaults, DELONE_ENGINE_OPTIONS_SIZE_1_0, "delone_engine_options")
+                : defaults;
+    options = &o;
     auto engine = std::make_unique<delone_engine_t>();
     engine->device = rtcNewDevice(nullptr);
     if (!engine->device)

@@ -1,6 +1,7 @@
 // The delone_mesh_* functions of delone.h: copies in and out of the mesh store.
 #include "error_state.hpp"
 #include "mesh_handle.hpp"
+#include "versioned_struct.hpp"
 
 #include <delone_formats/mesh_io.hpp>
 
@@ -21,18 +22,26 @@ delone_mesh_t& checked(delone_mesh mesh) {
 
 void check_info(const delone_attribute_info* info) {
   if (!info) fail(DELONE_ERROR_INVALID_ARGUMENT, "attribute info is null");
-  if (info->struct_size < sizeof(delone_attribute_info))
-    fail(DELONE_ERROR_INVALID_ARGUMENT, "delone_attribute_info.struct_size is " +
-                                            std::to_string(info->struct_size) + ", expected at least " +
-                                            std::to_string(sizeof(delone_attribute_info)));
+  delone::check_struct_size<delone_attribute_info>(info->struct_size, DELONE_ATTRIBUTE_INFO_SIZE_1_0,
+                                                   "delone_attribute_info");
 }
 
 void fill(const Attribute& a, delone_attribute_info* info) {
-  info->name = a.name.c_str();
-  info->domain = a.domain;
-  info->scalar = a.scalar;
-  info->components = a.components;
-  info->count = a.count();
+  delone_attribute_info i{};
+  i.struct_size = sizeof(i);
+  i.name = a.name.c_str();
+  i.domain = a.domain;
+  i.scalar = a.scalar;
+  i.components = a.components;
+  i.count = a.count();
+  delone::write_versioned(info, i, DELONE_ATTRIBUTE_INFO_SIZE_1_0, "delone_attribute_info");
+}
+
+delone_io_options io_options(const delone_io_options* options) {
+  delone_io_options defaults{};
+  defaults.struct_size = sizeof(defaults);
+  return options ? delone::read_versioned(*options, defaults, DELONE_IO_OPTIONS_SIZE_1_0, "delone_io_options")
+                 : defaults;
 }
 
 } // namespace
@@ -230,12 +239,9 @@ DELONE_API delone_status delone_mesh_read(const char* path, const delone_io_opti
     if (!path) fail(DELONE_ERROR_INVALID_ARGUMENT, "path is null");
     if (!out) fail(DELONE_ERROR_INVALID_ARGUMENT, "output pointer is null");
     delone::ReadOptions ro;
-    if (options) {
-      if (options->struct_size < sizeof(delone_io_options))
-        fail(DELONE_ERROR_INVALID_ARGUMENT, "delone_io_options.struct_size too small");
-      if (options->format) ro.format = options->format;
-      ro.keep_local = options->flags & DELONE_IO_KEEP_LOCAL;
-    }
+    const delone_io_options o = io_options(options);
+    if (o.format) ro.format = o.format;
+    ro.keep_local = o.flags & DELONE_IO_KEEP_LOCAL;
     auto m = std::make_unique<delone_mesh_t>();
     m->data = delone::read_mesh(path, ro);
     *out = m.release();
@@ -248,13 +254,10 @@ DELONE_API delone_status delone_mesh_write(delone_mesh mesh, const char* path,
     const delone_mesh_t& m = checked(mesh);
     if (!path) fail(DELONE_ERROR_INVALID_ARGUMENT, "path is null");
     delone::WriteOptions wo;
-    if (options) {
-      if (options->struct_size < sizeof(delone_io_options))
-        fail(DELONE_ERROR_INVALID_ARGUMENT, "delone_io_options.struct_size too small");
-      if (options->format) wo.format = options->format;
-      wo.ascii = options->flags & DELONE_IO_ASCII;
-      wo.embed = options->flags & DELONE_IO_EMBED;
-    }
+    const delone_io_options o = io_options(options);
+    if (o.format) wo.format = o.format;
+    wo.ascii = o.flags & DELONE_IO_ASCII;
+    wo.embed = o.flags & DELONE_IO_EMBED;
     delone::write_mesh(m.data, path, wo);
   });
 }

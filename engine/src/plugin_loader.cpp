@@ -2,6 +2,7 @@
 #include "engine_handle.hpp"
 #include "error_state.hpp"
 #include "parameter_schema.hpp"
+#include "versioned_struct.hpp"
 
 #include <dlfcn.h>
 
@@ -46,14 +47,29 @@ void load_plugin_file(delone_engine_t& engine, const std::string& path) {
          "plugin '" + path + "' was built for Delone ABI " + std::to_string(desc->abi_major) + "." +
              std::to_string(desc->abi_minor) + ", but this engine implements ABI " +
              std::to_string(DELONE_ABI_MAJOR) + "." + std::to_string(DELONE_ABI_MINOR));
-  if (desc->struct_size < sizeof(delone_plugin_desc))
+  if (desc->struct_size < DELONE_PLUGIN_DESC_SIZE_1_0)
     fail(DELONE_ERROR_ABI_MISMATCH, "plugin '" + path + "' descriptor is too small");
-  const std::string name = desc->name ? desc->name : fs::path(path).stem().string();
+  // The plugin's own view of its descriptor: newer plugins' extra fields are not read.
+  const delone_plugin_desc pd =
+      read_versioned(*desc, delone_plugin_desc{}, DELONE_PLUGIN_DESC_SIZE_1_0, "delone_plugin_desc");
+  const std::string name = pd.name ? pd.name : fs::path(path).stem().string();
 
+  // The operations are an array of the plugin's struct size, which may differ from ours.
+  const uint32_t stride = pd.operation_count && pd.operations ? pd.operations[0].struct_size : 0;
+  if (pd.operation_count && (!pd.operations || stride < DELONE_OPERATION_DESC_SIZE_1_0))
+    fail(DELONE_ERROR_BAD_INPUT, "plugin '" + name + "': its operation table is malformed (struct_size " +
+                                     std::to_string(stride) + ")");
   std::vector<std::unique_ptr<Operation>> ops;
-  for (size_t i = 0; i < desc->operation_count; ++i) {
-    const delone_operation_desc& d = desc->operations[i];
-    if (d.struct_size < sizeof(delone_operation_desc) || !d.id || !d.run || !d.schema_json)
+  for (size_t i = 0; i < pd.operation_count; ++i) {
+    const auto* raw = reinterpret_cast<const delone_operation_desc*>(
+        reinterpret_cast<const unsigned char*>(pd.operations) + i * size_t(stride));
+    if (raw->struct_size != stride)
+      fail(DELONE_ERROR_BAD_INPUT, "plugin '" + name + "': operation " + std::to_string(i) +
+                                       " has struct_size " + std::to_string(raw->struct_size) +
+                                       ", unlike the first's " + std::to_string(stride));
+    const delone_operation_desc d = read_versioned(*raw, delone_operation_desc{},
+                                                   DELONE_OPERATION_DESC_SIZE_1_0, "delone_operation_desc");
+    if (!d.id || !d.run || !d.schema_json)
       fail(DELONE_ERROR_BAD_INPUT, "plugin '" + name + "': operation " + std::to_string(i) +
                                        " is malformed (missing id, schema or run)");
     auto op = std::make_unique<Operation>();

@@ -5,6 +5,7 @@
 #include "parameter_schema.hpp"
 #include "progress_pump.hpp"
 #include "run_context.hpp"
+#include "versioned_struct.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -99,10 +100,10 @@ DELONE_API delone_status delone_run(delone_engine engine, const char* op_id, con
 
   delone_status status = guarded([&] {
     if (!engine) fail(DELONE_ERROR_INVALID_ARGUMENT, "engine handle is null");
-    if (options && options->struct_size < sizeof(delone_run_options))
-      fail(DELONE_ERROR_INVALID_ARGUMENT, "delone_run_options.struct_size too small");
     ctx.engine = engine;
-    if (options) ctx.options = *options;
+    ctx.options.struct_size = sizeof(ctx.options);
+    if (options)
+      ctx.options = read_versioned(*options, ctx.options, DELONE_RUN_OPTIONS_SIZE_1_0, "delone_run_options");
     ctx.stage = "starting";
     op = &find_operation(*engine, op_id);
     params = validate_params(op->schema, parse_params(params_json, op_id), op_id);

@@ -143,7 +143,18 @@ TEST(AbiMisuse, WrongStructSizes) {
   ro.struct_size = 4;
   delone_report report = nullptr;
   expect_invalid(delone_run(e, "measure.quality", "{}", &t.m, 1, nullptr, &ro, &report), "struct_size");
+  EXPECT_EQ(std::string(delone_last_error()), "delone_run_options.struct_size is 4, below its 1.0 size " +
+                                                  std::to_string(DELONE_RUN_OPTIONS_SIZE_1_0) +
+                                                  " (set it to sizeof(delone_run_options))");
   delone_report_destroy(report);
+  // The 1.0 size itself is enough (a struct without its tail padding); the init helper's too.
+  ro.struct_size = uint32_t(DELONE_RUN_OPTIONS_SIZE_1_0);
+  EXPECT_EQ(delone_run(e, "measure.quality", "{}", &t.m, 1, nullptr, &ro, nullptr), DELONE_OK)
+      << delone_last_error();
+  delone_run_options_init(&ro);
+  EXPECT_EQ(ro.struct_size, sizeof(delone_run_options));
+  EXPECT_EQ(ro.progress, nullptr);
+  EXPECT_EQ(delone_run(e, "measure.quality", "{}", &t.m, 1, nullptr, &ro, nullptr), DELONE_OK);
   delone_engine_destroy(e);
 }
 

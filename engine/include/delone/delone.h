@@ -8,9 +8,13 @@
  * delone_*_destroy() or delone_free(). Strings returned as `const char*` belong to the handle
  * they came from and stay valid until that handle is destroyed or mutated.
  *
- * Versioning: every struct a caller fills starts with `struct_size` (set it to sizeof), so
- * structs can grow at the end without breaking old callers. Published structs and function
- * tables are only ever appended to. DELONE_ABI_MAJOR changes only when that rule is broken.
+ * Versioning: every struct a caller fills starts with `struct_size` (set it to sizeof, or
+ * call its delone_*_init()), so structs can grow at the end without breaking old callers.
+ * Published structs and function tables are only ever appended to. The engine accepts any
+ * struct_size from the struct's 1.0 size (DELONE_*_SIZE_1_0) up: it reads only the fields a
+ * caller's size holds (later ones take their defaults) and writes only those, so a host built
+ * against an older or a newer header works with this engine. DELONE_ABI_MAJOR changes only
+ * when that rule is broken.
  *
  * Thread safety: an engine may be shared by threads once plugins are loaded; runs on
  * different meshes may proceed concurrently. A mesh must not be mutated while another thread
@@ -21,6 +25,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <string.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -111,6 +116,12 @@ typedef struct delone_attribute_info {
   uint32_t components; /* 1..4 */
   size_t count;        /* elements (vertices or faces) */
 } delone_attribute_info;
+#define DELONE_ATTRIBUTE_INFO_SIZE_1_0                                                                       \
+  (offsetof(delone_attribute_info, count) + sizeof(((delone_attribute_info*)0)->count))
+static inline void delone_attribute_info_init(delone_attribute_info* s) {
+  memset(s, 0, sizeof *s);
+  s->struct_size = (uint32_t)sizeof(delone_attribute_info);
+}
 
 DELONE_API size_t delone_mesh_attribute_count(delone_mesh mesh);
 DELONE_API delone_status delone_mesh_attribute_info(delone_mesh mesh, size_t index,
@@ -138,6 +149,12 @@ typedef struct delone_io_options {
   const char* format;   /* null: from the extension */
   uint32_t flags;       /* DELONE_IO_* */
 } delone_io_options;
+#define DELONE_IO_OPTIONS_SIZE_1_0                                                                           \
+  (offsetof(delone_io_options, flags) + sizeof(((delone_io_options*)0)->flags))
+static inline void delone_io_options_init(delone_io_options* s) {
+  memset(s, 0, sizeof *s);
+  s->struct_size = (uint32_t)sizeof(delone_io_options);
+}
 
 #define DELONE_IO_KEEP_LOCAL 0x1u /* glTF read: do not apply node transforms */
 #define DELONE_IO_ASCII 0x2u      /* PLY/STL write: ASCII instead of binary */
@@ -161,6 +178,12 @@ typedef struct delone_engine_options {
   uint32_t flags;         /* DELONE_ENGINE_* */
   const char* plugin_dir; /* extra folder searched first; may be null */
 } delone_engine_options;
+#define DELONE_ENGINE_OPTIONS_SIZE_1_0                                                                       \
+  (offsetof(delone_engine_options, plugin_dir) + sizeof(((delone_engine_options*)0)->plugin_dir))
+static inline void delone_engine_options_init(delone_engine_options* s) {
+  memset(s, 0, sizeof *s);
+  s->struct_size = (uint32_t)sizeof(delone_engine_options);
+}
 
 /* Do not load the plugins installed beside the library nor those in DELONE_PLUGIN_PATH. */
 #define DELONE_ENGINE_NO_DEFAULT_PLUGINS 0x1u
@@ -193,6 +216,12 @@ typedef struct delone_operation_info {
   uint32_t min_inputs;     /* meshes it takes */
   uint32_t max_inputs;
 } delone_operation_info;
+#define DELONE_OPERATION_INFO_SIZE_1_0                                                                       \
+  (offsetof(delone_operation_info, max_inputs) + sizeof(((delone_operation_info*)0)->max_inputs))
+static inline void delone_operation_info_init(delone_operation_info* s) {
+  memset(s, 0, sizeof *s);
+  s->struct_size = (uint32_t)sizeof(delone_operation_info);
+}
 
 DELONE_API size_t delone_engine_operation_count(delone_engine engine);
 DELONE_API delone_status delone_engine_operation(delone_engine engine, size_t index,
@@ -237,6 +266,12 @@ typedef struct delone_run_options {
   void* user;                  /* passed to both */
   delone_job job;              /* may be null; lets another thread cancel */
 } delone_run_options;
+#define DELONE_RUN_OPTIONS_SIZE_1_0                                                                          \
+  (offsetof(delone_run_options, job) + sizeof(((delone_run_options*)0)->job))
+static inline void delone_run_options_init(delone_run_options* s) {
+  memset(s, 0, sizeof *s);
+  s->struct_size = (uint32_t)sizeof(delone_run_options);
+}
 
 /* The result of a run: a JSON object with at least "operation", "status", "message",
  * "params" (normalized), "timings" (seconds per stage) and what the operation measured. */

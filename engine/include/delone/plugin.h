@@ -127,6 +127,8 @@ typedef struct delone_operation_desc {
   uint32_t max_inputs;
   delone_operation_fn run;
 } delone_operation_desc;
+#define DELONE_OPERATION_DESC_SIZE_1_0                                                                       \
+  (offsetof(delone_operation_desc, run) + sizeof(((delone_operation_desc*)0)->run))
 
 typedef struct delone_plugin_desc {
   uint32_t struct_size; /* sizeof(delone_plugin_desc) */
@@ -137,6 +139,10 @@ typedef struct delone_plugin_desc {
   size_t operation_count;
   const delone_operation_desc* operations;
 } delone_plugin_desc;
+/* The 1.0 sizes, the least the engine accepts. `operations` is an array of elements of
+ * operations[0].struct_size bytes each (the plugin's sizeof(delone_operation_desc)). */
+#define DELONE_PLUGIN_DESC_SIZE_1_0                                                                          \
+  (offsetof(delone_plugin_desc, operations) + sizeof(((delone_plugin_desc*)0)->operations))
 
 #if defined(__GNUC__)
 #define DELONE_PLUGIN_EXPORT __attribute__((visibility("default")))
