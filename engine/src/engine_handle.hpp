@@ -29,6 +29,7 @@ struct Operation {
 
 // The service table plugins receive (services.cpp).
 const delone_services& engine_services();
+void trace_run_end(delone_context_t* ctx); // DELONE_TRACE_POLLS: the last stretch of a run
 
 } // namespace delone
 

@@ -138,6 +138,7 @@ DELONE_API delone_status delone_run(delone_engine engine, const char* op_id, con
         thrown = std::current_exception();
       }
     });
+    trace_run_end(&ctx);
     try {
       if (thrown) std::rethrow_exception(thrown);
     } catch (const std::bad_alloc&) {

@@ -177,6 +177,11 @@ delone_services make_services() {
 
 } // namespace
 
+// The stretch from the operation's last poll to its return, which a cancel also waits for.
+void trace_run_end(delone_context* ctx) {
+  trace_poll(ctx);
+}
+
 const delone_services& engine_services() {
   static const delone_services services = make_services();
   return services;

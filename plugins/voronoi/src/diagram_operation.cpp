@@ -431,9 +431,11 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
   }
   const delone_mesh out = host.create(cut.mesh);
   OwnedMesh guard(host, out);
+  host.progress(0.96, "output");
   host.check(host.services().mesh_set_attribute(out, "_REGION", DELONE_DOMAIN_FACE, DELONE_SCALAR_UINT32, 1,
                                                 cut.region.data(), cut.region.size()),
              "writing _REGION");
+  host.progress(0.965, "output");
   std::vector<float> colours(4 * cut.region.size());
   for (size_t t = 0; t < cut.region.size(); ++t) {
     const auto c = region_colour(cut.region[t]);
