@@ -33,6 +33,7 @@ void pump(delone_context* ctx) {
     std::vector<delone_context::Event> batch;
     batch.swap(ctx->events);
     const bool done = ctx->finished;
+    const uint64_t through = ctx->posted;
     lock.unlock();
     for (const auto& e : batch) {
       if (!e.is_log && ctx->cancelled) continue; // the host has said stop: no more progress
@@ -44,6 +45,8 @@ void pump(delone_context* ctx) {
       heard = clock::now();
     }
     lock.lock();
+    ctx->delivered = through;
+    ctx->handed.notify_all();
     if (done && ctx->events.empty()) return;
   }
 }
@@ -79,16 +82,31 @@ void run_pumped(delone_context* ctx, const std::function<void()>& body) {
   body();
 }
 
+namespace {
+
+// A new stage and every log message wait until the host has them: what the host last heard
+// before a crash names the stage it happened in (the batch converter reports it), and a
+// message is never lost with the process. Fraction updates within a stage do not wait.
+void post(delone_context* ctx, std::unique_lock<std::mutex>& lock, delone_context::Event e, bool wait) {
+  ctx->events.push_back(std::move(e));
+  const uint64_t mine = ++ctx->posted;
+  ctx->wake.notify_one();
+  if (wait) ctx->handed.wait(lock, [&] { return ctx->delivered >= mine; });
+}
+
+} // namespace
+
 void post_progress(delone_context* ctx, double fraction, const char* stage) {
   std::unique_lock<std::mutex> lock(ctx->mutex);
+  const bool new_stage = ctx->stage != (stage ? stage : "") || ctx->posted == 0;
   ctx->stage = stage ? stage : "";
   if (ctx->pumped) {
     // Reports of one stage faster than the host takes them become the latest one.
-    if (!ctx->events.empty() && !ctx->events.back().is_log && ctx->events.back().text == ctx->stage)
+    if (!new_stage && !ctx->events.empty() && !ctx->events.back().is_log &&
+        ctx->events.back().text == ctx->stage)
       ctx->events.back().fraction = fraction;
     else
-      ctx->events.push_back({false, DELONE_LOG_INFO, fraction, ctx->stage});
-    ctx->wake.notify_one();
+      post(ctx, lock, {false, DELONE_LOG_INFO, fraction, ctx->stage}, new_stage);
     return;
   }
   if (ctx->options.progress && ctx->options.progress(ctx->options.user, fraction, ctx->stage.c_str()))
@@ -98,8 +116,7 @@ void post_progress(delone_context* ctx, double fraction, const char* stage) {
 void post_log(delone_context* ctx, delone_log_level level, const char* message) {
   std::unique_lock<std::mutex> lock(ctx->mutex);
   if (ctx->pumped) {
-    ctx->events.push_back({true, level, 0, message});
-    ctx->wake.notify_one();
+    post(ctx, lock, {true, level, 0, message}, true);
     return;
   }
   if (ctx->options.log) ctx->options.log(ctx->options.user, level, message);

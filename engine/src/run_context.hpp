@@ -42,7 +42,8 @@ struct delone_context_t {
   bool pumped = false; // set before the operation starts, cleared after it ends
   bool finished = false;
   std::vector<Event> events;
-  std::condition_variable wake;
+  uint64_t posted = 0, delivered = 0; // events queued and handed to the host so far
+  std::condition_variable wake, handed;
 };
 
 // The longest the host waits to hear from a run with a progress callback.
