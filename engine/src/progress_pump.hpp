@@ -17,7 +17,8 @@ namespace delone {
 void run_pumped(delone_context* ctx, const std::function<void()>& body);
 
 // From any thread of the operation: queue a report for the caller's thread (or, outside
-// run_pumped, call the host's callback here).
+// run_pumped, call the host's callback here). A new stage and a log message return once the
+// host has them; a fraction within the stage does not wait.
 void post_progress(delone_context* ctx, double fraction, const char* stage);
 void post_log(delone_context* ctx, delone_log_level level, const char* message);
 
