@@ -57,6 +57,7 @@ function(delone_add_plugin name)
   set_property(GLOBAL APPEND PROPERTY DELONE_PLUGIN_TARGETS delone_${name})
 endfunction()
 
+add_subdirectory(geometry)
 add_subdirectory(formats)
 add_subdirectory(engine)
 add_subdirectory(plugins)

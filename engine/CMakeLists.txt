@@ -24,7 +24,7 @@ target_compile_options(delone_engine_objects PRIVATE -g)
 target_include_directories(delone_engine_objects PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(delone_engine_objects PUBLIC delone_formats embree TBB::tbb
-  nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} PRIVATE delone_geometry)
 
 add_library(delone SHARED $<TARGET_OBJECTS:delone_engine_objects>)
 add_library(delone::delone ALIAS delone)

@@ -80,6 +80,22 @@ target_link_libraries(delone_internal_tests PRIVATE delone_internal delone_plugi
   GTest::gtest_main)
 gtest_discover_tests(delone_internal_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# The fast unit tier: one file per algorithm of plugins/common (and the remesher's angle
+# repair) on cases of a few triangles whose answers are known; seconds in all
+# (`ctest -L unit`).
+add_executable(delone_unit_tests
+  unit/common/radix_heap_test.cpp
+  unit/common/morton_order_test.cpp
+  unit/common/union_find_test.cpp
+  unit/common/triangle_geometry_test.cpp
+  unit/common/feature_edges_test.cpp
+  unit/common/edge_flips_test.cpp
+  unit/common/voronoi_dual_test.cpp
+  unit/common/angle_repair_test.cpp)
+delone_strict(delone_unit_tests)
+target_link_libraries(delone_unit_tests PRIVATE delone_plugin_common delone_remesh_core GTest::gtest_main)
+gtest_discover_tests(delone_unit_tests TEST_PREFIX unit. DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60 LABELS unit)
+
 # A C99 translation unit that includes delone.h and drives the ABI.
 add_executable(delone_c99_test unit/abi_c99_test.c)
 set_target_properties(delone_c99_test PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
@@ -110,7 +126,7 @@ list(TRANSFORM delone_engine_sources PREPEND ${PROJECT_SOURCE_DIR}/engine/)
 add_library(delone_grown SHARED ${delone_engine_sources})
 delone_strict(delone_grown)
 target_include_directories(delone_grown BEFORE PRIVATE ${DELONE_GROWN_INCLUDE} ${PROJECT_SOURCE_DIR}/engine/src)
-target_link_libraries(delone_grown PRIVATE delone_formats embree TBB::tbb nlohmann_json::nlohmann_json
+target_link_libraries(delone_grown PRIVATE delone_geometry delone_formats embree TBB::tbb nlohmann_json::nlohmann_json
   ${CMAKE_DL_LIBS})
 target_link_options(delone_grown PRIVATE -Wl,--version-script=${PROJECT_SOURCE_DIR}/engine/delone.map)
 add_dependencies(delone_grown delone_grown_headers)

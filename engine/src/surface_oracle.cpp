@@ -1,6 +1,7 @@
 #include "surface_oracle.hpp"
 
 #include <delone_formats/error.hpp>
+#include <delone_geometry/closest_point.hpp>
 
 #include <nanoflann.hpp>
 #include <tbb/blocked_range.h>
@@ -13,53 +14,13 @@
 namespace delone {
 namespace {
 
-struct V3 {
-  double x, y, z;
-};
-inline V3 operator-(V3 a, V3 b) {
-  return {a.x - b.x, a.y - b.y, a.z - b.z};
-}
-inline V3 operator+(V3 a, V3 b) {
-  return {a.x + b.x, a.y + b.y, a.z + b.z};
-}
-inline V3 operator*(double s, V3 a) {
-  return {s * a.x, s * a.y, s * a.z};
-}
-inline double dot(V3 a, V3 b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-inline V3 cross(V3 a, V3 b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-
-// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
-V3 closest_on_triangle(V3 p, V3 a, V3 b, V3 c) {
-  const V3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const V3 bp = p - b;
-  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
-  const V3 cp = p - c;
-  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  const double denom = 1.0 / (va + vb + vc);
-  return a + (vb * denom) * ab + (vc * denom) * ac;
-}
-
 struct ClosestQuery {
   const double* positions;
   const uint32_t* triangles;
-  V3 p;
+  Vec3 p;
   double pad; // SurfaceOracle::float_pad_
   double best2 = std::numeric_limits<double>::infinity();
-  V3 point{0, 0, 0};
+  Vec3 point{0, 0, 0};
   uint32_t triangle = UINT32_MAX;
 };
 
@@ -68,21 +29,19 @@ bool closest_callback(RTCPointQueryFunctionArguments* args) {
   const uint32_t* t = q->triangles + 3 * size_t(args->primID);
   auto vtx = [&](uint32_t i) {
     const double* v = q->positions + 3 * size_t(i);
-    return V3{v[0], v[1], v[2]};
+    return Vec3{v[0], v[1], v[2]};
   };
-  const V3 a = vtx(t[0]), b = vtx(t[1]), cc = vtx(t[2]);
+  const Vec3 a = vtx(t[0]), b = vtx(t[1]), cc = vtx(t[2]);
   // Cheap lower bound first: the distance to the triangle's bounding box.
   double box2 = 0;
-  const double pq[3] = {q->p.x, q->p.y, q->p.z}, av[3] = {a.x, a.y, a.z}, bv[3] = {b.x, b.y, b.z},
-               cv[3] = {cc.x, cc.y, cc.z};
   for (int k = 0; k < 3; ++k) {
-    const double lo = std::min({av[k], bv[k], cv[k]}), hi = std::max({av[k], bv[k], cv[k]});
-    const double d = pq[k] < lo ? lo - pq[k] : (pq[k] > hi ? pq[k] - hi : 0.0);
+    const double lo = std::min({a[k], b[k], cc[k]}), hi = std::max({a[k], b[k], cc[k]}), x = q->p[k];
+    const double d = x < lo ? lo - x : (x > hi ? x - hi : 0.0);
     box2 += d * d;
   }
   if (box2 >= q->best2) return false;
-  const V3 c = closest_on_triangle(q->p, a, b, cc);
-  const V3 d = c - q->p;
+  const Vec3 c = closest_point_on_triangle(q->p, a, b, cc);
+  const Vec3 d = sub(c, q->p);
   const double d2 = dot(d, d);
   if (d2 < q->best2) {
     q->best2 = d2;
@@ -203,10 +162,12 @@ delone_hit SurfaceOracle::first_hit(const double o[3], const double d[3], double
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
   // Refine in double: intersect the line with the plane of the triangle Embree found.
   const uint32_t* t = &triangles_[3 * size_t(rh.hit.primID)];
-  auto vtx = [&](uint32_t i) { return V3{positions_[3 * i], positions_[3 * i + 1], positions_[3 * i + 2]}; };
-  const V3 a = vtx(t[0]), b = vtx(t[1]), c = vtx(t[2]);
-  const V3 n = cross(b - a, c - a);
-  const V3 org{o[0], o[1], o[2]}, dir{d[0], d[1], d[2]};
+  auto vtx = [&](uint32_t i) {
+    return Vec3{positions_[3 * i], positions_[3 * i + 1], positions_[3 * i + 2]};
+  };
+  const Vec3 a = vtx(t[0]), b = vtx(t[1]), c = vtx(t[2]);
+  const Vec3 n = cross(sub(b, a), sub(c, a));
+  const Vec3 org{o[0], o[1], o[2]}, dir{d[0], d[1], d[2]};
   const double denom = dot(n, dir);
   double tt = rh.ray.tfar;
   if (std::abs(denom) > 1e-300) {
@@ -214,7 +175,7 @@ delone_hit SurfaceOracle::first_hit(const double o[3], const double d[3], double
     // hit; keep Embree's parameter then, so the point stays on the surface.
     // The tolerance is a distance: Embree's float hit is within a few float steps of the
     // coordinates, whatever the segment's length (a short segment's parameter errs more).
-    const double exact = dot(n, a - org) / denom;
+    const double exact = dot(n, sub(a, org)) / denom;
     const double length = std::sqrt(dot(dir, dir));
     const double tolerance =
         std::max(1e-4 * length * std::max(1.0, std::abs(double(rh.ray.tfar))), 10 * float_pad_);
@@ -222,8 +183,8 @@ delone_hit SurfaceOracle::first_hit(const double o[3], const double d[3], double
       tt = std::clamp(exact, t_min, t_max);
   }
   hit.t = tt;
-  const V3 p = org + tt * dir;
-  hit.point[0] = p.x, hit.point[1] = p.y, hit.point[2] = p.z;
+  const Vec3 p = add(org, scale(tt, dir));
+  hit.point[0] = p[0], hit.point[1] = p[1], hit.point[2] = p[2];
   hit.triangle = rh.hit.primID;
   return hit;
 }
@@ -239,10 +200,10 @@ delone_closest SurfaceOracle::closest_point(const double p[3]) const {
   query.time = 0;
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);
-  ClosestQuery q{positions_.data(), triangles_.data(), V3{p[0], p[1], p[2]}, float_pad_};
+  ClosestQuery q{positions_.data(), triangles_.data(), Vec3{p[0], p[1], p[2]}, float_pad_};
   rtcPointQuery(scene_, &query, &ctx, closest_callback, &q);
   delone_closest out{};
-  out.point[0] = q.point.x, out.point[1] = q.point.y, out.point[2] = q.point.z;
+  out.point[0] = q.point[0], out.point[1] = q.point[1], out.point[2] = q.point[2];
   out.distance = std::sqrt(q.best2);
   out.triangle = q.triangle;
   return out;
@@ -261,11 +222,13 @@ bool SurfaceOracle::is_inside(const double p[3]) const {
                                     {-0.26726124191242440, 0.5345224838248488, 0.8017837257372732},
                                     {0.8164965809277260, -0.4082482904638630, 0.4082482904638630}};
   const double step = 1e-7 * diagonal_;
-  auto vtx = [&](uint32_t i) { return V3{positions_[3 * i], positions_[3 * i + 1], positions_[3 * i + 2]}; };
+  auto vtx = [&](uint32_t i) {
+    return Vec3{positions_[3 * i], positions_[3 * i + 1], positions_[3 * i + 2]};
+  };
   auto vote = [&](const double* d, bool& doubtful) {
     int winding = 0;
     double t = 0;
-    const V3 dir{d[0], d[1], d[2]};
+    const Vec3 dir{d[0], d[1], d[2]};
     uint32_t last = UINT32_MAX;
     for (int guard = 0; guard < 100000; ++guard) {
       const delone_hit h = first_hit(p, d, t, INFINITY);
@@ -277,15 +240,15 @@ bool SurfaceOracle::is_inside(const double p[3]) const {
       }
       last = h.triangle;
       const uint32_t* tri = &triangles_[3 * size_t(h.triangle)];
-      const V3 a = vtx(tri[0]), b = vtx(tri[1]), c = vtx(tri[2]);
-      const V3 n = cross(b - a, c - a);
+      const Vec3 a = vtx(tri[0]), b = vtx(tri[1]), c = vtx(tri[2]);
+      const Vec3 n = cross(sub(b, a), sub(c, a));
       const double area = std::sqrt(dot(n, n));
       const double facing = dot(n, dir);
       winding += facing > 0 ? 1 : -1;
       // Barycentric coordinates of the hit (in double), the smallest one near 0: near an edge.
-      const V3 q{h.point[0], h.point[1], h.point[2]};
-      const double wa = dot(cross(b - q, c - q), n), wb = dot(cross(c - q, a - q), n),
-                   wc = dot(cross(a - q, b - q), n);
+      const Vec3 q{h.point[0], h.point[1], h.point[2]};
+      const double wa = dot(cross(sub(b, q), sub(c, q)), n), wb = dot(cross(sub(c, q), sub(a, q)), n),
+                   wc = dot(cross(sub(a, q), sub(b, q)), n);
       if (!(area > 0) || std::min({wa, wb, wc}) < 1e-6 * area * area || std::abs(facing) < 1e-3 * area)
         doubtful = true;
       t = h.t + step;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -57,6 +58,27 @@ bool is_unsigned(Type t) {
   return t == Type::UInt8 || t == Type::UInt16 || t == Type::UInt32;
 }
 
+// The values an integer type holds, so that a text value beyond them (an ASCII file claiming a
+// uchar of 1e70) is refused instead of converted.
+std::pair<double, double> range_of(Type t) {
+  switch (t) {
+  case Type::Int8:
+    return {-128, 127};
+  case Type::UInt8:
+    return {0, 255};
+  case Type::Int16:
+    return {-32768, 32767};
+  case Type::UInt16:
+    return {0, 65535};
+  case Type::Int32:
+    return {-2147483648.0, 2147483647.0};
+  case Type::UInt32:
+    return {0, 4294967295.0};
+  default:
+    return {-HUGE_VAL, HUGE_VAL};
+  }
+}
+
 struct Property {
   std::string name;
   Type type = Type::Float32;
@@ -88,6 +110,12 @@ public:
         fail(DELONE_ERROR_BAD_INPUT, "ply '" + path_ + "' line " +
                                          std::to_string(line_base_ + lines_.number()) + ": " +
                                          not_a_number(token));
+      const auto [lo, hi] = range_of(t);
+      if (is_integer(t) && !(out >= lo && out <= hi))
+        fail(DELONE_ERROR_BAD_INPUT, "ply '" + path_ + "' line " +
+                                         std::to_string(line_base_ + lines_.number()) + ": '" +
+                                         std::string(token) + "' is out of range for a property of type " +
+                                         (is_unsigned(t) ? "uint" : "int") + std::to_string(8 * size_of(t)));
       return true;
     }
     const size_t n = size_of(t);
@@ -329,16 +357,15 @@ MeshData read_ply(const std::string& path, std::vector<std::string>& warnings) {
         if (p.list) {
           double count = 0;
           if (!reader.read(p.count_type, count)) truncated(e.name, i);
-          if (count < 0 || count > 1e6)
+          if (!(count >= 0 && count <= 1e6))
             bad(e.name + " " + std::to_string(i) + " has a list of " + std::to_string(count) + " entries");
           const bool corners = is_face && !have_polygon && p.name.rfind("vertex_ind", 0) == 0;
           for (long long j = 0; j < static_cast<long long>(count); ++j) {
             if (!reader.read(p.type, value)) truncated(e.name, i);
             if (!corners) continue;
-            if (value < 0 || value >= static_cast<double>(m.vertex_count()))
-              bad("face " + std::to_string(i) + " refers to vertex " +
-                  std::to_string(static_cast<long long>(value)) + ", but there are " +
-                  std::to_string(m.vertex_count()) + " vertices");
+            if (!(value >= 0 && value < static_cast<double>(m.vertex_count())))
+              bad("face " + std::to_string(i) + " refers to vertex " + number_text(value) +
+                  ", but there are " + std::to_string(m.vertex_count()) + " vertices");
             polygon.push_back(static_cast<uint32_t>(value));
           }
           if (corners)

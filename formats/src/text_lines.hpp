@@ -125,6 +125,13 @@ inline std::string not_a_number(std::string_view token) {
   return "'" + std::string(token) + "' is not a number";
 }
 
+// A number for a message: shortest round-trip text, whatever its size (no cast to an integer).
+inline std::string number_text(double value) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return ec == std::errc() ? std::string(buffer, end) : std::string("?");
+}
+
 inline bool parse_integer(std::string_view token, long long& out) {
   if (token.empty()) return false;
   if (token.front() == '+') token.remove_prefix(1);

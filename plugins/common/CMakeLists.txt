@@ -24,7 +24,6 @@ add_library(delone_plugin_common STATIC
   src/feature_curves.cpp
   src/feature_edges.cpp
   src/hausdorff_distance.cpp
-  src/triangle_distance.cpp
   src/edge_flips.cpp
   src/edge_sort.cpp
   src/limit_surface.cpp
@@ -36,7 +35,7 @@ add_library(delone_plugin_common STATIC
   src/embedding_fit.cpp)
 delone_strict(delone_plugin_common)
 target_include_directories(delone_plugin_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(delone_plugin_common PUBLIC delone_headers nlohmann_json::nlohmann_json TBB::tbb Eigen3::Eigen
+target_link_libraries(delone_plugin_common PUBLIC delone_headers delone_geometry nlohmann_json::nlohmann_json TBB::tbb Eigen3::Eigen
   PRIVATE CGAL::CGAL)
 
 # OpenSubdiv: Debian's CMake config references a libosdCPU.a it does not ship, so the shared

@@ -1,5 +1,5 @@
 #include <delone_common/attribute_transfer.hpp>
-#include <delone_common/triangle_distance.hpp>
+#include <delone_geometry/closest_point.hpp>
 #include <delone_common/union_find.hpp>
 
 #include <algorithm>

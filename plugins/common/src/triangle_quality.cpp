@@ -6,21 +6,6 @@
 
 namespace delone {
 
-std::array<double, 3> triangle_angles(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3* p[3] = {&a, &b, &c};
-  std::array<double, 3> out{};
-  for (int i = 0; i < 3; ++i) {
-    const Vec3 u = sub(*p[(i + 1) % 3], *p[i]), v = sub(*p[(i + 2) % 3], *p[i]);
-    // atan2 of |u x v| and u.v is accurate for small and near-straight angles alike.
-    out[i] = std::atan2(norm(cross(u, v)), dot(u, v)) * 180.0 / M_PI;
-  }
-  return out;
-}
-
-double triangle_area(const Vec3& a, const Vec3& b, const Vec3& c) {
-  return 0.5 * norm(cross(sub(b, a), sub(c, a)));
-}
-
 double triangle_aspect_ratio(const Vec3& a, const Vec3& b, const Vec3& c) {
   const double l = std::max({norm(sub(b, a)), norm(sub(c, b)), norm(sub(a, c))});
   const double area = triangle_area(a, b, c);

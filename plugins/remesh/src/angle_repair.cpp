@@ -1,6 +1,6 @@
 #include "angle_repair.hpp"
 
-#include <delone_common/triangle_distance.hpp>
+#include <delone_geometry/closest_point.hpp>
 #include <delone_common/triangle_quality.hpp>
 
 #include <algorithm>

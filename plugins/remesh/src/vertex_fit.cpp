@@ -2,7 +2,7 @@
 
 #include <delone_common/index_groups.hpp>
 #include <delone_common/progress.hpp>
-#include <delone_common/triangle_distance.hpp>
+#include <delone_geometry/closest_point.hpp>
 #include <delone_common/triangle_quality.hpp>
 
 #include <tbb/blocked_range.h>

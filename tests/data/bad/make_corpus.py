@@ -128,6 +128,7 @@ put("ply_magic_only.ply", "ply\n")
 put("ply_unknown_format.ply", ply_head.format(fmt="binary_middle_endian", nv=3, nf=1) + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
 put("ply_absurd_vertex_count.ply", ply_head.format(fmt="ascii", nv=10**15, nf=1) + "0 0 0\n")
 put("ply_index_out_of_range.ply", ply_head.format(fmt="ascii", nv=3, nf=1) + "0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n")
+put("ply_ascii_index_beyond_int.ply", ply_head.format(fmt="ascii", nv=3, nf=1) + "0 0 0\n1 0 0\n0 1 0\n3 0 1 " + "4" * 72 + "\n")  # found by fuzz_ply
 verts = b"".join(struct.pack("<3f", *p) for p in P)
 faces = b"".join(struct.pack("<B3i", 3, *t) for t in T)
 binply = ply_head.format(fmt="binary_little_endian", nv=4, nf=4).encode() + verts + faces

@@ -1,33 +1,14 @@
 // A triangle mesh (or point set) as plain arrays, the currency of plugins/common.
 #pragma once
 
+#include <delone_geometry/vec3.hpp>
+
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
 namespace delone {
-
-using Vec3 = std::array<double, 3>;
-
-inline Vec3 sub(const Vec3& a, const Vec3& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-inline Vec3 add(const Vec3& a, const Vec3& b) {
-  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
-}
-inline Vec3 scale(double s, const Vec3& a) {
-  return {s * a[0], s * a[1], s * a[2]};
-}
-inline double dot(const Vec3& a, const Vec3& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-inline Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-inline double norm(const Vec3& a) {
-  return std::sqrt(dot(a, a));
-}
 
 struct SurfaceMesh {
   std::vector<double> positions;   // 3 per vertex

@@ -2,17 +2,15 @@
 #pragma once
 
 #include <delone_common/surface_mesh.hpp>
+#include <delone_geometry/triangle_measures.hpp>
 
 #include <array>
 
 namespace delone {
 
-// Interior angles in degrees (0 for a degenerate triangle's undefined angles).
-std::array<double, 3> triangle_angles(const Vec3& a, const Vec3& b, const Vec3& c);
 // Longest edge over the height onto it, scaled so an equilateral triangle scores 1;
 // infinite for a degenerate triangle.
 double triangle_aspect_ratio(const Vec3& a, const Vec3& b, const Vec3& c);
-double triangle_area(const Vec3& a, const Vec3& b, const Vec3& c);
 
 struct QualitySummary {
   double min_angle = 0, max_angle = 0, mean_min_angle = 0;
