@@ -1,6 +1,6 @@
 #include <delone_common/attribute_transfer.hpp>
-#include <delone_geometry/closest_point.hpp>
 #include <delone_common/union_find.hpp>
+#include <delone_geometry/closest_point.hpp>
 
 #include <algorithm>
 #include <unordered_map>

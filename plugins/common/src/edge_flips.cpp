@@ -21,11 +21,6 @@ Vec3 unit_normal(const Vec3& a, const Vec3& b, const Vec3& c) {
   return l > 1e-2 * scale2 ? scale(1 / l, n) : Vec3{0, 0, 0};
 }
 
-double min_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const auto t = triangle_angles(a, b, c);
-  return std::min({t[0], t[1], t[2]});
-}
-
 } // namespace
 
 size_t improve_by_flips(SurfaceMesh& mesh, const std::vector<uint8_t>& keep, const FlipOptions& o) {
@@ -83,8 +78,8 @@ size_t improve_by_flips(SurfaceMesh& mesh, const std::vector<uint8_t>& keep, con
       if (dot(m0, n0) < cos_limit || dot(m1, n1) < cos_limit || dot(m0, n1) < cos_limit ||
           dot(m1, n0) < cos_limit)
         continue;
-      const double before = std::min(min_angle(P, Q, C), min_angle(Q, P, D));
-      const double after = std::min(min_angle(P, D, C), min_angle(Q, C, D));
+      const double before = std::min(smallest_angle(P, Q, C), smallest_angle(Q, P, D));
+      const double after = std::min(smallest_angle(P, D, C), smallest_angle(Q, C, D));
       if (after <= before + 1e-9) continue;
       uint32_t* v0 = &mesh.triangles[3 * t0];
       uint32_t* v1 = &mesh.triangles[3 * t1];

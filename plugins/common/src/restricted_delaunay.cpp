@@ -1,6 +1,7 @@
 #include <delone_common/consistent_orientation.hpp>
 #include <delone_common/mesh_topology.hpp>
 #include <delone_common/restricted_delaunay.hpp>
+#include <delone_geometry/triangle_measures.hpp>
 
 #include "refinement_cell.hpp"
 
@@ -192,14 +193,7 @@ public:
     const Vec3 p0 = v3(c->vertex((i + 1) & 3)->point()), p1 = v3(c->vertex((i + 2) & 3)->point()),
                p2 = v3(c->vertex((i + 3) & 3)->point());
     e.radius = norm(sub(hit, p0));
-    // The smallest angle is the one opposite the shortest edge.
-    auto sq = [](const Vec3& d) { return dot(d, d); };
-    const double l0 = sq(sub(p2, p1)), l1 = sq(sub(p0, p2)), l2 = sq(sub(p1, p0));
-    const Vec3& apex = l0 <= l1 && l0 <= l2 ? p0 : (l1 <= l2 ? p1 : p2);
-    const Vec3& u = &apex == &p0 ? p1 : p0;
-    const Vec3& w = &apex == &p2 ? p1 : p2;
-    const Vec3 du = sub(u, apex), dw = sub(w, apex);
-    e.min_angle = std::atan2(norm(cross(du, dw)), dot(du, dw)) * (180.0 / M_PI);
+    e.min_angle = smallest_angle(p0, p1, p2);
     const Point cc = CGAL::circumcenter(pt(p0), pt(p1), pt(p2));
     e.distance = norm(sub(hit, v3(cc)));
     e.size = criteria_.size; // the sizing field is applied by the caller (it may not be thread-safe)

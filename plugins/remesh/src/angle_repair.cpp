@@ -1,7 +1,7 @@
 #include "angle_repair.hpp"
 
-#include <delone_geometry/closest_point.hpp>
 #include <delone_common/triangle_quality.hpp>
+#include <delone_geometry/closest_point.hpp>
 
 #include <algorithm>
 #include <array>
@@ -15,11 +15,6 @@ namespace {
 
 constexpr uint32_t none = 0xffffffffu;
 constexpr double gain = 0.5; // degrees an operation must add to the smallest angle it changes
-
-double smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const auto x = triangle_angles(a, b, c);
-  return std::min({x[0], x[1], x[2]});
-}
 
 Vec3 normal_of(const Vec3& a, const Vec3& b, const Vec3& c) {
   return cross(sub(b, a), sub(c, a));

@@ -4,9 +4,9 @@
 #include <delone_common/feature_edges.hpp>
 #include <delone_common/index_groups.hpp>
 #include <delone_common/morton_order.hpp>
-#include <delone_geometry/closest_point.hpp>
 #include <delone_common/triangle_quality.hpp>
 #include <delone_common/vertex_normals.hpp>
+#include <delone_geometry/closest_point.hpp>
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_group.h>

@@ -2,8 +2,8 @@
 
 #include <delone_common/index_groups.hpp>
 #include <delone_common/progress.hpp>
-#include <delone_geometry/closest_point.hpp>
 #include <delone_common/triangle_quality.hpp>
+#include <delone_geometry/closest_point.hpp>
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -39,22 +39,6 @@ void sort_unique(std::vector<uint32_t>& v) {
 Vec3 unit(const Vec3& v) {
   const double l = norm(v);
   return l > 0 ? scale(1 / l, v) : Vec3{0, 0, 0};
-}
-
-// In degrees: the angle opposite the shortest edge (one atan2 instead of three).
-double smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = sub(b, a), bc = sub(c, b), ca = sub(a, c);
-  const double lab = dot(ab, ab), lbc = dot(bc, bc), lca = dot(ca, ca);
-  // The corner opposite the shortest edge, with its two edges pointing away from it.
-  Vec3 u, v;
-  if (lab <= lbc && lab <= lca)
-    u = ca, v = bc; // opposite ab: corner c
-  else if (lbc <= lca)
-    u = ab, v = ca; // opposite bc: corner a
-  else
-    u = bc, v = ab; // opposite ca: corner b
-  const double s = norm(cross(u, v)), d = -dot(u, v);
-  return s > 0 ? std::atan2(s, d) * (180 / M_PI) : 0;
 }
 
 // A triangle (a, b, d) that replaces one with normal `was` and smallest angle `angle`: not
