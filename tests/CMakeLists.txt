@@ -91,7 +91,8 @@ add_executable(delone_unit_tests
   unit/common/feature_edges_test.cpp
   unit/common/edge_flips_test.cpp
   unit/common/voronoi_dual_test.cpp
-  unit/common/angle_repair_test.cpp)
+  unit/common/angle_repair_test.cpp
+  unit/common/parameter_table_test.cpp)
 delone_strict(delone_unit_tests)
 target_link_libraries(delone_unit_tests PRIVATE delone_plugin_common delone_remesh_core GTest::gtest_main)
 gtest_discover_tests(delone_unit_tests TEST_PREFIX unit. DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60 LABELS unit)

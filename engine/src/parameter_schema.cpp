@@ -125,9 +125,16 @@ void check_schema(const nlohmann::json& schema, const std::string& op_id) {
   if (!schema.contains("properties")) return;
   if (!schema["properties"].is_object())
     fail(DELONE_ERROR_INVALID_ARGUMENT, "schema of '" + op_id + "': properties is not an object");
+  const nlohmann::json required = schema.value("required", nlohmann::json::array());
   for (const auto& [key, prop] : schema["properties"].items()) {
     check_property(key, prop, op_id);
-    if (prop.contains("default")) check_value(key, prop, prop["default"], op_id + " (its default)");
+    if (prop.contains("default"))
+      check_value(key, prop, prop["default"], op_id + " (its default)");
+    else if (std::find(required.begin(), required.end(), key) == required.end())
+      // A host cannot show, and a run cannot use, a value nobody chose: an optional key
+      // without a default would reach the plugin absent.
+      fail(DELONE_ERROR_INVALID_ARGUMENT, "schema of '" + op_id + "': optional parameter '" + key +
+                                              "' has no default (give it one, or list it in required)");
   }
 }
 

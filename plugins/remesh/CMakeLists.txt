@@ -1,6 +1,6 @@
 # The algorithm as a static library (tests check its guarantees on plain data), the plugin
 # around it.
-add_library(delone_remesh_core STATIC src/enet_remesher.cpp src/angle_repair.cpp src/vertex_fit.cpp)
+add_library(delone_remesh_core STATIC src/enet_remesher.cpp src/angle_repair.cpp src/vertex_fit.cpp src/enet_parameters.cpp)
 delone_strict(delone_remesh_core)
 set_target_properties(delone_remesh_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(delone_remesh_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -347,7 +347,7 @@ TEST(EnetRemesher, TorusNetIsAManifoldDualOfGenusOneWithItsGuarantees) {
   remesh::EnetOptions o;
   o.metric = MetricKind::Euclidean;
   o.vertices = 600;
-  o.adapt = 0, o.smoothing = 0, o.flip_angle = 0, o.min_angle = 0; // the pure net and its dual
+  o.adapt = false, o.smoothing = 0, o.flip_angle = 0, o.min_angle = 0; // the pure net and its dual
   double eps = 0;
   FineSurface fine = mesh_fine_surface(input, o, no_stage, &eps);
   const remesh::EnetResult r = remesh::build_enet(std::move(fine), o, eps, no_stage);
@@ -378,7 +378,8 @@ TEST(EnetRemesher, ReportedRadiiHoldWithEveryStageOnAScan) {
   // two sites crosses such an edge, and every such sum is a path between two sites).
   remesh::EnetOptions o;
   o.vertices = 3000;
-  o.adapt = 1;
+  o.adapt = false;
+  o.adapt = true;
   double eps = 0;
   FineSurface fine = demo_fine_surface("armadillo.off", o, &eps);
   ASSERT_TRUE(fine.constrained.empty()); // symmetric walks: no kept curve on the scan
@@ -508,6 +509,7 @@ TEST(VertexFit, MovingTheWorstSpotsVerticesWithinTheirCellsLowersTheLargestError
   remesh::EnetOptions o;
   o.vertices = 2000;
   o.fit = false;
+  o.adapt = false;
   double eps = 0;
   FineSurface fine = demo_fine_surface("armadillo.off", o, &eps);
   const remesh::EnetResult r = remesh::build_enet(std::move(fine), o, eps, no_stage);

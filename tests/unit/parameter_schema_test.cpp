@@ -37,6 +37,13 @@ TEST(ParameterSchema, KeywordsOfTheWrongTypeAreRefusedByName) {
   EXPECT_EQ(schema_error(R"({"type": "object", "properties": {"k": {"type": "integer", "default": 3}}})"), "");
 }
 
+TEST(ParameterSchema, AnOptionalKeyWithoutADefaultIsRefused) {
+  EXPECT_EQ(schema_error(R"({"type": "object", "properties": {"k": {"type": "number", "minimum": 0}}})"),
+            "schema of 't.op': optional parameter 'k' has no default (give it one, or list it in required)");
+  EXPECT_EQ(schema_error(R"({"type": "object", "required": ["k"], "properties": {"k": {"type": "number"}}})"), "");
+  EXPECT_EQ(schema_error(R"({"type": "object", "properties": {"k": {"type": "boolean", "default": false}}})"), "");
+}
+
 TEST(ParameterSchema, AnIntegerBeyondInt64IsRefused) {
   const auto schema = nlohmann::json::parse(R"({"type": "object", "properties": {"n": {"type": "integer"}}})");
   try {

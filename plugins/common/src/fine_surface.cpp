@@ -104,7 +104,7 @@ void finish_fine_surface(FineSurface& fine, const SurfaceMesh& input,
   mo.kind = o.metric;
   mo.delta = o.delta / diag;
   mo.isophotic_scale = o.isophotic_scale * diag;
-  mo.max_anisotropy = o.max_anisotropy;
+  mo.max_anisotropy = o.max_anisotropy > 0 ? o.max_anisotropy : 2;
   std::vector<double> feature;
   if (o.metric == MetricKind::Graded)
     feature = lipschitz_feature_size(input, frames, o.feature_size_min * diag, o.feature_size_max * diag);

@@ -1,5 +1,6 @@
 // remesh.enet: an epsilon-net of the input surface under a metric, connected as the dual of
 // its Voronoi diagram, with the guarantees measured in the report.
+#include "enet_parameters.hpp"
 #include "enet_remesher.hpp"
 #include "operations.hpp"
 
@@ -20,56 +21,6 @@
 namespace delone::remesh {
 namespace {
 
-constexpr const char* kSchema = R"json({
-  "type": "object",
-  "title": "Epsilon-net remesh",
-  "properties": {
-    "metric": {"type": "string", "enum": ["euclidean", "curvature", "isophotic", "graded", "anisotropic", "seg"], "default": "curvature",
-      "title": "Metric",
-      "description": "euclidean: arc length; curvature: the root-curvature metric |II| + delta I (fewest vertices for a given Hausdorff error); isophotic: I + s^2 III (normals vary evenly); graded: arc length over a 1-Lipschitz local feature size; anisotropic: the curvature tensor field with its anisotropy up to max_anisotropy (6 by default): triangles stretched along the directions of low curvature, well-shaped in the metric, with no Euclidean angle bound (min_angle and flip_angle do not apply; the report gives the aspect ratios); seg: the metric of an SEG embedding (paper 002; the seg_* parameters; by default the normal lift x(p) = (p, 0.05 diagonal n(p))): arc lengths of the embedded surface, which are SEG distances to second order within a cell, and like anisotropic no Euclidean angle bound."},
-    "vertices": {"type": "integer", "default": 5000, "minimum": 4, "maximum": 50000000,
-      "title": "Vertices", "description": "Target vertex count (the net's greedy size; repairs may add a few). Ignored when epsilon is above 0."},
-    "epsilon": {"type": "number", "default": 0, "minimum": 0,
-      "title": "Epsilon", "description": "Target covering radius in the metric's units (model units for euclidean; their square root for curvature; dimensionless for graded); 0 uses the vertex count."},
-    "delta": {"type": "number", "default": 1, "exclusiveMinimum": 0, "maximum": 1000000,
-      "title": "Delta", "description": "curvature: the convexification delta (paper 001 section 3), divided by the bounding-box diagonal; larger spends more vertices on flat parts."},
-    "isophotic_scale": {"type": "number", "x-unit": "diagonal", "default": 0.02, "exclusiveMinimum": 0, "maximum": 100,
-      "title": "Isophotic scale", "description": "isophotic: s in I + s^2 III, relative to the bounding-box diagonal."},
-    "max_anisotropy": {"type": "number", "default": 0, "minimum": 0, "maximum": 100,
-      "title": "Maximum anisotropy", "description": "Largest stretch of a metric's unit disk; bounds the output's angles (1: isotropic). 0: 2, or 6 for anisotropic and seg."},
-    "seed": {"type": "integer", "default": 1, "minimum": 0, "maximum": 4294967295,
-      "title": "Seed", "description": "Picks the first site; the same seed gives the same output."},
-    "resolution": {"type": "number", "default": 0, "minimum": 0, "maximum": 64,
-      "title": "Resolution", "description": "Fine sampling density: its edges are at most epsilon / resolution in the metric (the input is refined where needed). 0: automatic, 3, or 2 where the input already has 10 or more vertices per target vertex (large scans: half the time, a few percent more error)."},
-    "max_samples": {"type": "integer", "default": 4000000, "minimum": 1000, "maximum": 200000000,
-      "title": "Sample limit", "description": "Most vertices of the fine sampling; refinement stops there (reported)."},
-    "preserve_boundary": {"type": "boolean", "default": true,
-      "title": "Preserve boundary", "description": "Boundary loops are sampled along themselves, so the output keeps the input's boundary."},
-    "feature_angle": {"type": "number", "default": 75, "minimum": 0, "maximum": 180,
-      "title": "Feature angle (degrees)", "description": "Creases whose faces' normals differ by more are kept as constraints; 0 keeps none."},
-    "subdivision": {"type": "string", "enum": ["none", "catmark", "loop"], "default": "none",
-      "title": "Subdivision", "description": "catmark or loop: the input is a control cage; positions and curvature come from its limit surface (OpenSubdiv)."},
-    "curvature_neighbors": {"type": "integer", "default": 24, "minimum": 8, "maximum": 256,
-      "title": "Curvature neighbours", "description": "Nearest vertices in each jet fit."},
-    "repair_rounds": {"type": "integer", "default": 60, "minimum": 0, "maximum": 10000,
-      "title": "Repair rounds", "description": "Rounds of site insertion that remove orphans and non-manifold dual parts."},
-    "adapt": {"type": "boolean", "default": true,
-      "title": "Error-driven sites", "description": "With a vertex target: the greedy net takes all but error_share of the count; the rest go, in rounds, to the fine vertices farthest from the output in the cells the vertex fit is expected to leave worst (input details below the metric's resolution; ranked by the spread and size of their signed errors). Off: the pure net."},
-    "error_share": {"type": "number", "default": 0.05, "minimum": 0, "maximum": 0.5,
-      "title": "Error share", "description": "With adapt: the share of the vertex count placed by error."},
-    "smoothing": {"type": "integer", "default": 1, "minimum": 0, "maximum": 50,
-      "title": "Lloyd steps", "description": "Steps moving each greedy site to its cell's centroid in the metric (rounder cells, larger angles; the covering and packing radii reported are those after them). 0: the greedy net as is."},
-    "flip_angle": {"type": "number", "default": 10, "minimum": 0, "maximum": 60,
-      "title": "Flip angle (degrees)", "description": "Edges between faces within this angle of coplanar are flipped where that raises the smallest angle (the dual's connectivity, improved like a Delaunay triangulation); 0: the dual as is."},
-    "min_angle": {"type": "number", "default": 20, "minimum": 0, "maximum": 35,
-      "title": "Minimum angle (degrees)", "description": "Triangles with a smaller angle are repaired last by local operations on fine-sampling vertices: flips, vertex moves, collapses of needles' short edges (at most a quarter of the vertices, given back by splits in the worst-approximated cells) and edge splits, each only where it raises the smallest angle, turns no triangle over and keeps every touched cell's error within its own or 0.9 of the worst cell's; angles two kept curves make at an input corner are exempt; the report counts what is left. 0: none."},
-    "fit": {"type": "boolean", "default": true,
-      "title": "Fit vertices", "description": "Last, each vertex off the kept curves and boundaries whose triangles hold at least 0.6 of the largest error moves along its normal (at most half its shortest edge) to the offset that minimises the largest distance, both ways, between the input and the output around it, so the output lies on both sides of a curved input instead of inside its chords (about half the chordal error); no triangle is turned over or closed below min_angle; the connectivity and the net's radii stay. Off: every vertex is a point of the input surface."},
-    "hausdorff_samples": {"type": "integer", "default": 200000, "minimum": 0, "maximum": 100000000,
-      "title": "Hausdorff samples", "description": "Area-uniform samples per mesh for the reported Hausdorff distance (0: not measured)."}
-  }
-})json";
-
 nlohmann::json topology_json(const Topology& t) {
   return {{"vertices", t.vertices},
           {"faces", t.faces},
@@ -84,35 +35,19 @@ nlohmann::json topology_json(const Topology& t) {
 delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs, size_t,
                   delone_mesh* output) {
   return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& p) {
-    EnetOptions o;
-    const std::string metric = p.at("metric");
+    const EnetParameters given = read_enet_parameters(p);
+    EnetOptions o = given;
+    const std::string& metric = given.metric_name;
     // Anisotropic metrics: triangles well-shaped in the metric are stretched in space on
     // purpose, so the Euclidean angle repair and flips would undo what the metric asks.
     const bool anisotropic = metric == "anisotropic" || metric == "seg";
     o.metric = metric == "anisotropic" ? MetricKind::Curvature
                : metric == "seg"       ? MetricKind::Isophotic
                                        : parse_metric_kind(metric);
-    o.vertices = p.at("vertices");
-    o.epsilon = p.at("epsilon");
-    o.delta = p.at("delta");
-    o.isophotic_scale = p.at("isophotic_scale");
-    o.max_anisotropy = p.at("max_anisotropy");
     if (o.max_anisotropy <= 0) o.max_anisotropy = anisotropic ? 6 : 2;
-    o.seed = p.at("seed");
-    o.resolution = p.at("resolution");
-    o.max_samples = p.at("max_samples");
-    o.preserve_boundary = p.at("preserve_boundary");
-    o.feature_angle = p.at("feature_angle");
-    o.curvature_neighbors = p.at("curvature_neighbors");
-    o.repair_rounds = p.at("repair_rounds");
-    o.adapt = p.at("adapt").get<bool>() ? 1 : 0;
-    o.error_share = p.at("error_share");
-    o.flip_angle = anisotropic ? 0 : p.at("flip_angle").get<double>();
-    o.min_angle = anisotropic ? 0 : p.at("min_angle").get<double>();
-    o.smoothing = p.at("smoothing");
-    o.fit = p.at("fit");
-    const std::string subdivision = p.at("subdivision");
-    const size_t hausdorff_samples = p.at("hausdorff_samples");
+    if (anisotropic) o.flip_angle = 0, o.min_angle = 0;
+    const std::string& subdivision = given.subdivision;
+    const size_t hausdorff_samples = given.hausdorff_samples;
 
     // Each stage's time runs from its first progress call to the next stage's.
     auto clock = [] { return std::chrono::steady_clock::now(); };
@@ -306,7 +241,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
   });
 }
 
-const std::string kFullSchema = with_input_repair_parameters(with_seg_parameters(kSchema).c_str());
+const std::string kFullSchema =
+    with_input_repair_parameters(with_seg_parameters(enet_schema().dump()).c_str());
 
 } // namespace
 

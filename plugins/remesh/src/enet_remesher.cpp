@@ -188,7 +188,7 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& report_sta
     sampler->set_candidates(&interior);
   }
   // With adapt, part of the count is kept for the places the net approximates worst.
-  const size_t reserve = o.adapt > 0 && o.epsilon <= 0 ? size_t(o.error_share * double(target)) : 0;
+  const size_t reserve = o.adapt && o.epsilon <= 0 ? size_t(o.error_share * double(target)) : 0;
   greedy(*sampler, target - reserve, o.epsilon, true);
 
   // The dual, repaired until it is a 2-manifold (paper 002 section 5: added sites remove orphans).
@@ -239,7 +239,7 @@ void net_and_dual(EnetResult& r, const EnetOptions& o, const StageFn& report_sta
   // error-driven ones and repairs) and of their neighbours: the dual changes only there.
   std::vector<double> error;
   size_t measured = 0; // sites when the errors were last measured
-  for (size_t round = 0; r.error_sites < reserve && dual.manifold() && round < 8 * o.adapt; ++round) {
+  for (size_t round = 0; r.error_sites < reserve && dual.manifold() && round < (o.adapt ? 8u : 0u); ++round) {
     stage("adapt", double(r.error_sites) / double(reserve));
     SurfaceMesh out = positions();
     out.triangles = dual.triangles;

@@ -23,7 +23,7 @@ namespace delone::remesh {
 struct EnetOptions : FineSurfaceOptions {
   uint64_t seed = 1;
   size_t repair_rounds = 60;
-  size_t adapt = 0;          // error-driven insertion rounds (times 8) after the greedy net
+  bool adapt = true;         // error-driven insertion rounds after the greedy net
   double error_share = 0.05; // with adapt: the share of the vertex count they place
   size_t smoothing = 1;      // Lloyd steps on the greedy sites
   double flip_angle = 10;    // angle-improving flips between faces this close to coplanar (0: none)

@@ -21,7 +21,7 @@ struct FineSurfaceOptions {
   double epsilon = 0;            // target covering radius in metric units (0: use vertices)
   double delta = 1;              // curvature: delta = this / bounding-box diagonal
   double isophotic_scale = 0.02; // isophotic: s = this * diagonal
-  double max_anisotropy = 2;
+  double max_anisotropy = 0; // 0: 2 (the operations choose 6 for their anisotropic metrics)
   double feature_size_min = 0.002, feature_size_max = 0.1; // graded: F clamped, times diagonal
   double resolution = 0; // fine edges at most epsilon / resolution in the metric (0: automatic)
   size_t max_samples = 4000000;
