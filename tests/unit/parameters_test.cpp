@@ -79,3 +79,24 @@ TEST_F(Parameters, UnknownOperationListsTheAvailableOnes) {
 }
 
 } // namespace
+
+// The operations whose parameters come from a table (plugins/common/parameter_table.hpp): every
+// key has a default and a tooltip-length description, the shared input-repair, time-limit and
+// SEG keys included.
+TEST(TabledParameters, EveryKeyHasADefaultAndATooltip) {
+  const Engine engine;
+  for (const char* id : {"remesh.enet", "normals.estimate"}) {
+    const nlohmann::json schema = nlohmann::json::parse(engine.operation(id).schema_json);
+    ASSERT_FALSE(schema.at("properties").empty()) << id;
+    for (const auto& [key, p] : schema.at("properties").items()) {
+      EXPECT_TRUE(p.contains("default")) << id << " " << key;
+      EXPECT_TRUE(p.contains("title")) << id << " " << key;
+      EXPECT_LE(p.value("description", std::string()).size(), 160u) << id << " " << key << ": not a tooltip";
+      EXPECT_FALSE(p.value("description", std::string()).empty()) << id << " " << key;
+    }
+  }
+  const nlohmann::json adapt =
+      nlohmann::json::parse(engine.operation("remesh.enet").schema_json).at("properties").at("adapt");
+  EXPECT_EQ(adapt.at("type"), "boolean");
+  EXPECT_EQ(adapt.at("default"), true);
+}

@@ -26,9 +26,8 @@ std::string with_input_repair_parameters(const char* schema) {
       {"default", "auto"},
       {"title", "Repair input"},
       {"description",
-       "auto: weld split vertices, remove repeated-vertex, zero-area and duplicate faces, split non-manifold "
-       "edges and vertices and orient the faces first (mesh.repair's defaults; counts in the report); none: "
-       "refuse a mesh that needs it."}};
+       "auto: weld, drop bad faces, split non-manifold parts and orient first (as mesh.repair; counts in the "
+       "report); none: refuse a mesh that needs it."}};
   s["properties"]["allow_partial"] = {
       {"type", "boolean"},
       {"default", false},

@@ -11,10 +11,10 @@ std::string with_seg_parameters(const std::string& schema) {
   const nlohmann::json seg = nlohmann::json::parse(R"({
     "seg_attributes": {"type": "array", "items": {"type": "string"}, "default": ["NORMAL"],
       "title": "SEG embedding attributes",
-      "description": "metric = seg: the vertex attributes after the position in x(p) = (p, w1 f1(p), ...): NORMAL (the isophotic lift), TEXCOORD_0, COLOR_0, _SEG (a fitted embedding) or any float '_' attribute."},
+      "description": "metric seg: attributes after the position in x(p) = (p, w1 f1(p), ...): NORMAL, TEXCOORD_0, COLOR_0, _SEG (fitted) or a float '_' one."},
     "seg_weights": {"type": "array", "items": {"type": "number", "minimum": 0}, "default": [],
       "title": "SEG weights",
-      "description": "metric = seg: each attribute's weight, relative to the bounding-box diagonal (a fitted _SEG's in model units), one per attribute or one for all; empty: 0.05 each (1 for _SEG)."},
+      "description": "metric seg: each attribute's weight over the diagonal (_SEG's in model units), one each or one for all; empty: 0.05 each (1 for _SEG)."},
     "seg_position_scale": {"type": "number", "default": 1, "minimum": 0, "maximum": 1000,
       "title": "SEG position scale", "description": "metric = seg: the factor on the position coordinates."},
     "seg_scaling": {"type": "string", "enum": ["linear", "log", "table"], "default": "linear",

@@ -1,5 +1,6 @@
 // normals.estimate: unoriented normals by PCA, jets, Voronoi poles or robust PCA (point sets
 // and mesh vertices) or from the faces (meshes), then a consistent orientation.
+#include "estimate_parameters.hpp"
 #include "operations.hpp"
 
 #include <delone_common/input_repair.hpp>
@@ -15,37 +16,6 @@
 
 namespace delone::normals {
 namespace {
-
-constexpr const char* kSchema = R"json({
-  "type": "object",
-  "title": "Estimate normals",
-  "properties": {
-    "method": {"type": "string", "enum": ["auto", "pca", "jet", "poles", "robust", "faces"], "default": "auto",
-      "title": "Method",
-      "description": "pca: least-squares plane of the k nearest neighbours; jet: osculating jet of the given degree; poles: direction to the Voronoi pole; robust: PCA reweighted against outliers and across thin features; faces: from a mesh's triangles. auto: faces for meshes, robust for point sets."},
-    "k": {"type": "integer", "default": 18, "minimum": 3, "maximum": 512,
-      "title": "Neighbours", "description": "Number of nearest neighbours (the point itself included)."},
-    "radius": {"type": "number", "x-unit": "length", "default": 0, "minimum": 0,
-      "title": "Radius", "description": "When above 0, only neighbours within this distance count (still at most k, and at least 6 so sparse regions get a fit); 0 uses the k nearest."},
-    "jet_degree": {"type": "integer", "default": 2, "minimum": 1, "maximum": 4,
-      "title": "Jet degree", "description": "Degree of the polynomial fitted by the jet method."},
-    "iterations": {"type": "integer", "default": 3, "minimum": 0, "maximum": 20,
-      "title": "Robust iterations", "description": "Reweighting passes of the robust method."},
-    "orientation": {"type": "string", "enum": ["auto", "mst", "viewpoint", "outward", "none"], "default": "auto",
-      "title": "Orientation",
-      "description": "mst: propagate along a minimum spanning tree of the neighbour graph (Hoppe); viewpoint: towards the viewpoint; outward: out of a closed mesh, by the surface oracle's inside test; none: as estimated. auto: outward for closed meshes, the winding for open ones, mst for point sets."},
-    "viewpoint": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3, "default": [0, 0, 0],
-      "title": "Viewpoint", "description": "Scanner position for orientation = viewpoint; with mst, the seed of each component faces it."},
-    "weighting": {"type": "string", "enum": ["angle", "area", "uniform"], "default": "angle",
-      "title": "Face weighting", "description": "How the faces around a vertex are weighted (method = faces)."},
-    "feature_angle": {"type": "number", "default": 0, "minimum": 0, "maximum": 180,
-      "title": "Feature angle (degrees)",
-      "description": "method = faces: where adjacent faces differ by more than this, the vertex is split and each side gets its own normal; 0 keeps one normal per vertex."},
-    "reference": {"type": "string", "default": "NORMAL",
-      "title": "Reference attribute",
-      "description": "If the input has this float x3 vertex attribute, the report compares the estimate with it (angular error, orientation agreement)."}
-  }
-})json";
 
 std::vector<float> to_float(const std::vector<double>& v) {
   return std::vector<float>(v.begin(), v.end());
@@ -104,21 +74,22 @@ bool make_outward(const Host& host, delone_mesh surface, const std::vector<doubl
 
 delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs, size_t,
                   delone_mesh* output) {
-  return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& p) {
+  return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& params) {
+    const EstimateParameters p = read_estimate_parameters(params);
     const SurfaceMesh in = host.read(inputs[0]);
     const bool is_mesh = !in.triangles.empty();
-    std::string method = p.at("method");
+    std::string method = p.method;
     if (method == "auto") method = is_mesh ? "faces" : "robust";
     if (method == "faces" && !is_mesh)
       throw PluginError(
           DELONE_ERROR_INVALID_ARGUMENT,
           "method 'faces' needs a triangle mesh; the input is a point set (use pca, jet, poles or robust)");
-    std::string orientation = p.at("orientation");
+    std::string orientation = p.orientation;
     const bool auto_orientation = orientation == "auto";
     const double diagonal = in.diagonal();
-    size_t k = std::min<size_t>(p.at("k").get<size_t>(), in.vertex_count());
-    const std::vector<float> reference = host.read_float_attribute(
-        inputs[0], p.at("reference").get<std::string>().c_str(), DELONE_DOMAIN_VERTEX, 3);
+    size_t k = std::min<size_t>(p.k, in.vertex_count());
+    const std::vector<float> reference =
+        host.read_float_attribute(inputs[0], p.reference.c_str(), DELONE_DOMAIN_VERTEX, 3);
 
     nlohmann::json report = {{"method", method}, {"points", in.vertex_count()}};
     std::vector<double> normals;
@@ -130,17 +101,17 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     if (method == "faces") {
       host.progress(0, "faces");
       StageTimer t(host, "estimate");
-      const std::string w = p.at("weighting");
+      const std::string& w = p.weighting;
       VertexNormals vn = vertex_normals(in,
                                         w == "area"      ? NormalWeighting::Area
                                         : w == "uniform" ? NormalWeighting::Uniform
                                                          : NormalWeighting::Angle,
-                                        p.at("feature_angle").get<double>());
+                                        p.feature_angle);
       normals = std::move(vn.normals);
       out_mesh = std::move(vn.mesh);
       source = std::move(vn.source);
       report["weighting"] = w;
-      report["feature_angle"] = p.at("feature_angle");
+      report["feature_angle"] = p.feature_angle;
       report["split_vertices"] = vn.split_vertices;
       oriented = true; // by the winding
       summary.components = 0;
@@ -153,8 +124,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         // The tree goes once the graph is built (on 5M points, 200 MB the fit needs no more).
         const PointIndex index(in.positions);
         graph = knn_graph(index, in.positions, k, [&](double f) { host.progress(0.3 * f, "neighbours"); });
-        if (p.at("radius").get<double>() > 0)
-          limit_to_radius(graph, p.at("radius").get<double>(), std::min<size_t>(6, k));
+        if (p.radius > 0) limit_to_radius(graph, p.radius, std::min<size_t>(6, k));
       }
       {
         StageTimer t(host, "estimate");
@@ -162,21 +132,21 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         if (method == "pca")
           normals = pca_normals(in.positions, graph, prog);
         else if (method == "jet")
-          normals = jet_normals(in.positions, graph, p.at("jet_degree").get<int>(), prog);
+          normals = jet_normals(in.positions, graph, p.jet_degree, prog);
         else if (method == "poles")
           normals = pole_normals(in.positions, prog);
         else
-          normals = robust_normals(in.positions, graph, p.at("iterations").get<int>(), prog);
+          normals = robust_normals(in.positions, graph, p.iterations, prog);
       }
       report["k"] = k;
-      if (p.at("radius").get<double>() > 0) report["radius"] = p.at("radius");
-      if (method == "jet") report["jet_degree"] = p.at("jet_degree");
-      if (method == "robust") report["iterations"] = p.at("iterations");
+      if (p.radius > 0) report["radius"] = p.radius;
+      if (method == "jet") report["jet_degree"] = p.jet_degree;
+      if (method == "robust") report["iterations"] = p.iterations;
       source.resize(in.vertex_count());
       std::iota(source.begin(), source.end(), 0u);
       if (orientation == "auto") orientation = "mst";
       StageTimer t(host, "orient");
-      const std::vector<double> vp = p.at("viewpoint").get<std::vector<double>>();
+      const std::vector<double>& vp = p.viewpoint;
       if (orientation == "mst" || orientation == "outward") {
         summary = orient_normals_mst(in.positions, std::move(graph), normals, nullptr,
                                      [&](double f) { host.progress(0.7 + 0.3 * f, "orient"); });
@@ -200,7 +170,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       report["flipped_outward"] = make_outward(host, inputs[0], result.positions, normals, diagonal);
     }
     if (orientation == "viewpoint" && method == "faces") {
-      const std::vector<double> vp = p.at("viewpoint").get<std::vector<double>>();
+      const std::vector<double>& vp = p.viewpoint;
       summary = orient_towards(result.positions, normals, vp.data());
     }
 
@@ -218,7 +188,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         for (int c = 0; c < 3; ++c)
           ref[3 * i + c] = reference[3 * source[i] + c];
       report["reference"] = compare(normals, ref);
-      report["reference"]["attribute"] = p.at("reference");
+      report["reference"]["attribute"] = p.reference;
     }
 
     delone_mesh out = host.create(result);
@@ -237,7 +207,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
 
 } // namespace
 
-const std::string kFullSchema = with_time_limit_parameter(kSchema);
+const std::string kFullSchema = with_time_limit_parameter(estimate_schema().dump().c_str());
 
 const delone_operation_desc estimate_operation = {
     sizeof(delone_operation_desc),

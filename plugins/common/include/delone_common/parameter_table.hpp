@@ -21,8 +21,8 @@ namespace delone {
 constexpr size_t kMaxParameterDescription = 160;
 
 template <class Params> struct Parameter {
-  using Member =
-      std::variant<bool Params::*, int Params::*, size_t Params::*, double Params::*, std::string Params::*>;
+  using Member = std::variant<bool Params::*, int Params::*, size_t Params::*, double Params::*,
+                              std::string Params::*, std::vector<double> Params::*>;
   const char* key;
   Member member;
   const char* title;
@@ -31,8 +31,9 @@ template <class Params> struct Parameter {
   std::optional<double> maximum = std::nullopt;
   bool exclusive_minimum = false;
   const char* choices = nullptr; // a string's allowed values, separated by |
-  const char* unit = nullptr;            // x-unit: "length" (model units) or "diagonal" (relative to it)
-  bool advanced = false;                 // x-advanced: hosts may fold it away
+  const char* unit = nullptr;    // x-unit: "length" (model units) or "diagonal" (relative to it)
+  bool advanced = false;         // x-advanced: hosts may fold it away
+  size_t items = 0;              // a list of numbers: exactly this many (0: any number)
 };
 
 template <class Params> using ParameterTable = std::vector<Parameter<Params>>;
@@ -53,6 +54,8 @@ nlohmann::json parameter_schema(const char* title, const ParameterTable<Params>&
             s["type"] = "integer";
           else if constexpr (std::is_floating_point_v<T>)
             s["type"] = "number";
+          else if constexpr (std::is_same_v<T, std::vector<double>>)
+            s["type"] = "array", s["items"] = {{"type", "number"}};
           else
             s["type"] = "string";
           s["default"] = defaults.*member;
@@ -72,6 +75,7 @@ nlohmann::json parameter_schema(const char* title, const ParameterTable<Params>&
     if (p.maximum) s["maximum"] = *p.maximum;
     if (p.unit) s["x-unit"] = p.unit;
     if (p.advanced) s["x-advanced"] = true;
+    if (p.items) s["minItems"] = p.items, s["maxItems"] = p.items;
     s["title"] = p.title;
     s["description"] = p.description;
     properties[p.key] = std::move(s);

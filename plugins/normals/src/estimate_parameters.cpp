@@ -1,0 +1,90 @@
+#include "estimate_parameters.hpp"
+
+#include <delone_common/parameter_table.hpp>
+
+namespace delone::normals {
+namespace {
+
+using P = EstimateParameters;
+
+const ParameterTable<P>& table() {
+  static const ParameterTable<P> rows = {
+      {.key = "method",
+       .member = &P::method,
+       .title = "Method",
+       .description =
+           "pca, jet, poles or robust for points and vertices; faces from a mesh's triangles; auto: "
+           "faces for meshes, robust for point sets.",
+       .choices = "auto|pca|jet|poles|robust|faces"},
+      {.key = "k",
+       .member = &P::k,
+       .title = "Neighbours",
+       .description = "Number of nearest neighbours (the point itself included).",
+       .minimum = 3,
+       .maximum = 512},
+      {.key = "radius",
+       .member = &P::radius,
+       .title = "Radius",
+       .description =
+           "Above 0: only neighbours this close count (at most k, at least 6); 0 uses the k nearest.",
+       .minimum = 0,
+       .unit = "length"},
+      {.key = "jet_degree",
+       .member = &P::jet_degree,
+       .title = "Jet degree",
+       .description = "Degree of the polynomial fitted by the jet method.",
+       .minimum = 1,
+       .maximum = 4},
+      {.key = "iterations",
+       .member = &P::iterations,
+       .title = "Robust iterations",
+       .description = "Reweighting passes of the robust method.",
+       .minimum = 0,
+       .maximum = 20,
+       .advanced = true},
+      {.key = "orientation",
+       .member = &P::orientation,
+       .title = "Orientation",
+       .description =
+           "mst (Hoppe), towards the viewpoint, outward of a closed mesh, or none; auto: outward for "
+           "closed meshes, the winding for open ones, mst for points.",
+       .choices = "auto|mst|viewpoint|outward|none"},
+      {.key = "viewpoint",
+       .member = &P::viewpoint,
+       .title = "Viewpoint",
+       .description = "Scanner position for orientation viewpoint; with mst, each component's seed faces it.",
+       .items = 3},
+      {.key = "weighting",
+       .member = &P::weighting,
+       .title = "Face weighting",
+       .description = "How the faces around a vertex are weighted (method faces).",
+       .choices = "angle|area|uniform"},
+      {.key = "feature_angle",
+       .member = &P::feature_angle,
+       .title = "Feature angle (degrees)",
+       .description =
+           "method faces: split vertices where adjacent faces differ by more; 0 keeps one normal per "
+           "vertex.",
+       .minimum = 0,
+       .maximum = 180},
+      {.key = "reference",
+       .member = &P::reference,
+       .title = "Reference attribute",
+       .description =
+           "A float x3 vertex attribute the report compares the estimate with, if the input has it.",
+       .advanced = true},
+  };
+  return rows;
+}
+
+} // namespace
+
+nlohmann::json estimate_schema() {
+  return parameter_schema("Estimate normals", table());
+}
+
+EstimateParameters read_estimate_parameters(const nlohmann::json& values) {
+  return read_parameters(table(), values);
+}
+
+} // namespace delone::normals
