@@ -85,7 +85,7 @@ TEST_F(Parameters, UnknownOperationListsTheAvailableOnes) {
 // SEG keys included.
 TEST(TabledParameters, EveryKeyHasADefaultAndATooltip) {
   const Engine engine;
-  for (const char* id : {"remesh.enet", "normals.estimate"}) {
+  for (const char* id : {"remesh.enet", "normals.estimate", "mesh.repair", "measure.hausdorff"}) {
     const nlohmann::json schema = nlohmann::json::parse(engine.operation(id).schema_json);
     ASSERT_FALSE(schema.at("properties").empty()) << id;
     for (const auto& [key, p] : schema.at("properties").items()) {

@@ -1,6 +1,7 @@
 // measure.hausdorff: the two one-sided Hausdorff distances between meshes A and B, each the
 // maximum over a dense sampling of one mesh (its vertices plus area-uniform samples) of the
 // distance to the other, found by the oracle's exact closest-point query.
+#include "hausdorff_parameters.hpp"
 #include "operations.hpp"
 
 #include <delone_common/hausdorff_distance.hpp>
@@ -12,30 +13,16 @@
 namespace delone::measure {
 namespace {
 
-constexpr const char* kSchema = R"({
-  "type": "object",
-  "title": "Hausdorff distance",
-  "properties": {
-    "reference": {"type": "string", "default": "",
-      "title": "Reference mesh",
-      "description": "Path of mesh B when the run is given only mesh A (a second input takes precedence)."},
-    "samples": {"type": "integer", "default": 200000, "minimum": 0, "maximum": 100000000,
-      "title": "Samples per mesh",
-      "description": "Area-uniform random samples on each mesh, in addition to its vertices."},
-    "seed": {"type": "integer", "default": 1, "minimum": 0, "maximum": 4294967295,
-      "title": "Seed", "description": "Seed of the sampling; the same seed gives the same result."}
-  }
-})";
-
 delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs, size_t input_count,
                   delone_mesh*) {
-  return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& p) {
+  return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& params) {
+    const HausdorffParameters p = read_hausdorff_parameters(params);
     StageTimer timer(host, "hausdorff");
     delone_mesh a = inputs[0];
     delone_mesh b = input_count > 1 ? inputs[1] : nullptr;
     delone_mesh owned = nullptr;
     if (!b) {
-      const std::string ref = p.at("reference").get<std::string>();
+      const std::string& ref = p.reference;
       if (ref.empty())
         throw PluginError(
             DELONE_ERROR_INVALID_ARGUMENT,
@@ -47,8 +34,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     const OwnedMesh destroy(host, owned);
 
     const SurfaceMesh ma = host.read(a), mb = host.read(b);
-    const size_t samples = p.at("samples").get<size_t>();
-    const uint64_t seed = p.at("seed").get<uint64_t>();
+    const size_t samples = p.samples;
+    const uint64_t seed = p.seed;
     if (mb.triangles.empty())
       throw PluginError(DELONE_ERROR_BAD_INPUT,
                         "measure.hausdorff: mesh B is a point set; it needs triangles");
@@ -75,7 +62,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
 
 } // namespace
 
-const std::string kFullSchema = with_time_limit_parameter(kSchema);
+const std::string kFullSchema = with_time_limit_parameter(hausdorff_schema().dump().c_str());
 
 const delone_operation_desc hausdorff_operation = {
     sizeof(delone_operation_desc),

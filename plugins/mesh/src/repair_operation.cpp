@@ -1,6 +1,7 @@
 // mesh.repair: weld, remove bad faces, split non-manifold parts, orient, fill small holes;
 // every vertex and face attribute of the input survives (seams stay split).
 #include "operations.hpp"
+#include "repair_parameters.hpp"
 
 #include <delone_common/attribute_transfer.hpp>
 #include <delone_common/input_repair.hpp>
@@ -13,38 +14,12 @@
 namespace delone::mesh {
 namespace {
 
-constexpr const char* kSchema = R"json({
-  "type": "object",
-  "title": "Repair mesh",
-  "properties": {
-    "weld": {"type": "boolean", "default": true, "title": "Weld vertices",
-      "description": "Vertices at one position (or within weld_tolerance) become one."},
-    "weld_tolerance": {"type": "number", "x-unit": "diagonal", "default": 0, "minimum": 0, "maximum": 0.01, "title": "Weld tolerance",
-      "description": "Largest distance welded, as a fraction of the bounding-box diagonal; 0: identical positions only."},
-    "remove_zero_area": {"type": "boolean", "default": true, "title": "Remove zero-area faces",
-      "description": "Faces with three collinear corners go; the face across their long edge is split at the middle corner, so the surface stays closed."},
-    "split_non_manifold": {"type": "boolean", "default": true, "title": "Split non-manifold parts",
-      "description": "Edges of three or more faces are cut (the best-matched pair stays joined); vertices joining several fans get one copy per fan."},
-    "orient": {"type": "boolean", "default": true, "title": "Orient faces",
-      "description": "Neighbours agree; closed components face outward, open ones keep the winding most of their faces had."},
-    "fill_holes": {"type": "integer", "default": 0, "minimum": 0, "maximum": 100000, "title": "Fill holes up to (edges)",
-      "description": "Boundary loops of at most this many edges are filled by a refined, faired triangulation; 0: none."},
-    "seams": {"type": "string", "enum": ["keep", "merge"], "default": "keep", "title": "Attribute seams",
-      "description": "keep: a welded vertex whose sides have different UVs, colours or normals stays one copy per side (positions are shared, every attribute survives); merge: one vertex, the first side's values."}
-  }
-})json";
-
 delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs, size_t,
                   delone_mesh* output) {
   return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& p) {
-    RepairOptions o;
-    o.weld = p.at("weld");
-    o.weld_tolerance = p.at("weld_tolerance");
-    o.remove_zero_area = p.at("remove_zero_area");
-    o.split_non_manifold = p.at("split_non_manifold");
-    o.orient = p.at("orient");
-    o.fill_holes = p.at("fill_holes");
-    const bool keep_seams = p.at("seams") == "keep";
+    const RepairParameters given = read_repair_parameters(p);
+    const RepairOptions& o = given;
+    const bool keep_seams = given.seams == "keep";
     host.progress(0, "read");
     const SurfaceMesh input = host.read(inputs[0]);
     if (input.triangle_count() == 0)
@@ -94,7 +69,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
 
 } // namespace
 
-const std::string kFullSchema = with_time_limit_parameter(kSchema);
+const std::string kFullSchema = with_time_limit_parameter(repair_schema().dump().c_str());
 
 const delone_operation_desc repair_operation = {
     sizeof(delone_operation_desc),
