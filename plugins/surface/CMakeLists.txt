@@ -15,5 +15,6 @@ delone_add_plugin(surface
   src/vdb_image.cpp
   src/point_set_functions.cpp
   src/mesh_domain.cpp
-  src/mesh_operation.cpp)
+  src/mesh_operation.cpp
+  src/mesh_parameters.cpp)
 target_link_libraries(delone_surface PRIVATE muparser::muparser ${DELONE_TEEM_LIBRARY} ${DELONE_OPENVDB_LIBRARY} Imath::Imath TBB::tbb)

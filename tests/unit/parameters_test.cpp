@@ -80,14 +80,16 @@ TEST_F(Parameters, UnknownOperationListsTheAvailableOnes) {
 
 } // namespace
 
-// The operations whose parameters come from a table (plugins/common/parameter_table.hpp): every
-// key has a default and a tooltip-length description, the shared input-repair, time-limit and
-// SEG keys included.
+// Every operation with parameters writes its schema from a table (plugins/common/
+// parameter_table.hpp): every key has a default, a title and a tooltip-length description, the
+// shared input-repair, time-limit and SEG keys included.
 TEST(TabledParameters, EveryKeyHasADefaultAndATooltip) {
   const Engine engine;
-  for (const char* id : {"remesh.enet", "normals.estimate", "mesh.repair", "measure.hausdorff"}) {
+  for (const char* id : {"remesh.enet", "normals.estimate", "mesh.repair", "measure.hausdorff",
+                         "surface.mesh", "voronoi.diagram", "voronoi.fit_embedding"}) {
     const nlohmann::json schema = nlohmann::json::parse(engine.operation(id).schema_json);
     ASSERT_FALSE(schema.at("properties").empty()) << id;
+    EXPECT_FALSE(schema.value("title", std::string()).empty()) << id;
     for (const auto& [key, p] : schema.at("properties").items()) {
       EXPECT_TRUE(p.contains("default")) << id << " " << key;
       EXPECT_TRUE(p.contains("title")) << id << " " << key;

@@ -111,7 +111,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       out_mesh = std::move(vn.mesh);
       source = std::move(vn.source);
       report["weighting"] = w;
-      report["feature_angle"] = p.feature_angle;
+      report["feature_angle"] = params.at("feature_angle"); // as given
       report["split_vertices"] = vn.split_vertices;
       oriented = true; // by the winding
       summary.components = 0;
@@ -139,7 +139,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
           normals = robust_normals(in.positions, graph, p.iterations, prog);
       }
       report["k"] = k;
-      if (p.radius > 0) report["radius"] = p.radius;
+      if (p.radius > 0) report["radius"] = params.at("radius");
       if (method == "jet") report["jet_degree"] = p.jet_degree;
       if (method == "robust") report["iterations"] = p.iterations;
       source.resize(in.vertex_count());

@@ -53,7 +53,7 @@ const ParameterTable<P>& table() {
        .member = &P::viewpoint,
        .title = "Viewpoint",
        .description = "Scanner position for orientation viewpoint; with mst, each component's seed faces it.",
-       .items = 3},
+       .length = 3},
       {.key = "weighting",
        .member = &P::weighting,
        .title = "Face weighting",

@@ -2,6 +2,7 @@
 // surface (named or a user expression), a 3D image or a point set (bipolar oracle), with the
 // guarantees measured in the report.
 #include "domains.hpp"
+#include "mesh_parameters.hpp"
 
 #include <delone_common/attribute_transfer.hpp>
 #include <delone_common/feature_curves.hpp>
@@ -23,60 +24,6 @@
 
 namespace delone::surface {
 namespace {
-
-constexpr const char* kSchema = R"json({
-  "type": "object",
-  "title": "Surface mesh (restricted Delaunay)",
-  "properties": {
-    "domain": {"type": "string", "enum": ["mesh", "implicit", "image", "points"], "default": "mesh",
-      "title": "Domain", "description": "mesh: the input triangle mesh (closed, or open with its boundaries kept); implicit: a named surface or an expression (no input needed); image: a 3D image file and an iso value; points: the input's vertices as a point set."},
-    "surface": {"type": "string", "enum": ["sphere", "torus", "ellipsoid", "genus3", "trefoil"], "default": "sphere",
-      "title": "Implicit surface", "description": "With domain = implicit and no expression: the unit sphere, a torus (R 1, r 0.4), an ellipsoid (2, 1, 0.5), a genus-3 surface, a tube of radius 0.35 around a trefoil knot."},
-    "expression": {"type": "string", "default": "",
-      "title": "Expression f(x, y, z)", "description": "With domain = implicit: the surface f = 0, f < 0 inside, in muparser syntax (e.g. x^2 + y^2 + z^2 - 1); overrides surface. It must lie in the bounding ball."},
-    "bounding_centre": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3, "default": [0, 0, 0],
-      "title": "Bounding ball centre", "description": "With an expression: the centre of a ball containing the surface."},
-    "bounding_radius": {"type": "number", "default": 2, "exclusiveMinimum": 0, "maximum": 1e12,
-      "title": "Bounding ball radius", "description": "With an expression: the radius of a ball containing the surface."},
-    "image": {"type": "string", "default": "",
-      "title": "3D image", "description": "With domain = image: a .nrrd / .nhdr (NRRD) or .vdb (OpenVDB, float grid) file, trilinearly interpolated."},
-    "grid": {"type": "string", "default": "",
-      "title": "OpenVDB grid", "description": "With a .vdb image: the grid's name (default: the first float grid)."},
-    "iso": {"type": "number", "default": 0,
-      "title": "Iso value", "description": "With domain = image: the level of the surface."},
-    "inside": {"type": "string", "enum": ["auto", "above", "below"], "default": "auto",
-      "title": "Inside", "description": "With domain = image: which values are inside; auto: below for OpenVDB level sets, above otherwise (densities)."},
-    "method": {"type": "string", "enum": ["implicit", "distance_to_measure"], "default": "implicit",
-      "title": "Point set surface", "description": "With domain = points: implicit: the zero set of a partition-of-unity interpolation of the tangent planes (oriented normals: the NORMAL attribute, else estimated as normals.estimate does); distance_to_measure: a level set of the distance to the points' empirical measure, robust to outliers (the boundary of an offset: two sheets around a thin surface)."},
-    "k": {"type": "integer", "default": 12, "minimum": 2, "maximum": 256,
-      "title": "Neighbours", "description": "With method = implicit: points in each partition-of-unity neighbourhood."},
-    "mass": {"type": "number", "default": 0.001, "exclusiveMinimum": 0, "maximum": 1,
-      "title": "Mass m0", "description": "With method = distance_to_measure: the fraction of the points each evaluation averages over (k = m0 n nearest)."},
-    "level": {"type": "number", "x-unit": "diagonal", "default": 0, "minimum": 0, "maximum": 1,
-      "title": "Level", "description": "With method = distance_to_measure: the offset distance, relative to the points' bounding-box diagonal; 0: twice the median distance to the measure at the points. The size bound is capped at the level."},
-    "angle": {"type": "number", "default": 30, "minimum": 1, "maximum": 30,
-      "title": "Minimum angle (degrees)", "description": "Facets with a smaller angle are refined; at most 30 so refinement terminates."},
-    "size": {"type": "number", "x-unit": "diagonal", "default": 0.05, "exclusiveMinimum": 0, "maximum": 10,
-      "title": "Size", "description": "Largest surface Delaunay ball radius, relative to the bounding-box diagonal (mesh, points) or the bounding ball's diameter (implicit, image)."},
-    "size_attribute": {"type": "string", "default": "",
-      "title": "Sizing attribute", "description": "With domain = mesh: a per-vertex float attribute of the input giving the largest ball radius in model units, interpolated at the closest surface point; the smaller of it and size applies."},
-    "size_expression": {"type": "string", "default": "",
-      "title": "Sizing expression", "description": "A sizing field s(x, y, z) in model units (muparser syntax), for every domain; the smaller of it and size applies."},
-    "distance": {"type": "number", "x-unit": "diagonal", "default": 0.005, "exclusiveMinimum": 0, "maximum": 10,
-      "title": "Distance", "description": "Largest distance between a facet's circumcentre and its surface Delaunay ball centre, relative like size."},
-    "max_vertices": {"type": "integer", "default": 1000000, "minimum": 4, "maximum": 50000000,
-      "title": "Vertex limit", "description": "Refinement stops here and reports not converged."},
-    "hausdorff_samples": {"type": "integer", "default": 100000, "minimum": 0, "maximum": 100000000,
-      "title": "Hausdorff samples", "description": "With domain = mesh: samples per side of the two-sided Hausdorff distance to the input in the report, as measure.hausdorff takes them; 0 skips it."},
-    "feature_angle": {"type": "number", "default": 0, "minimum": 0, "maximum": 180,
-      "title": "Feature angle (degrees)", "description": "With domain = mesh: input edges whose faces' normals differ by more than this are creases; they and their corners are protected, so they appear as output edges and vertices (0: none, the default; 60 is CGAL's detect_features default)."},
-    "feature_polylines": {"type": "array", "default": [],
-      "items": {"type": "array", "minItems": 2, "items": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3}},
-      "title": "Feature polylines", "description": "Curves on the surface to protect as well, each a list of [x, y, z] points in model units (closed when its last point is its first)."},
-    "manifold": {"type": "boolean", "default": true,
-      "title": "Manifold", "description": "Also refine facets on boundary or non-manifold edges until the output is a closed 2-manifold."}
-  }
-})json";
 
 // The distance to the measure at a spread of the points, its median: the scale of the
 // sampling (and noise) that an offset must exceed to be closed.
@@ -144,8 +91,9 @@ void refuse_flat_point_set(const std::vector<double>& xyz, double diagonal) {
 
 delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs, size_t input_count,
                   delone_mesh* output) {
-  return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& p) {
-    const std::string kind = p.at("domain");
+  return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& params) {
+    const SurfaceParameters p = read_surface_parameters(params);
+    const std::string& kind = p.domain;
     std::unique_ptr<SurfaceDomain> domain;
     std::optional<ImplicitFunction> implicit; // for the report's distance to the surface
     nlohmann::json report = {{"domain", kind}};
@@ -156,7 +104,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     RepairedMesh prepared;
     OwnedMesh repaired_input(host);
     delone_mesh reference = nullptr; // the mesh domain's surface (the input, or its repair)
-    const std::string size_expression = p.at("size_expression");
+    const std::string size_expression = p.size_expression;
     host.progress(0, "initialise");
     {
       StageTimer t(host, "initialise");
@@ -173,7 +121,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         if (input_count < 1 || services->mesh_triangle_count(inputs[0]) == 0)
           throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
                             "surface.mesh with domain 'mesh' needs a triangle mesh as input");
-        prepared = prepare_surface(host, inputs[0], p, "surface.mesh");
+        prepared = prepare_surface(host, inputs[0], params, "surface.mesh");
         input = prepared.mesh;
         if (prepared.counts.changed()) {
           // The oracle and a size attribute work on the repaired mesh.
@@ -182,20 +130,19 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         }
         reference = repaired_input.get() ? repaired_input.get() : inputs[0];
         scale = input.diagonal();
-        domain = make_mesh_domain(host, reference, input, 64, p.at("size_attribute"), size_field);
+        domain = make_mesh_domain(host, reference, input, 64, p.size_attribute, size_field);
       } else {
         if (kind == "implicit") {
-          const std::string expression = p.at("expression");
+          const std::string expression = p.expression;
           if (!expression.empty()) {
-            const std::vector<double> c = p.at("bounding_centre").get<std::vector<double>>();
-            implicit =
-                expression_implicit(expression, {c[0], c[1], c[2]}, p.at("bounding_radius").get<double>());
+            const std::vector<double> c = p.bounding_centre;
+            implicit = expression_implicit(expression, {c[0], c[1], c[2]}, p.bounding_radius);
           } else {
-            implicit = named_implicit(p.at("surface"));
+            implicit = named_implicit(p.surface);
           }
           scale = 2 * implicit->radius;
         } else if (kind == "image") {
-          implicit = image_implicit({p.at("image"), p.at("grid"), p.at("iso").get<double>(), p.at("inside")});
+          implicit = image_implicit({p.image, p.grid, p.iso, p.inside});
           scale = 2 * implicit->radius;
         } else {
           if (input_count < 1 || services->mesh_vertex_count(inputs[0]) < 4)
@@ -206,17 +153,16 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
           scale = in.diagonal();
           if (!(scale > 0)) throw PluginError(DELONE_ERROR_BAD_INPUT, "the input points all coincide");
           refuse_flat_point_set(in.positions, scale);
-          const std::string method = p.at("method");
+          const std::string method = p.method;
           report["method"] = method;
           report["points"] = in.vertex_count();
           if (method == "implicit") {
             std::vector<double> normals = oriented_normals(host, inputs[0], in.positions, report);
-            implicit = point_set_implicit(in.positions, std::move(normals), p.at("k").get<size_t>());
+            implicit = point_set_implicit(in.positions, std::move(normals), p.k);
           } else {
-            const size_t k = std::max<size_t>(
-                1, size_t(std::ceil(p.at("mass").get<double>() * double(in.vertex_count()))));
+            const size_t k = std::max<size_t>(1, size_t(std::ceil(p.mass * double(in.vertex_count()))));
             report["k"] = k;
-            double level = p.at("level").get<double>() * scale;
+            double level = p.level * scale;
             if (level == 0) level = 2 * median_distance_to_measure(in.positions, k);
             report["level"] = level;
             implicit = distance_to_measure_implicit(in.positions, k, level);
@@ -230,18 +176,18 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       }
     }
     RefinementCriteria c;
-    c.angle_degrees = p.at("angle");
-    c.size = std::min(p.at("size").get<double>() * scale, level_cap);
-    c.distance = p.at("distance").get<double>() * scale;
-    c.max_points = p.at("max_vertices");
-    c.manifold = p.at("manifold");
+    c.angle_degrees = p.angle;
+    c.size = std::min(p.size * scale, level_cap);
+    c.distance = p.distance * scale;
+    c.max_points = p.max_vertices;
+    c.manifold = p.manifold;
     nlohmann::json features = {{"curves", 0}};
     Topology input_topology;
     if (kind == "mesh") {
       // The full topology only for open inputs (counting boundary edges is a third of its time).
       if (boundary_edge_count(input) > 0) input_topology = compute_topology(input);
-      if (p.at("feature_angle").get<double>() > 0) {
-        const FeatureEdges fe = feature_edges(input, p.at("feature_angle").get<double>(), false);
+      if (p.feature_angle > 0) {
+        const FeatureEdges fe = feature_edges(input, p.feature_angle, false);
         c.curves = feature_curves(input, fe);
         features = {{"crease_edges", fe.crease_edges}, {"corners", fe.corners.size()}};
       }
@@ -268,7 +214,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
         }
       }
     }
-    for (const auto& line : p.at("feature_polylines")) {
+    for (const auto& line : p.feature_polylines) {
       std::vector<Vec3> points;
       for (const auto& q : line) {
         const Vec3 x = {q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>()};
@@ -324,8 +270,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     features["samples"] = r.curve_samples;
     features["splits"] = r.curve_splits;
     report["features"] = features;
-    if (size_field || !p.at("size_attribute").get<std::string>().empty())
-      report["max_ball_radius_over_local_size"] = r.max_size_ratio;
+    if (size_field || !p.size_attribute.empty()) report["max_ball_radius_over_local_size"] = r.max_size_ratio;
     if (implicit) {
       // Distance of the facets to the surface, to first order: |f| / |grad f| at facet samples
       // (central differences; samples where f is undefined, outside an image's grid, skipped).
@@ -357,7 +302,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
             ? "; the implicit surface of " + std::to_string(services->mesh_vertex_count(inputs[0])) +
                   " points need not be closed: more points, or method=distance_to_measure"
             : "";
-    check_guarantee(host, p, holds,
+    check_guarantee(host, params, holds,
                     "surface.mesh: " +
                         std::string(!r.converged ? "refinement did not converge"
                                     : open_input
@@ -375,7 +320,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       carried = transfer_attributes(host, read_carried_attributes(host, inputs[0], {}), prepared, r.mesh);
     OwnedMesh out(host, host.create(carried.mesh));
     write_carried_attributes(host, out.get(), carried);
-    const size_t hausdorff_samples = p.at("hausdorff_samples");
+    const size_t hausdorff_samples = p.hausdorff_samples;
     if (kind == "mesh" && hausdorff_samples > 0) {
       // The distance to the surface for a mesh domain: measure.hausdorff's, both ways.
       StageTimer st(host, "hausdorff");
@@ -397,7 +342,7 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
 
 } // namespace
 
-const std::string kFullSchema = with_input_repair_parameters(kSchema);
+const std::string kFullSchema = with_input_repair_parameters(surface_schema().dump().c_str());
 
 const delone_operation_desc mesh_operation = {
     sizeof(delone_operation_desc),

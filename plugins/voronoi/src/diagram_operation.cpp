@@ -1,6 +1,7 @@
 // voronoi.diagram: a Voronoi diagram on a surface under a chosen metric, its orphans found and,
 // on request, repaired by added sites (paper 002 section 5), output as the input cut along the
 // cell boundaries with each triangle's cell.
+#include "diagram_parameters.hpp"
 #include "operations.hpp"
 
 #include <delone_common/curvature.hpp>
@@ -30,38 +31,6 @@
 namespace delone::voronoi {
 namespace {
 
-constexpr const char* kSchema = R"({"type": "object", "properties": {
-  "metric": {"type": "string", "enum": ["euclidean", "curvature", "isophotic", "riemannian", "labelle_shewchuk", "seg"],
-    "default": "euclidean", "title": "Metric",
-    "description": "euclidean: geodesic arc length; curvature: the root-curvature metric |II| + delta I; isophotic: I + s^2 III; riemannian: geodesic in the curvature tensor field with its anisotropy up to max_anisotropy (cells stretched along the directions of low curvature); labelle_shewchuk: site p owns the tensor M_p and x goes to the site with the smallest sqrt((x - p)^T M_p (x - p)); seg: the Euclidean Voronoi diagram of the sites lifted by the SEG embedding, cut by the embedded surface."},
-  "sites": {"type": "array", "items": {"type": "integer", "minimum": 0}, "default": [], "title": "Site vertices",
-    "description": "Vertex ids of the input to use as sites; empty: the second input's points (each at the nearest surface vertex), else site_count sampled."},
-  "site_count": {"type": "integer", "default": 100, "minimum": 1, "maximum": 10000000, "title": "Sites",
-    "description": "Sites sampled when none are given."},
-  "sampling": {"type": "string", "enum": ["enet", "uniform"], "default": "enet", "title": "Site sampling",
-    "description": "enet: greedy farthest-point (Gonzalez) in geodesic arc length; uniform: random by area."},
-  "seed": {"type": "integer", "default": 1, "minimum": 0, "maximum": 4294967295, "title": "Seed",
-    "description": "The sampling's seed; the same seed gives the same sites."},
-  "repair_orphans": {"type": "boolean", "default": false, "title": "Repair orphans",
-    "description": "Add a site in every orphan (a cell's piece away from its site), at its vertex farthest from the site, until none remain; the run fails when some remain after repair_rounds."},
-  "repair_rounds": {"type": "integer", "default": 20, "minimum": 1, "maximum": 1000, "title": "Repair rounds",
-    "description": "Rounds of orphan repair."},
-  "resolution": {"type": "number", "default": 4, "minimum": 1, "maximum": 64, "title": "Resolution",
-    "description": "Geodesic metrics: the fine sampling's edges are at most the sites' spacing over this, in the metric."},
-  "max_samples": {"type": "integer", "default": 4000000, "minimum": 1000, "maximum": 200000000, "title": "Sample limit",
-    "description": "Geodesic metrics: most vertices of the fine sampling."},
-  "delta": {"type": "number", "default": 1, "exclusiveMinimum": 0, "maximum": 1000000, "title": "Delta",
-    "description": "curvature, riemannian, labelle_shewchuk: the convexification delta, divided by the bounding-box diagonal."},
-  "isophotic_scale": {"type": "number", "x-unit": "diagonal", "default": 0.02, "exclusiveMinimum": 0, "maximum": 100,
-    "title": "Isophotic scale", "description": "isophotic: s in I + s^2 III, relative to the bounding-box diagonal."},
-  "max_anisotropy": {"type": "number", "default": 0, "minimum": 0, "maximum": 100, "title": "Maximum anisotropy",
-    "description": "Largest stretch of a tensor's unit disk; 0: 10 for riemannian and labelle_shewchuk, 2 for curvature and isophotic."},
-  "boundary_refinement": {"type": "integer", "default": 3, "minimum": 0, "maximum": 8, "title": "Boundary refinement",
-    "description": "labelle_shewchuk, seg: times the edges crossing a cell boundary are split at their midpoints (each time twice finer), so thin parts of cells are caught; pieces narrower than the samples there go to the next site (reported)."},
-  "curvature_neighbors": {"type": "integer", "default": 24, "minimum": 8, "maximum": 256, "title": "Curvature neighbours",
-    "description": "Nearest vertices in each jet fit (the curvature tensors)."}
-}})";
-
 std::vector<uint32_t> nearest_vertices(const SurfaceMesh& mesh, const std::vector<double>& points) {
   const PointIndex index(mesh.positions);
   std::vector<uint32_t> out(points.size() / 3);
@@ -84,14 +53,15 @@ struct Diagram {
   std::vector<double> distance; // to that site, in the metric
 };
 
-void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* inputs, size_t input_count,
-                 delone_mesh* output) {
-  const std::string metric = p.at("metric");
+void run_diagram(const Host& host, const nlohmann::json& params, const delone_mesh* inputs,
+                 size_t input_count, delone_mesh* output) {
+  const DiagramParameters p = read_diagram_parameters(params);
+  const std::string metric = p.metric;
   const bool geodesic = metric != "seg" && metric != "labelle_shewchuk";
-  const RepairedMesh prepared = prepare_surface(host, inputs[0], p, "voronoi.diagram");
+  const RepairedMesh prepared = prepare_surface(host, inputs[0], params, "voronoi.diagram");
   const SurfaceMesh& input = prepared.mesh;
   const double diag = input.diagonal();
-  double anisotropy = p.at("max_anisotropy");
+  double anisotropy = p.max_anisotropy;
   if (anisotropy <= 0) anisotropy = (metric == "riemannian" || metric == "labelle_shewchuk") ? 10 : 2;
   auto t0 = std::chrono::steady_clock::now();
   auto lap = [&](const char* stage) {
@@ -101,7 +71,7 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
   };
 
   // The sites asked for: positions (snapped to the surface's vertices once it is built).
-  const std::vector<int64_t> ids = p.at("sites").get<std::vector<int64_t>>();
+  const std::vector<int64_t> ids = p.sites.get<std::vector<int64_t>>();
   std::vector<double> site_points;
   if (!ids.empty()) {
     const SurfaceMesh original = host.read(inputs[0]);
@@ -120,7 +90,7 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
       throw PluginError(DELONE_ERROR_BAD_INPUT,
                         "voronoi.diagram: the second input (the sites) has no points");
   }
-  const size_t wanted = site_points.empty() ? size_t(p.at("site_count")) : site_points.size() / 3;
+  const size_t wanted = site_points.empty() ? size_t(p.site_count) : site_points.size() / 3;
 
   // The surface the cells are computed on: for geodesic metrics the fine sampling (distances by
   // Dijkstra over its edges), else the input itself (closed-form distances at its vertices,
@@ -134,14 +104,14 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
                 : metric == "isophotic" ? MetricKind::Isophotic
                                         : MetricKind::Curvature;
     fo.vertices = wanted;
-    fo.delta = p.at("delta");
-    fo.isophotic_scale = p.at("isophotic_scale");
+    fo.delta = p.delta;
+    fo.isophotic_scale = p.isophotic_scale;
     fo.max_anisotropy = anisotropy;
-    fo.resolution = p.at("resolution");
-    fo.max_samples = p.at("max_samples");
+    fo.resolution = p.resolution;
+    fo.max_samples = p.max_samples;
     fo.preserve_boundary = false; // cells cross creases and meet boundaries as distances say
     fo.feature_angle = 0;
-    fo.curvature_neighbors = p.at("curvature_neighbors");
+    fo.curvature_neighbors = p.curvature_neighbors;
     double eps = 0;
     fine = mesh_fine_surface(
         input, fo, [&](const char* stage, double f) { host.progress(0.3 * f, stage); }, &eps);
@@ -154,7 +124,7 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
     fine.input_vertices = input.vertex_count();
     if (metric == "labelle_shewchuk") {
       CurvatureOptions co;
-      co.neighbors = p.at("curvature_neighbors");
+      co.neighbors = p.curvature_neighbors;
       frames = estimate_curvature(input, unsplit_vertex_normals(input, NormalWeighting::Angle), co,
                                   [&](double f) { host.progress(0.3 * f, "curvature"); });
     }
@@ -169,13 +139,13 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
   const MetricGraph arc = build_metric_graph(surface, identity_tensors(nv), {});
   if (!site_points.empty()) {
     site_vertex = nearest_vertices(surface, site_points);
-  } else if (p.at("sampling") == "uniform") {
-    const std::vector<double> random = sample_surface(surface, wanted, p.at("seed").get<uint64_t>());
+  } else if (p.sampling == "uniform") {
+    const std::vector<double> random = sample_surface(surface, wanted, p.seed);
     site_vertex =
         nearest_vertices(surface, std::vector<double>(random.end() - 3 * long(wanted), random.end()));
   } else {
     FarthestPointSampler fps(arc);
-    std::mt19937_64 rng(p.at("seed").get<uint64_t>());
+    std::mt19937_64 rng(p.seed);
     fps.insert(uint32_t(rng() % nv));
     while (fps.sites().size() < std::min(wanted, nv)) {
       host.progress(0.3 + 0.2 * double(fps.sites().size()) / double(wanted), "sites");
@@ -203,11 +173,11 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
   if (geodesic) {
     graph = build_metric_graph(surface, fine.metric, {});
   } else if (metric == "seg") {
-    seg = seg_setup(host, inputs[0], prepared, p, "voronoi.diagram");
+    seg = seg_setup(host, inputs[0], prepared, params, "voronoi.diagram");
   } else {
     MetricOptions mo;
     mo.kind = MetricKind::Curvature;
-    mo.delta = p.at("delta").get<double>() / diag;
+    mo.delta = p.delta / diag;
     mo.max_anisotropy = anisotropy;
     tensors.resize(nv);
     for (size_t v = 0; v < nv; ++v)
@@ -218,7 +188,7 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
   // closed-form metrics the labels at the surface's vertices, the boundaries refined
   // `boundary_refinement` times at edge midpoints, and pieces narrower than the samples
   // settled (voronoi_cells.hpp).
-  const int refinement = p.at("boundary_refinement");
+  const int refinement = p.boundary_refinement;
   const size_t base_vertices = nv;
   SurfaceMesh cells_mesh;   // what the cells are labelled on (the surface, refined at boundaries)
   std::vector<double> data; // per vertex of cells_mesh: the embedding (seg) or the position
@@ -336,10 +306,10 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
 
   size_t rounds = 0, added = 0;
   bool stuck = false;
-  const bool repair = p.at("repair_orphans");
+  const bool repair = p.repair_orphans;
   const PointIndex surface_index(surface.positions);
   if (repair) {
-    const size_t max_rounds = p.at("repair_rounds");
+    const size_t max_rounds = p.repair_rounds;
     while (!pieces.orphan_pieces.empty() && rounds < max_rounds) {
       last_fraction = 0.6 + 0.2 * double(rounds) / double(max_rounds), last_stage = "orphans";
       host.progress(last_fraction, last_stage);
@@ -482,7 +452,7 @@ void run_diagram(const Host& host, const nlohmann::json& p, const delone_mesh* i
   if (metric == "seg") report["seg"] = seg.report;
   if (metric != "euclidean" && metric != "seg") report["max_anisotropy"] = anisotropy;
   host.report({{"voronoi", report}});
-  check_guarantee(host, p, !repair || orphans_left == 0,
+  check_guarantee(host, params, !repair || orphans_left == 0,
                   "voronoi.diagram: " + std::to_string(orphans_left) + " cells are still orphans after " +
                       std::to_string(rounds) + " repair rounds; " +
                       (stuck ? "their pieces have no surface vertex left for a site: a finer input"
@@ -498,7 +468,8 @@ delone_status run(delone_context* ctx, const char* params, const delone_mesh* in
   });
 }
 
-const std::string kFullSchema = with_input_repair_parameters(with_seg_parameters(kSchema).c_str());
+const std::string kFullSchema =
+    with_input_repair_parameters(with_seg_parameters(diagram_schema().dump()).c_str());
 
 } // namespace
 

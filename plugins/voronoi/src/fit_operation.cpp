@@ -2,6 +2,7 @@
 // (paper 002 section 4; plugins/common/embedding_fit.cpp), written onto a triangulated square as
 // the vertex attribute _SEG so that hosts fit once and reuse it (voronoi.diagram metric=seg,
 // seg_attributes ["_SEG"]).
+#include "fit_parameters.hpp"
 #include "operations.hpp"
 
 #include <delone_common/embedding_fit.hpp>
@@ -18,41 +19,9 @@
 namespace delone::voronoi {
 namespace {
 
-constexpr const char* kSchema = R"({"type": "object", "properties": {
-  "graph": {"type": "array", "items": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
-    "default": [], "title": "Distance graph edges",
-    "description": "Edges [a, b, L]: point indices and target lengths (with graph_points)."},
-  "graph_points": {"type": "array", "items": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2},
-    "default": [], "title": "Distance graph points", "description": "The graph's points [u, v], in [0, 1]^2."},
-  "graph_file": {"type": "string", "default": "", "title": "Distance graph file",
-    "description": "A JSON file {\"points\": [[u, v], ...], \"edges\": [[a, b, L], ...]} (instead of graph and graph_points)."},
-  "dimension": {"type": "integer", "default": 4, "minimum": 3, "maximum": 18, "title": "Dimension m",
-    "description": "Dimension of the embedding: two linear coordinates and m - 2 cubic B-spline ones."},
-  "control": {"type": "integer", "default": 6, "minimum": 4, "maximum": 32, "title": "Control points",
-    "description": "Control points per direction of each spline coordinate."},
-  "c1": {"type": "number", "default": 1, "exclusiveMinimum": 0, "maximum": 1000, "title": "Linear factor c1",
-    "description": "x1 = c1 u (with x2 = c2 v: the embedding is injective)."},
-  "c2": {"type": "number", "default": 1, "exclusiveMinimum": 0, "maximum": 1000, "title": "Linear factor c2",
-    "description": "x2 = c2 v."},
-  "tikhonov": {"type": "number", "default": 0.001, "exclusiveMinimum": 0, "maximum": 1000, "title": "Tikhonov weight",
-    "description": "w in each Gauss-Newton step's w |c - c0|^2 (raised where a step would not lower the error)."},
-  "iterations": {"type": "integer", "default": 100, "minimum": 1, "maximum": 100000, "title": "Iterations",
-    "description": "Gauss-Newton steps at most, per start."},
-  "starts": {"type": "integer", "default": 5, "minimum": 1, "maximum": 1000, "title": "Starts",
-    "description": "Random starts (spline coefficients uniform in [-0.1, 0.1]); the best fit is kept."},
-  "seed": {"type": "integer", "default": 1, "minimum": 0, "maximum": 4294967295, "title": "Seed",
-    "description": "Seed of the starts."},
-  "resolution": {"type": "integer", "default": 64, "minimum": 2, "maximum": 2048, "title": "Square resolution",
-    "description": "The output square is a resolution x resolution grid of triangle pairs."},
-  "length_attribute": {"type": "string", "default": "", "title": "Length density attribute",
-    "description": "With a surface input and no graph: a float vertex attribute rho; each mesh edge's target length is its length times the mean rho of its ends."},
-  "position_scale": {"type": "number", "default": 1, "minimum": 0, "maximum": 1000, "title": "Position scale",
-    "description": "With a surface input: s in x(p) = (s p, y(p)); the fitted fields y add to s times each edge's length."}
-}})";
-
-DistanceGraph graph_of(const nlohmann::json& p) {
-  nlohmann::json points = p.at("graph_points"), edges = p.at("graph");
-  const std::string file = p.at("graph_file");
+DistanceGraph graph_of(const FitParameters& p) {
+  nlohmann::json points = p.graph_points, edges = p.graph;
+  const std::string file = p.graph_file;
   if (!file.empty()) {
     std::ifstream in(file);
     if (!in)
@@ -82,15 +51,15 @@ DistanceGraph graph_of(const nlohmann::json& p) {
 
 // On a surface (one input): the mesh's vertices are the points, the edges the mesh's (lengths
 // from a density attribute) or a graph's over vertex ids; x(p) = (s p, y(p)).
-void fit_on_surface(const Host& host, const nlohmann::json& p, delone_mesh input, delone_mesh* output) {
+void fit_on_surface(const Host& host, const FitParameters& p, delone_mesh input, delone_mesh* output) {
   const SurfaceMesh mesh = host.read(input);
-  if (mesh.triangle_count() == 0 && p.at("graph").empty() && p.at("graph_file").get<std::string>().empty())
+  if (mesh.triangle_count() == 0 && p.graph.empty() && p.graph_file.empty())
     throw PluginError(DELONE_ERROR_BAD_INPUT,
                       "voronoi.fit_embedding: the input is a point set; give its graph "
                       "(graph or graph_file over its point indices)");
   std::vector<DistanceGraph::Edge> edges;
-  const std::string density = p.at("length_attribute");
-  if (!p.at("graph").empty() || !p.at("graph_file").get<std::string>().empty()) {
+  const std::string density = p.length_attribute;
+  if (!p.graph.empty() || !p.graph_file.empty()) {
     edges = graph_of(p).edges;
   } else if (!density.empty()) {
     const std::vector<float> rho = host.read_float_attribute(input, density.c_str(), DELONE_DOMAIN_VERTEX, 1);
@@ -113,12 +82,12 @@ void fit_on_surface(const Host& host, const nlohmann::json& p, delone_mesh input
         "mesh's edges), or graph / graph_file over its vertex ids");
   }
   SurfaceFitOptions o;
-  o.dimension = p.at("dimension");
-  o.position_scale = p.at("position_scale");
-  o.tikhonov = p.at("tikhonov");
-  o.iterations = p.at("iterations");
-  o.starts = p.at("starts");
-  o.seed = p.at("seed");
+  o.dimension = p.dimension;
+  o.position_scale = p.position_scale;
+  o.tikhonov = p.tikhonov;
+  o.iterations = p.iterations;
+  o.starts = p.starts;
+  o.seed = p.seed;
   host.progress(0, "fit");
   o.progress = [&](double f) { host.progress(0.9 * f, "fit"); };
   double worst = 1;
@@ -168,18 +137,19 @@ void fit_on_surface(const Host& host, const nlohmann::json& p, delone_mesh input
 
 delone_status run(delone_context* ctx, const char* params, const delone_mesh* inputs, size_t input_count,
                   delone_mesh* output) {
-  return run_operation(services, ctx, params, [&](const Host& host, const nlohmann::json& p) {
+  return run_operation(services, ctx, params, [&](const Host& host, const nlohmann::json& params) {
+    const FitParameters p = read_fit_parameters(params);
     if (input_count > 0) return fit_on_surface(host, p, inputs[0], output);
     const DistanceGraph g = graph_of(p);
     EmbeddingFitOptions o;
-    o.dimension = p.at("dimension");
-    o.control = p.at("control");
-    o.c1 = p.at("c1");
-    o.c2 = p.at("c2");
-    o.tikhonov = p.at("tikhonov");
-    o.iterations = p.at("iterations");
-    o.starts = p.at("starts");
-    o.seed = p.at("seed");
+    o.dimension = p.dimension;
+    o.control = p.control;
+    o.c1 = p.c1;
+    o.c2 = p.c2;
+    o.tikhonov = p.tikhonov;
+    o.iterations = p.iterations;
+    o.starts = p.starts;
+    o.seed = p.seed;
     host.progress(0, "polygon inequality");
     o.progress = [&](double f) { host.progress(0.1 + 0.7 * f, "fit"); };
     EmbeddingFit fit;
@@ -202,7 +172,7 @@ delone_status run(delone_context* ctx, const char* params, const delone_mesh* in
 
     // The square, with the spline coordinates as _SEG (and _SEG_1, ... past four).
     host.progress(0.8, "square");
-    const size_t n = p.at("resolution");
+    const size_t n = p.resolution;
     SurfaceMesh square;
     const size_t extra = o.dimension - 2;
     std::vector<std::vector<float>> channels((extra + 3) / 4);
@@ -259,7 +229,7 @@ delone_status run(delone_context* ctx, const char* params, const delone_mesh* in
   });
 }
 
-const std::string kFullSchema = with_time_limit_parameter(kSchema);
+const std::string kFullSchema = with_time_limit_parameter(fit_schema().dump().c_str());
 
 } // namespace
 

@@ -7,7 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -22,7 +24,7 @@ constexpr size_t kMaxParameterDescription = 160;
 
 template <class Params> struct Parameter {
   using Member = std::variant<bool Params::*, int Params::*, size_t Params::*, double Params::*,
-                              std::string Params::*, std::vector<double> Params::*>;
+                              std::string Params::*, std::vector<double> Params::*, nlohmann::json Params::*>;
   const char* key;
   Member member;
   const char* title;
@@ -30,18 +32,26 @@ template <class Params> struct Parameter {
   std::optional<double> minimum = std::nullopt;
   std::optional<double> maximum = std::nullopt;
   bool exclusive_minimum = false;
-  const char* choices = nullptr; // a string's allowed values, separated by |
-  const char* unit = nullptr;    // x-unit: "length" (model units) or "diagonal" (relative to it)
-  bool advanced = false;         // x-advanced: hosts may fold it away
-  size_t items = 0;              // a list of numbers: exactly this many (0: any number)
+  const char* choices = nullptr;     // a string's allowed values, separated by |
+  const char* unit = nullptr;        // x-unit: "length" (model units) or "diagonal" (relative to it)
+  bool advanced = false;             // x-advanced: hosts may fold it away
+  size_t length = 0;                 // a list: exactly this many entries (0: any number)
+  const char* item_schema = nullptr; // a list held as JSON: the schema of its entries
 };
 
 template <class Params> using ParameterTable = std::vector<Parameter<Params>>;
 
+// A whole number as a JSON integer (3, not 3.0: messages and reports quote the schema's bounds
+// and defaults as the user wrote them).
+inline nlohmann::json schema_number(double x) {
+  if (x == std::floor(x) && std::abs(x) < 9007199254740992.0) return static_cast<int64_t>(x);
+  return x;
+}
+
 // The schema's "properties" (an object schema titled `title`), defaults from Params{}.
 template <class Params>
 nlohmann::json parameter_schema(const char* title, const ParameterTable<Params>& table) {
-  const Params defaults{};
+  const Params defaults; // default-initialised: the members' own initialisers
   nlohmann::json properties = nlohmann::json::object();
   for (const Parameter<Params>& p : table) {
     nlohmann::json s = nlohmann::json::object();
@@ -56,9 +66,19 @@ nlohmann::json parameter_schema(const char* title, const ParameterTable<Params>&
             s["type"] = "number";
           else if constexpr (std::is_same_v<T, std::vector<double>>)
             s["type"] = "array", s["items"] = {{"type", "number"}};
+          else if constexpr (std::is_same_v<T, nlohmann::json>)
+            s["type"] = "array", s["items"] = nlohmann::json::parse(p.item_schema ? p.item_schema : "{}");
           else
             s["type"] = "string";
-          s["default"] = defaults.*member;
+          if constexpr (std::is_floating_point_v<T>)
+            s["default"] = schema_number(defaults.*member);
+          else if constexpr (std::is_same_v<T, std::vector<double>>) {
+            nlohmann::json list = nlohmann::json::array();
+            for (double x : defaults.*member)
+              list.push_back(schema_number(x));
+            s["default"] = std::move(list);
+          } else
+            s["default"] = defaults.*member;
         },
         p.member);
     if (p.choices) {
@@ -71,11 +91,11 @@ nlohmann::json parameter_schema(const char* title, const ParameterTable<Params>&
       }
       s["enum"] = std::move(values);
     }
-    if (p.minimum) s[p.exclusive_minimum ? "exclusiveMinimum" : "minimum"] = *p.minimum;
-    if (p.maximum) s["maximum"] = *p.maximum;
+    if (p.minimum) s[p.exclusive_minimum ? "exclusiveMinimum" : "minimum"] = schema_number(*p.minimum);
+    if (p.maximum) s["maximum"] = schema_number(*p.maximum);
     if (p.unit) s["x-unit"] = p.unit;
     if (p.advanced) s["x-advanced"] = true;
-    if (p.items) s["minItems"] = p.items, s["maxItems"] = p.items;
+    if (p.length) s["minItems"] = p.length, s["maxItems"] = p.length;
     s["title"] = p.title;
     s["description"] = p.description;
     properties[p.key] = std::move(s);
@@ -87,7 +107,7 @@ nlohmann::json parameter_schema(const char* title, const ParameterTable<Params>&
 // there, within its bounds).
 template <class Params>
 Params read_parameters(const ParameterTable<Params>& table, const nlohmann::json& values) {
-  Params out{};
+  Params out;
   for (const Parameter<Params>& p : table)
     std::visit(
         [&](auto member) {
