@@ -89,251 +89,305 @@ void refuse_flat_point_set(const std::vector<double>& xyz, double diagonal) {
                           " input points lie in a plane; they bound no closed surface");
 }
 
+// What refinement meshes, and what the bounds are relative to: a mesh domain's input (read
+// once, repaired) with its oracle, or an implicit function (named, an expression, an image, a
+// point set's).
+struct Domain {
+  explicit Domain(const Host& host) : repaired_input(host) {}
+  std::optional<ImplicitFunction> implicit; // for the report's distance to the surface
+  double scale = 1;                         // what size and distance are relative to
+  double level_cap = std::numeric_limits<double>::infinity();
+  std::function<double(const Vec3&)> size_field;
+  SurfaceMesh input;
+  RepairedMesh prepared;
+  OwnedMesh repaired_input;
+  delone_mesh reference = nullptr; // the mesh domain's surface (the input, or its repair)
+  // Last, so it goes first: it may hold the oracle of repaired_input and point into the rest.
+  std::unique_ptr<SurfaceDomain> surface;
+};
+
+// The size_expression field; sizes at or below zero (or NaN) would stall the refinement, so
+// the smallest positive ball the oracle resolves stands in.
+std::function<double(const Vec3&)> size_field_of(const std::string& expression) {
+  if (expression.empty()) return {};
+  return [f = expression_implicit(expression, {0, 0, 0}, 1, "size_expression").f](const Vec3& x) {
+    const double s = f(x);
+    return s > 0 ? s : std::numeric_limits<double>::infinity();
+  };
+}
+
+void open_mesh_domain(Host& host, const nlohmann::json& params, const SurfaceParameters& p,
+                      const delone_mesh* inputs, size_t input_count, Domain& d) {
+  if (input_count < 1 || services->mesh_triangle_count(inputs[0]) == 0)
+    throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
+                      "surface.mesh with domain 'mesh' needs a triangle mesh as input");
+  d.prepared = prepare_surface(host, inputs[0], params, "surface.mesh");
+  d.input = d.prepared.mesh;
+  if (d.prepared.counts.changed()) {
+    // The oracle and a size attribute work on the repaired mesh.
+    d.repaired_input.reset(host.create(d.input));
+    host.copy_attributes(inputs[0], d.repaired_input.get(), DELONE_DOMAIN_VERTEX, d.prepared.vertex_source);
+  }
+  d.reference = d.repaired_input.get() ? d.repaired_input.get() : inputs[0];
+  d.scale = d.input.diagonal();
+  d.surface = make_mesh_domain(host, d.reference, d.input, 64, p.size_attribute, d.size_field);
+}
+
+// A point set's implicit surface: a partition of unity of its tangent planes, or a level set
+// of the distance to its measure.
+ImplicitFunction point_set_surface(Host& host, const SurfaceParameters& p, const delone_mesh* inputs,
+                                   size_t input_count, Domain& d, nlohmann::json& report) {
+  if (input_count < 1 || services->mesh_vertex_count(inputs[0]) < 4)
+    throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
+                      "surface.mesh with domain 'points' needs a point set of at least 4 points as input");
+  const SurfaceMesh in = host.read(inputs[0]);
+  d.scale = in.diagonal();
+  if (!(d.scale > 0)) throw PluginError(DELONE_ERROR_BAD_INPUT, "the input points all coincide");
+  refuse_flat_point_set(in.positions, d.scale);
+  report["method"] = p.method;
+  report["points"] = in.vertex_count();
+  if (p.method == "implicit") {
+    std::vector<double> normals = oriented_normals(host, inputs[0], in.positions, report);
+    return point_set_implicit(in.positions, std::move(normals), p.k);
+  }
+  const size_t k = std::max<size_t>(1, size_t(std::ceil(p.mass * double(in.vertex_count()))));
+  report["k"] = k;
+  double level = p.level * d.scale;
+  if (level == 0) level = 2 * median_distance_to_measure(in.positions, k);
+  report["level"] = level;
+  // The two sheets of the offset are 2 level apart and the inner one's curvature radius can be
+  // as small as the level: balls larger than it would bridge the sheets.
+  d.level_cap = level;
+  return distance_to_measure_implicit(in.positions, k, level);
+}
+
+void open_implicit_domain(Host& host, const SurfaceParameters& p, const delone_mesh* inputs,
+                          size_t input_count, Domain& d, nlohmann::json& report) {
+  if (p.domain == "implicit") {
+    const std::vector<double>& c = p.bounding_centre;
+    d.implicit = p.expression.empty()
+                     ? named_implicit(p.surface)
+                     : expression_implicit(p.expression, {c[0], c[1], c[2]}, p.bounding_radius);
+    d.scale = 2 * d.implicit->radius;
+  } else if (p.domain == "image") {
+    d.implicit = image_implicit({p.image, p.grid, p.iso, p.inside});
+    d.scale = 2 * d.implicit->radius;
+  } else {
+    d.implicit = point_set_surface(host, p, inputs, input_count, d, report);
+  }
+  report["surface"] = d.implicit->what;
+  d.surface = make_implicit_domain(*d.implicit, d.size_field);
+}
+
+// The curves a mesh domain protects: creases past feature_angle and, for an open input, its
+// boundary loops (with a point budget, below). Returns the input's topology when it is open.
+Topology protect_mesh_curves(const SurfaceParameters& p, const SurfaceMesh& input, RefinementCriteria& c,
+                             nlohmann::json& features) {
+  Topology input_topology;
+  // The full topology only for open inputs (counting boundary edges is a third of its time).
+  if (boundary_edge_count(input) > 0) input_topology = compute_topology(input);
+  if (p.feature_angle > 0) {
+    const FeatureEdges fe = feature_edges(input, p.feature_angle, false);
+    c.curves = feature_curves(input, fe);
+    features = {{"crease_edges", fe.crease_edges}, {"corners", fe.corners.size()}};
+  }
+  if (input_topology.boundary_edges == 0) return input_topology;
+  for (FeatureCurve& b : feature_curves(input, feature_edges(input, 0, true))) {
+    b.boundary = true;
+    c.curves.push_back(std::move(b));
+  }
+  features["boundary_edges"] = input_topology.boundary_edges;
+  // An open surface has no inside to hide sheets that nearly touch (a CAD export's parts on
+  // coincident faces): their restricted facets are refined down to the gap without end. A
+  // budget of ten times its area over the size bound squared (a closed-up mesh at the size
+  // bound has about one vertex per size squared) stops that as not converged.
+  double area = 0;
+  for (size_t f = 0; f < input.triangle_count(); ++f) {
+    const uint32_t* t = &input.triangles[3 * f];
+    area += triangle_area(input.vertex(t[0]), input.vertex(t[1]), input.vertex(t[2]));
+  }
+  const double budget = 10 * area / (c.size * c.size);
+  if (std::isfinite(budget)) {
+    c.max_points = std::min(c.max_points, std::max<size_t>(20000, size_t(budget)));
+    features["point_budget"] = c.max_points;
+  }
+  return input_topology;
+}
+
+void add_feature_polylines(const nlohmann::json& polylines, RefinementCriteria& c) {
+  for (const auto& line : polylines) {
+    std::vector<Vec3> points;
+    for (const auto& q : line) {
+      const Vec3 x = {q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>()};
+      if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+        throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
+                          "parameter 'feature_polylines' of 'surface.mesh': a point is not finite");
+      points.push_back(x);
+    }
+    c.curves.push_back(feature_curve(std::move(points)));
+  }
+}
+
+[[noreturn]] void refuse_empty_result(const RefinementResult& r,
+                                      const std::optional<ImplicitFunction>& implicit) {
+  if (!implicit)
+    throw PluginError(DELONE_ERROR_OPERATION_FAILED,
+                      r.points > 0 ? "surface.mesh found no restricted facet: the input lies in one plane "
+                                     "(a flat patch has no 3D Delaunay triangulation to restrict)"
+                                   : "surface.mesh found no restricted facet");
+  const Vec3 o = implicit->centre;
+  throw PluginError(DELONE_ERROR_OPERATION_FAILED, "surface.mesh found no surface: the " + implicit->what +
+                                                       " does not change sign in its bounding ball (centre " +
+                                                       nlohmann::json(o).dump() + ", radius " +
+                                                       nlohmann::json(implicit->radius).dump() + ")");
+}
+
+// Distance of the facets to an implicit surface, to first order: |f| / |grad f| at facet
+// samples (central differences; samples where f is undefined, outside an image's grid, skipped).
+double max_distance_to_surface(const SurfaceMesh& mesh, const ImplicitFunction& implicit, double scale) {
+  const std::vector<double> s = sample_surface(mesh, 20000, 1);
+  double worst = 0;
+  for (size_t i = 0; i < s.size(); i += 3) {
+    const Vec3 x = {s[i], s[i + 1], s[i + 2]};
+    const double h = 1e-6 * scale;
+    const Vec3 g = {(implicit.f(add(x, {h, 0, 0})) - implicit.f(add(x, {-h, 0, 0}))) / (2 * h),
+                    (implicit.f(add(x, {0, h, 0})) - implicit.f(add(x, {0, -h, 0}))) / (2 * h),
+                    (implicit.f(add(x, {0, 0, h})) - implicit.f(add(x, {0, 0, -h}))) / (2 * h)};
+    const double d = std::abs(implicit.f(x)) / std::max(norm(g), 1e-300);
+    if (std::isfinite(d)) worst = std::max(worst, d);
+  }
+  return worst;
+}
+
+nlohmann::json refinement_report(const RefinementResult& r, const RefinementCriteria& c, const Topology& t,
+                                 const QualitySummary& q) {
+  return {
+      {"vertices", r.mesh.vertex_count()},
+      {"triangles", r.mesh.triangle_count()},
+      {"delaunay_vertices", r.points},
+      {"refinement_steps", r.steps},
+      {"manifold_steps", r.manifold_steps},
+      {"converged", r.converged},
+      {"min_angle", q.min_angle},
+      {"angle_bound", c.angle_degrees},
+      {"bad_facets", r.bad_facets},
+      {"max_ball_radius", r.max_radius},
+      {"size_bound", c.size},
+      {"max_centre_distance", r.max_distance},
+      {"distance_bound", c.distance},
+      {"closed", t.closed()},
+      {"manifold", t.manifold()},
+      {"components", t.components},
+      {"euler_characteristic", t.euler},
+      {"genus", t.genus >= 0 ? nlohmann::json(t.genus) : nlohmann::json(nullptr)},
+  };
+}
+
+// A closed 2-manifold meeting the bounds is what this operation promises (manifold vertices
+// included: compute_topology checks each vertex's fan); for an open input, a 2-manifold with
+// as many boundary loops as it has. Refused (or partial, with allow_partial) otherwise.
+void certify(Host& host, const nlohmann::json& params, const SurfaceParameters& p, const delone_mesh* inputs,
+             const RefinementResult& r, const Topology& t, const QualitySummary& q,
+             const Topology& input_topology, nlohmann::json& report) {
+  const bool open_input = p.domain == "mesh" && input_topology.boundary_edges > 0;
+  const bool holds = r.converged && t.manifold() &&
+                     (open_input ? t.boundary_loops == input_topology.boundary_loops : t.closed());
+  if (open_input) report["input_boundary_loops"] = input_topology.boundary_loops;
+  report["guarantees_hold"] = holds;
+  // Few points often define no closed surface in their bounding ball: say so.
+  const std::string hint = p.domain == "points" && services->mesh_vertex_count(inputs[0]) < 1000
+                               ? "; the implicit surface of " +
+                                     std::to_string(services->mesh_vertex_count(inputs[0])) +
+                                     " points need not be closed: more points, or method=distance_to_measure"
+                               : "";
+  check_guarantee(host, params, holds,
+                  "surface.mesh: " +
+                      std::string(!r.converged ? "refinement did not converge"
+                                  : open_input
+                                      ? "the output is not a 2-manifold with the input's boundary loops"
+                                      : "the output is not a closed 2-manifold") +
+                      " (" + std::to_string(t.boundary_edges) + " boundary edges, " +
+                      std::to_string(t.non_manifold_edges) + " non-manifold edges, " +
+                      std::to_string(t.non_manifold_vertices) + " non-manifold vertices, minimum angle " +
+                      std::to_string(q.min_angle) + ")" + hint);
+  DELONE_CHECK_MESH(r.mesh, kManifold | kOriented | (open_input ? 0u : kClosed),
+                    "restricted Delaunay refinement");
+}
+
+// The distance to the surface for a mesh domain: measure.hausdorff's, both ways.
+nlohmann::json mesh_hausdorff(Host& host, const Domain& d, const SurfaceMesh& output, delone_mesh out,
+                              size_t samples) {
+  StageTimer st(host, "hausdorff");
+  const OneSidedDistance to_input =
+      one_sided_distance(host, output, d.reference, samples, 1, 0.9, 0.05, "hausdorff");
+  const OneSidedDistance to_output =
+      one_sided_distance(host, d.input, out, samples, 2, 0.95, 0.05, "hausdorff");
+  const double h = std::max(to_input.max, to_output.max);
+  return {{"max", h},
+          {"relative", h / d.scale},
+          {"output_to_input", to_input.to_json()},
+          {"input_to_output", to_output.to_json()}};
+}
+
+// The driver, as a sequence of named stages: the domain, the criteria and protected curves, the
+// refinement, its report and certification, the attributes carried, the Hausdorff distance.
 delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs, size_t input_count,
                   delone_mesh* output) {
   return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& params) {
     const SurfaceParameters p = read_surface_parameters(params);
-    const std::string& kind = p.domain;
-    std::unique_ptr<SurfaceDomain> domain;
-    std::optional<ImplicitFunction> implicit; // for the report's distance to the surface
-    nlohmann::json report = {{"domain", kind}};
-    double scale = 1; // what size and distance are relative to
-    std::function<double(const Vec3&)> size_field;
-    double level_cap = std::numeric_limits<double>::infinity();
-    SurfaceMesh input; // a mesh domain's input, read once and repaired
-    RepairedMesh prepared;
-    OwnedMesh repaired_input(host);
-    delone_mesh reference = nullptr; // the mesh domain's surface (the input, or its repair)
-    const std::string size_expression = p.size_expression;
+    Domain d(host);
+    nlohmann::json report = {{"domain", p.domain}};
     host.progress(0, "initialise");
     {
       StageTimer t(host, "initialise");
-      if (!size_expression.empty()) {
-        size_field = expression_implicit(size_expression, {0, 0, 0}, 1, "size_expression").f;
-        // Sizes at or below zero (or NaN) would stall the refinement: the smallest positive
-        // ball the oracle resolves stands in.
-        size_field = [f = size_field](const Vec3& x) {
-          const double s = f(x);
-          return s > 0 ? s : std::numeric_limits<double>::infinity();
-        };
-      }
-      if (kind == "mesh") {
-        if (input_count < 1 || services->mesh_triangle_count(inputs[0]) == 0)
-          throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
-                            "surface.mesh with domain 'mesh' needs a triangle mesh as input");
-        prepared = prepare_surface(host, inputs[0], params, "surface.mesh");
-        input = prepared.mesh;
-        if (prepared.counts.changed()) {
-          // The oracle and a size attribute work on the repaired mesh.
-          repaired_input.reset(host.create(input));
-          host.copy_attributes(inputs[0], repaired_input.get(), DELONE_DOMAIN_VERTEX, prepared.vertex_source);
-        }
-        reference = repaired_input.get() ? repaired_input.get() : inputs[0];
-        scale = input.diagonal();
-        domain = make_mesh_domain(host, reference, input, 64, p.size_attribute, size_field);
-      } else {
-        if (kind == "implicit") {
-          const std::string expression = p.expression;
-          if (!expression.empty()) {
-            const std::vector<double> c = p.bounding_centre;
-            implicit = expression_implicit(expression, {c[0], c[1], c[2]}, p.bounding_radius);
-          } else {
-            implicit = named_implicit(p.surface);
-          }
-          scale = 2 * implicit->radius;
-        } else if (kind == "image") {
-          implicit = image_implicit({p.image, p.grid, p.iso, p.inside});
-          scale = 2 * implicit->radius;
-        } else {
-          if (input_count < 1 || services->mesh_vertex_count(inputs[0]) < 4)
-            throw PluginError(
-                DELONE_ERROR_INVALID_ARGUMENT,
-                "surface.mesh with domain 'points' needs a point set of at least 4 points as input");
-          const SurfaceMesh in = host.read(inputs[0]);
-          scale = in.diagonal();
-          if (!(scale > 0)) throw PluginError(DELONE_ERROR_BAD_INPUT, "the input points all coincide");
-          refuse_flat_point_set(in.positions, scale);
-          const std::string method = p.method;
-          report["method"] = method;
-          report["points"] = in.vertex_count();
-          if (method == "implicit") {
-            std::vector<double> normals = oriented_normals(host, inputs[0], in.positions, report);
-            implicit = point_set_implicit(in.positions, std::move(normals), p.k);
-          } else {
-            const size_t k = std::max<size_t>(1, size_t(std::ceil(p.mass * double(in.vertex_count()))));
-            report["k"] = k;
-            double level = p.level * scale;
-            if (level == 0) level = 2 * median_distance_to_measure(in.positions, k);
-            report["level"] = level;
-            implicit = distance_to_measure_implicit(in.positions, k, level);
-            // The two sheets of the offset are 2 level apart and the inner one's curvature radius
-            // can be as small as the level: balls larger than it would bridge the sheets.
-            level_cap = level;
-          }
-        }
-        report["surface"] = implicit->what;
-        domain = make_implicit_domain(*implicit, size_field);
-      }
+      d.size_field = size_field_of(p.size_expression);
+      if (p.domain == "mesh")
+        open_mesh_domain(host, params, p, inputs, input_count, d);
+      else
+        open_implicit_domain(host, p, inputs, input_count, d, report);
     }
     RefinementCriteria c;
     c.angle_degrees = p.angle;
-    c.size = std::min(p.size * scale, level_cap);
-    c.distance = p.distance * scale;
+    c.size = std::min(p.size * d.scale, d.level_cap);
+    c.distance = p.distance * d.scale;
     c.max_points = p.max_vertices;
     c.manifold = p.manifold;
     nlohmann::json features = {{"curves", 0}};
-    Topology input_topology;
-    if (kind == "mesh") {
-      // The full topology only for open inputs (counting boundary edges is a third of its time).
-      if (boundary_edge_count(input) > 0) input_topology = compute_topology(input);
-      if (p.feature_angle > 0) {
-        const FeatureEdges fe = feature_edges(input, p.feature_angle, false);
-        c.curves = feature_curves(input, fe);
-        features = {{"crease_edges", fe.crease_edges}, {"corners", fe.corners.size()}};
-      }
-      // An open surface: its boundary loops are protected curves, kept as the output's boundary.
-      if (input_topology.boundary_edges > 0) {
-        for (FeatureCurve& b : feature_curves(input, feature_edges(input, 0, true))) {
-          b.boundary = true;
-          c.curves.push_back(std::move(b));
-        }
-        features["boundary_edges"] = input_topology.boundary_edges;
-        // An open surface has no inside to hide sheets that nearly touch (a CAD export's parts
-        // on coincident faces): their restricted facets are refined down to the gap without
-        // end. A budget of ten times its area over the size bound squared (a closed-up mesh at
-        // the size bound has about one vertex per size squared) stops that as not converged.
-        double area = 0;
-        for (size_t f = 0; f < input.triangle_count(); ++f) {
-          const uint32_t* t = &input.triangles[3 * f];
-          area += triangle_area(input.vertex(t[0]), input.vertex(t[1]), input.vertex(t[2]));
-        }
-        const double budget = 10 * area / (c.size * c.size);
-        if (std::isfinite(budget)) {
-          c.max_points = std::min(c.max_points, std::max<size_t>(20000, size_t(budget)));
-          features["point_budget"] = c.max_points;
-        }
-      }
-    }
-    for (const auto& line : p.feature_polylines) {
-      std::vector<Vec3> points;
-      for (const auto& q : line) {
-        const Vec3 x = {q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>()};
-        if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
-          throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
-                            "parameter 'feature_polylines' of 'surface.mesh': a point is not finite");
-        points.push_back(x);
-      }
-      c.curves.push_back(feature_curve(std::move(points)));
-    }
+    const Topology input_topology =
+        p.domain == "mesh" ? protect_mesh_curves(p, d.input, c, features) : Topology{};
+    add_feature_polylines(p.feature_polylines, c);
     features["curves"] = c.curves.size();
+
     host.progress(0.05, "refine");
     RefinementResult r;
     {
       StageTimer t(host, "refine");
-      r = refine_restricted_delaunay(*domain, c, [&](double f) { host.progress(0.05 + 0.85 * f, "refine"); });
+      r = refine_restricted_delaunay(*d.surface, c,
+                                     [&](double f) { host.progress(0.05 + 0.85 * f, "refine"); });
     }
-    if (r.mesh.triangle_count() == 0) {
-      if (!implicit)
-        throw PluginError(DELONE_ERROR_OPERATION_FAILED,
-                          r.points > 0
-                              ? "surface.mesh found no restricted facet: the input lies in one plane "
-                                "(a flat patch has no 3D Delaunay triangulation to restrict)"
-                              : "surface.mesh found no restricted facet");
-      const Vec3 o = implicit->centre;
-      throw PluginError(DELONE_ERROR_OPERATION_FAILED,
-                        "surface.mesh found no surface: the " + implicit->what +
-                            " does not change sign in its bounding ball (centre " + nlohmann::json(o).dump() +
-                            ", radius " + nlohmann::json(implicit->radius).dump() + ")");
-    }
+    if (r.mesh.triangle_count() == 0) refuse_empty_result(r, d.implicit);
     const Topology t = compute_topology(r.mesh);
     const QualitySummary q = summarize_quality(r.mesh);
-    report.update({
-        {"vertices", r.mesh.vertex_count()},
-        {"triangles", r.mesh.triangle_count()},
-        {"delaunay_vertices", r.points},
-        {"refinement_steps", r.steps},
-        {"manifold_steps", r.manifold_steps},
-        {"converged", r.converged},
-        {"min_angle", q.min_angle},
-        {"angle_bound", c.angle_degrees},
-        {"bad_facets", r.bad_facets},
-        {"max_ball_radius", r.max_radius},
-        {"size_bound", c.size},
-        {"max_centre_distance", r.max_distance},
-        {"distance_bound", c.distance},
-        {"closed", t.closed()},
-        {"manifold", t.manifold()},
-        {"components", t.components},
-        {"euler_characteristic", t.euler},
-        {"genus", t.genus >= 0 ? nlohmann::json(t.genus) : nlohmann::json(nullptr)},
-    });
+    report.update(refinement_report(r, c, t, q));
     features["samples"] = r.curve_samples;
     features["splits"] = r.curve_splits;
     report["features"] = features;
-    if (size_field || !p.size_attribute.empty()) report["max_ball_radius_over_local_size"] = r.max_size_ratio;
-    if (implicit) {
-      // Distance of the facets to the surface, to first order: |f| / |grad f| at facet samples
-      // (central differences; samples where f is undefined, outside an image's grid, skipped).
+    if (d.size_field || !p.size_attribute.empty())
+      report["max_ball_radius_over_local_size"] = r.max_size_ratio;
+    if (d.implicit) {
       StageTimer st(host, "distance");
-      const std::vector<double> s = sample_surface(r.mesh, 20000, 1);
-      double worst = 0;
-      for (size_t i = 0; i < s.size(); i += 3) {
-        const Vec3 x = {s[i], s[i + 1], s[i + 2]};
-        const double h = 1e-6 * scale;
-        const Vec3 g = {(implicit->f(add(x, {h, 0, 0})) - implicit->f(add(x, {-h, 0, 0}))) / (2 * h),
-                        (implicit->f(add(x, {0, h, 0})) - implicit->f(add(x, {0, -h, 0}))) / (2 * h),
-                        (implicit->f(add(x, {0, 0, h})) - implicit->f(add(x, {0, 0, -h}))) / (2 * h)};
-        const double d = std::abs(implicit->f(x)) / std::max(norm(g), 1e-300);
-        if (std::isfinite(d)) worst = std::max(worst, d);
-      }
-      report["max_distance_to_surface"] = worst;
+      report["max_distance_to_surface"] = max_distance_to_surface(r.mesh, *d.implicit, d.scale);
     }
-    // A closed 2-manifold meeting the bounds is what this operation promises (manifold
-    // vertices included: compute_topology checks each vertex's fan); for an open input, a
-    // 2-manifold with as many boundary loops as it has.
-    const bool open_input = kind == "mesh" && input_topology.boundary_edges > 0;
-    const bool holds = r.converged && t.manifold() &&
-                       (open_input ? t.boundary_loops == input_topology.boundary_loops : t.closed());
-    if (open_input) report["input_boundary_loops"] = input_topology.boundary_loops;
-    report["guarantees_hold"] = holds;
-    // Few points often define no closed surface in their bounding ball: say so.
-    const std::string hint =
-        kind == "points" && services->mesh_vertex_count(inputs[0]) < 1000
-            ? "; the implicit surface of " + std::to_string(services->mesh_vertex_count(inputs[0])) +
-                  " points need not be closed: more points, or method=distance_to_measure"
-            : "";
-    check_guarantee(host, params, holds,
-                    "surface.mesh: " +
-                        std::string(!r.converged ? "refinement did not converge"
-                                    : open_input
-                                        ? "the output is not a 2-manifold with the input's boundary loops"
-                                        : "the output is not a closed 2-manifold") +
-                        " (" + std::to_string(t.boundary_edges) + " boundary edges, " +
-                        std::to_string(t.non_manifold_edges) + " non-manifold edges, " +
-                        std::to_string(t.non_manifold_vertices) + " non-manifold vertices, minimum angle " +
-                        std::to_string(q.min_angle) + ")" + hint);
-    DELONE_CHECK_MESH(r.mesh, kManifold | kOriented | (open_input ? 0u : kClosed),
-                      "restricted Delaunay refinement");
+    certify(host, params, p, inputs, r, t, q, input_topology, report);
+
     TransferredMesh carried;
     carried.mesh = r.mesh;
-    if (kind == "mesh")
-      carried = transfer_attributes(host, read_carried_attributes(host, inputs[0], {}), prepared, r.mesh);
+    if (p.domain == "mesh")
+      carried = transfer_attributes(host, read_carried_attributes(host, inputs[0], {}), d.prepared, r.mesh);
     OwnedMesh out(host, host.create(carried.mesh));
     write_carried_attributes(host, out.get(), carried);
-    const size_t hausdorff_samples = p.hausdorff_samples;
-    if (kind == "mesh" && hausdorff_samples > 0) {
-      // The distance to the surface for a mesh domain: measure.hausdorff's, both ways.
-      StageTimer st(host, "hausdorff");
-      const OneSidedDistance to_input =
-          one_sided_distance(host, r.mesh, reference, hausdorff_samples, 1, 0.9, 0.05, "hausdorff");
-      const OneSidedDistance to_output =
-          one_sided_distance(host, input, out.get(), hausdorff_samples, 2, 0.95, 0.05, "hausdorff");
-      const double h = std::max(to_input.max, to_output.max);
-      report["hausdorff"] = {{"max", h},
-                             {"relative", h / scale},
-                             {"output_to_input", to_input.to_json()},
-                             {"input_to_output", to_output.to_json()}};
-    }
+    if (p.domain == "mesh" && p.hausdorff_samples > 0)
+      report["hausdorff"] = mesh_hausdorff(host, d, r.mesh, out.get(), p.hausdorff_samples);
     host.report({{"surface", report}});
     *output = out.release();
     host.progress(1, "done");
