@@ -141,15 +141,7 @@ delone_status run(delone_context* ctx, const char* params, const delone_mesh* in
     const FitParameters p = read_fit_parameters(params);
     if (input_count > 0) return fit_on_surface(host, p, inputs[0], output);
     const DistanceGraph g = graph_of(p);
-    EmbeddingFitOptions o;
-    o.dimension = p.dimension;
-    o.control = p.control;
-    o.c1 = p.c1;
-    o.c2 = p.c2;
-    o.tikhonov = p.tikhonov;
-    o.iterations = p.iterations;
-    o.starts = p.starts;
-    o.seed = p.seed;
+    EmbeddingFitOptions o = p; // the square fit's options are the parameters' own
     host.progress(0, "polygon inequality");
     o.progress = [&](double f) { host.progress(0.1 + 0.7 * f, "fit"); };
     EmbeddingFit fit;

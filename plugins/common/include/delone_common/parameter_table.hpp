@@ -48,6 +48,18 @@ inline nlohmann::json schema_number(double x) {
   return x;
 }
 
+// Rows more than one operation shares, with one text.
+template <class Params> Parameter<Params> isophotic_scale_parameter(double Params::*member) {
+  return {.key = "isophotic_scale",
+          .member = member,
+          .title = "Isophotic scale",
+          .description = "isophotic: s in I + s^2 III, relative to the bounding-box diagonal.",
+          .minimum = 0,
+          .maximum = 100,
+          .exclusive_minimum = true,
+          .unit = "diagonal"};
+}
+
 // The schema's "properties" (an object schema titled `title`), defaults from Params{}.
 template <class Params>
 nlohmann::json parameter_schema(const char* title, const ParameterTable<Params>& table) {
