@@ -14,4 +14,4 @@ cmake -S "$here" -B "$out" -G Ninja -DCMAKE_BUILD_TYPE=Checked \
   -DCMAKE_SHARED_LINKER_FLAGS_CHECKED="-fsanitize=address,undefined" \
   -DCMAKE_MODULE_LINKER_FLAGS_CHECKED="-fsanitize=address,undefined" \
   -DDELONE_BUILD_BENCH=OFF -DDELONE_BUILD_MESHLAB=OFF >/dev/null
-cmake --build "$out" --parallel "$(nproc)" --target delone_abi_tests delone_internal_tests delone_c99_test delone_cli
+cmake --build "$out" --parallel "$(nproc)" --target delone_abi_tests delone_internal_tests delone_unit_tests delone_c99_test delone_cli

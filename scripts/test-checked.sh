@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Runs the checked build's tests (build it first with scripts/build-checked.sh): the unit
-# tests of plugins/common and the engine, the ABI tests but the long end-to-end suites (at
+# Runs the checked build's tests (build it first with scripts/build-checked.sh): the unit tier
+# and the unit tests of plugins/common and the engine, the ABI tests but the long end-to-end suites (at
 # -O0 under the sanitizers those take tens of minutes; the Release build runs them), every
 # geometry operation once on a small mesh (their invariant checks on). Any sanitizer report, failed
 # assertion or broken invariant fails it.
@@ -13,6 +13,8 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # The slowest internal tests (over 10 s each here, checked) are left to the Release run.
 slow_internal="EmbeddingFit.ACompleteElevenPointGraph*:EmbeddingFit.UniformLengths*:EnetRemesher.ReportedRadii*:EnetRemesher.FandiskKeepsItsCreases:*LimitSurface.ExactCurvature*:Curvature.Cylinder*:Curvature.Torus*:VertexFit.*"
 fast_abi="MeshApi.*:AbiMisuse.*:Formats.*:AssimpWrongTypes.*:BadInput.*:Plugins.*:Parameters.*:Run.*:Measure.*:MeshDomainErrors.*:Expression.*:CgalMeshes/RoundTrip.*:Samples/*"
+echo "== checked: the unit tier (tests/unit/common)"
+"$build/bin/delone_unit_tests" --gtest_brief=1
 echo "== checked: internal unit tests"
 "$build/bin/delone_internal_tests" --gtest_filter="-$slow_internal" --gtest_brief=1
 echo "== checked: ABI tests ($fast_abi)"
