@@ -1,4 +1,4 @@
-#include <delone_common/edge_sort.hpp>
+#include <delone_common/edge_table.hpp>
 #include <delone_common/farthest_point_sampling.hpp>
 
 #include <tbb/enumerable_thread_specific.h>
@@ -19,31 +19,20 @@ constexpr uint32_t kNone = 0xffffffffu;
 MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<MetricTensor>& metric,
                                const std::vector<uint64_t>& constrained,
                                const std::function<void(double)>& progress) {
-  const size_t n = mesh.vertex_count(), nt = mesh.triangle_count();
+  const size_t n = mesh.vertex_count();
   // Mesh edges only: shortcuts across faces would shorten paths but let a cell jump over its
   // neighbour's vertices, making pieces the dual cannot see.
-  std::vector<std::pair<uint64_t, uint32_t>> half; // edge, apex
-  fresh_resize(half, 3 * nt, progress, 0);
-  for (size_t t = 0; t < nt; ++t) {
-    for (int j = 0; j < 3; ++j)
-      half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
-                         mesh.triangles[3 * t + (j + 2) % 3]};
-    tick(progress, t, 0);
-  }
-  sort_edge_pairs(half, n, progress, 0.2);
+  EdgeTableOptions polled;
+  polled.poll = progress, polled.fraction = 0.2;
+  const EdgeTable table(mesh.triangles, n, polled);
   if (progress) progress(0.4);
   std::vector<std::pair<uint64_t, uint8_t>> edges; // key, bit 0: constrained, bit 1: boundary
-  edges.reserve(2 * half.size());
-  for (size_t i = 0, step = 0; i < half.size(); ++step) {
-    tick(progress, step, 0.4);
-    size_t j = i;
-    while (j < half.size() && half[j].first == half[i].first)
-      ++j;
-    const bool c = std::binary_search(constrained.begin(), constrained.end(), half[i].first);
-    edges.push_back({half[i].first, uint8_t((c ? 1 : 0) | (j - i == 1 ? 2 : 0))});
-    i = j;
+  edges.reserve(table.edge_count());
+  for (size_t e = 0; e < table.edge_count(); ++e) {
+    tick(progress, e, 0.4);
+    const bool c = std::binary_search(constrained.begin(), constrained.end(), table.key(e));
+    edges.push_back({table.key(e), uint8_t((c ? 1 : 0) | (table.uses(e) == 1 ? 2 : 0))});
   }
-  // (edges are in key order: half was sorted)
   std::vector<double> weight(edges.size());
   tbb::parallel_for(
       tbb::blocked_range<size_t>(0, edges.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {

@@ -1,4 +1,4 @@
-#include <delone_common/edge_sort.hpp>
+#include <delone_common/edge_table.hpp>
 #include <delone_common/feature_edges.hpp>
 #include <delone_common/metric_refinement.hpp>
 #include <delone_common/union_find.hpp>
@@ -11,32 +11,23 @@ namespace delone {
 
 FeatureEdges feature_edges(const SurfaceMesh& mesh, double feature_angle_degrees, bool keep_boundary) {
   FeatureEdges f;
-  const size_t nt = mesh.triangle_count();
   const std::vector<Vec3> normal = face_normals(mesh);
-  std::vector<std::pair<uint64_t, uint32_t>> half(3 * nt);
-  for (size_t t = 0; t < nt; ++t)
-    for (int j = 0; j < 3; ++j)
-      half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
-                         uint32_t(t)};
-  sort_edge_pairs(half, mesh.vertex_count());
+  const EdgeTable edges(mesh.triangles, mesh.vertex_count());
   const bool creases = feature_angle_degrees > 0 && feature_angle_degrees < 180;
   const double cos_limit = std::cos(feature_angle_degrees * M_PI / 180);
-  for (size_t i = 0; i < half.size();) {
-    size_t j = i;
-    while (j < half.size() && half[j].first == half[i].first)
-      ++j;
-    if (j - i == 1) {
+  for (size_t e = 0; e < edges.edge_count(); ++e) {
+    const std::span<const uint32_t> c = edges.corners(e);
+    if (c.size() == 1) {
       if (keep_boundary) {
-        f.edges.push_back(half[i].first);
+        f.edges.push_back(edges.key(e));
         ++f.boundary_edges;
       }
-    } else if (j - i == 2 && creases) {
-      if (dot(normal[half[i].second], normal[half[i + 1].second]) < cos_limit) {
-        f.edges.push_back(half[i].first);
+    } else if (c.size() == 2 && creases) {
+      if (dot(normal[c[0] / 3], normal[c[1] / 3]) < cos_limit) {
+        f.edges.push_back(edges.key(e));
         ++f.crease_edges;
       }
     }
-    i = j;
   }
   // Creases of fewer than five edges are noise (a scanned or coarse mesh), not features.
   if (f.crease_edges > 0) {

@@ -1,4 +1,4 @@
-#include <delone_common/edge_sort.hpp>
+#include <delone_common/edge_table.hpp>
 #include <delone_common/mesh_invariants.hpp>
 #include <delone_common/mesh_repair.hpp>
 #include <delone_common/union_find.hpp>
@@ -58,10 +58,6 @@ struct Soup {
     triangles.resize(3 * out), corner_source.resize(3 * out), face_source.resize(out);
   }
 };
-
-uint64_t edge_key(uint32_t a, uint32_t b) {
-  return (uint64_t(std::min(a, b)) << 32) | std::max(a, b);
-}
 
 // Each vertex's representative: itself, or the vertex it is welded to (the smallest index of
 // its group, so the result does not depend on the order of the input).
@@ -258,35 +254,23 @@ void remove_duplicate_faces(Soup& s, RepairCounts& counts) {
 // The triangle corner-edge across each corner-edge (3t + k: the edge from corner k to k + 1),
 // kNone on boundaries and on the edges of non-manifold fans left unjoined.
 std::vector<uint32_t> join_edges(const Soup& s, size_t vertex_count, RepairCounts& counts) {
-  const size_t nt = s.triangle_count();
-  std::vector<std::pair<uint64_t, uint32_t>> edges(3 * nt);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, nt, 8192), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t t = r.begin(); t != r.end(); ++t)
-      for (uint32_t k = 0; k < 3; ++k)
-        edges[3 * t + k] = {edge_key(s.triangles[3 * t + k], s.triangles[3 * t + (k + 1) % 3]),
-                            static_cast<uint32_t>(3 * t + k)};
-  });
-  sort_edge_pairs(edges, vertex_count);
-  std::vector<uint32_t> across(3 * nt, kNone);
-  auto forward = [&](uint32_t e) { return s.triangles[e] < s.triangles[e - e % 3 + (e % 3 + 1) % 3]; };
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    while (j < edges.size() && edges[j].first == edges[i].first)
-      ++j;
-    if (j - i >= 2) {
-      // Of three or more, the first pair running in opposite directions stays joined.
-      size_t a = i, b = i + 1;
-      if (j - i > 2) {
-        ++counts.non_manifold_edges;
-        bool found = false;
-        for (size_t x = i; x < j && !found; ++x)
-          for (size_t y = x + 1; y < j && !found; ++y)
-            if (forward(edges[x].second) != forward(edges[y].second)) a = x, b = y, found = true;
-      }
-      across[edges[a].second] = edges[b].second;
-      across[edges[b].second] = edges[a].second;
+  const EdgeTable edges(s.triangles, vertex_count);
+  std::vector<uint32_t> across(s.triangles.size(), kNone);
+  auto forward = [&](uint32_t c) { return s.triangles[c] < s.triangles[next_corner(c)]; };
+  for (size_t e = 0; e < edges.edge_count(); ++e) {
+    const std::span<const uint32_t> c = edges.corners(e);
+    if (c.size() < 2) continue;
+    // Of three or more, the first pair running in opposite directions stays joined.
+    size_t a = 0, b = 1;
+    if (c.size() > 2) {
+      ++counts.non_manifold_edges;
+      bool found = false;
+      for (size_t x = 0; x < c.size() && !found; ++x)
+        for (size_t y = x + 1; y < c.size() && !found; ++y)
+          if (forward(c[x]) != forward(c[y])) a = x, b = y, found = true;
     }
-    i = j;
+    across[c[a]] = c[b];
+    across[c[b]] = c[a];
   }
   return across;
 }

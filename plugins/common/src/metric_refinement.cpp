@@ -1,4 +1,3 @@
-#include <delone_common/edge_sort.hpp>
 #include <delone_common/metric_refinement.hpp>
 
 #include <tbb/blocked_range.h>
@@ -22,41 +21,27 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
   };
   // The buffers live across passes: fresh ones per pass spent most of the refinement in
   // page faults on large inputs.
-  std::vector<std::pair<uint64_t, uint32_t>> half, sort_buffer;
-  std::vector<uint32_t> slot_edge, start, work, mid, out;
-  std::vector<uint64_t> keys, fixed_next;
+  EdgeTable edges;
+  std::vector<uint32_t> work, mid, out;
+  std::vector<uint64_t> fixed_next;
   std::vector<uint8_t> split, longest;
   std::vector<double> edge_length;
-  std::vector<uint32_t> fresh;             // triangles made by this pass's splits
-  half.reserve(6 * mesh.triangle_count()); // refinements here about double the triangles
+  std::vector<uint32_t> fresh; // triangles made by this pass's splits
   for (int pass = 0; pass < 64; ++pass) {
     const size_t nt = mesh.triangle_count();
     // Serial loops poll with the pass's fraction so far.
     auto at = [&](double part) { return std::min(1.0, (double(pass) + part) / 8); };
-    // Edges of this pass, numbered through a sort: slot_edge[3 t + j] is the edge from corner j.
-    fresh_resize(half, 3 * nt, progress, at(0));
-    parallel_for_polled(nt, 4096, progress, at(0), [&](const tbb::blocked_range<size_t>& range) {
-      for (size_t t = range.begin(); t != range.end(); ++t)
-        for (int j = 0; j < 3; ++j)
-          half[3 * t + j] = {edge_key(mesh.triangles[3 * t + j], mesh.triangles[3 * t + (j + 1) % 3]),
-                             uint32_t(3 * t + j)};
-    });
-    sort_edge_pairs(half, mesh.vertex_count(), progress, at(0.1), &sort_buffer);
-    // A pass over a large mesh takes about a second: its steps report too.
+    // The edges of this pass (a pass over a large mesh takes about a second: its steps report).
+    EdgeTableOptions with_corners;
+    with_corners.corner_edges = true, with_corners.poll = progress, with_corners.fraction = at(0.1);
+    edges.build(mesh.triangles, mesh.vertex_count(), with_corners);
     if (progress) progress(at(0.3));
-    fresh_resize(slot_edge, 3 * nt, progress, at(0.3));
-    keys.clear();
-    for (size_t i = 0; i < half.size(); ++i) {
-      if (i == 0 || half[i].first != half[i - 1].first) keys.push_back(half[i].first);
-      slot_edge[half[i].second] = uint32_t(keys.size() - 1);
-      tick(progress, i, at(0.3));
-    }
-    const size_t ne = keys.size();
+    const size_t ne = edges.edge_count();
     split.assign(ne, 0);
     edge_length.resize(ne);
     parallel_for_polled(ne, 4096, progress, at(0.3), [&](const tbb::blocked_range<size_t>& range) {
       for (size_t e = range.begin(); e != range.end(); ++e) {
-        edge_length[e] = length(uint32_t(keys[e] >> 32), uint32_t(keys[e] & 0xffffffffu));
+        edge_length[e] = length(edges.low(e), edges.high(e));
         split[e] = edge_length[e] > max_length;
       }
     });
@@ -76,16 +61,10 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
       }
       tick(progress, t, at(0.4));
     }
-    start.assign(ne + 1, 0); // edge e's slots: half[start[e] .. start[e + 1])
-    for (size_t i = 0; i < half.size(); ++i) {
-      ++start[slot_edge[half[i].second] + 1];
-      tick(progress, i, at(0.4));
-    }
-    for (size_t e = 0; e < ne; ++e)
-      start[e + 1] += start[e];
     work.clear();
     for (size_t t = 0; t < nt; ++t) {
-      if (split[slot_edge[3 * t]] || split[slot_edge[3 * t + 1]] || split[slot_edge[3 * t + 2]])
+      if (split[edges.edge_of(uint32_t(3 * t))] || split[edges.edge_of(uint32_t(3 * t + 1))] ||
+          split[edges.edge_of(uint32_t(3 * t + 2))])
         work.push_back(uint32_t(t));
       tick(progress, t, at(0.5));
     }
@@ -93,11 +72,11 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
       tick(progress, step, at(0.5));
       const uint32_t t = work.back();
       work.pop_back();
-      const uint32_t e = slot_edge[3 * t + longest[t]];
+      const uint32_t e = edges.edge_of(3 * t + longest[t]);
       if (split[e]) continue;
       split[e] = 1, ++marked;
-      for (uint32_t i = start[e]; i < start[e + 1]; ++i)
-        work.push_back(half[i].second / 3);
+      for (uint32_t c : edges.corners(e))
+        work.push_back(c / 3);
     }
     if (mesh.vertex_count() + marked > max_vertices) {
       r.limited = true;
@@ -112,10 +91,10 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
     fixed_next.reserve(constrained.size() + marked);
     for (size_t e = 0; e < ne; ++e) {
       tick(progress, e, at(0.6));
-      const bool c = std::binary_search(constrained.begin(), constrained.end(), keys[e]);
-      const uint32_t a = uint32_t(keys[e] >> 32), b = uint32_t(keys[e] & 0xffffffffu);
+      const bool c = std::binary_search(constrained.begin(), constrained.end(), edges.key(e));
+      const uint32_t a = edges.low(e), b = edges.high(e);
       if (!split[e]) {
-        if (c) fixed_next.push_back(keys[e]);
+        if (c) fixed_next.push_back(edges.key(e));
         continue;
       }
       const uint32_t m = uint32_t(mesh.vertex_count());
@@ -146,7 +125,8 @@ MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& 
     for (size_t t = 0; t < nt; ++t) {
       tick(progress, t, at(0.8));
       const uint32_t* v = &mesh.triangles[3 * t];
-      const uint32_t* e = &slot_edge[3 * t];
+      const uint32_t e[3] = {edges.edge_of(uint32_t(3 * t)), edges.edge_of(uint32_t(3 * t + 1)),
+                             edges.edge_of(uint32_t(3 * t + 2))};
       if (!split[e[0]] && !split[e[1]] && !split[e[2]]) {
         emit(v[0], v[1], v[2]);
         continue;

@@ -2,6 +2,7 @@
 // metric distances are computed by Dijkstra.
 #pragma once
 
+#include <delone_common/edge_table.hpp>
 #include <delone_common/point_neighbors.hpp>
 #include <delone_common/surface_metric.hpp>
 
@@ -9,10 +10,6 @@
 #include <vector>
 
 namespace delone {
-
-inline uint64_t edge_key(uint32_t a, uint32_t b) {
-  return a < b ? (uint64_t(a) << 32 | b) : (uint64_t(b) << 32 | a);
-}
 
 struct MetricRefinement {
   size_t passes = 0;
