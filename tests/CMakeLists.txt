@@ -90,6 +90,8 @@ add_executable(delone_unit_tests
   unit/common/triangle_geometry_test.cpp
   unit/common/feature_edges_test.cpp
   unit/common/edge_flips_test.cpp
+  unit/common/edge_table_test.cpp
+  unit/common/triangle_fans_test.cpp
   unit/common/voronoi_dual_test.cpp
   unit/common/angle_repair_test.cpp
   unit/common/parameter_table_test.cpp)

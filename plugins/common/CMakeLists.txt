@@ -27,6 +27,7 @@ add_library(delone_plugin_common STATIC
   src/edge_flips.cpp
   src/edge_sort.cpp
   src/edge_table.cpp
+  src/triangle_fans.cpp
   src/limit_surface.cpp
   src/seg_metric.cpp
   src/voronoi_cells.cpp
