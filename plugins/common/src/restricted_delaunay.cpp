@@ -622,14 +622,10 @@ public:
   }
 
   RefinementResult run(const ProgressFn& progress) {
+    progress_ = &progress;
     RefinementResult r;
     sample_curves();
-    // With curve samples in, initial points near them only make short edges.
-    const double clearance = samples_.empty() ? 0 : 16 * min_split_;
-    for (const Vec3& p : domain_.initial_points())
-      if (clearance == 0 || dt_.number_of_vertices() == 0 ||
-          norm(sub(v3(dt_.nearest_vertex(pt(p))->point()), p)) >= clearance)
-        dt_.insert(pt(p));
+    insert_initial_points();
     // No 3D triangulation (no initial points: no surface was found; or all in one plane):
     // nothing is restricted, and the caller reports the empty result.
     if (dt_.dimension() < 3) {
@@ -642,52 +638,75 @@ public:
       std::vector<Dt::Facet> all(dt_.finite_facets_begin(), dt_.finite_facets_end());
       evaluate(all);
     }
-    size_t since_report = 0;
-    double reported = 0; // the last fraction sent: repeated as a poll after the refinement
-    const auto poll = [&] {
-      if (progress) progress(reported);
-    };
-    // Bad facets are refined worst first, strictly: after each insertion the new cells' facets
-    // are evaluated and queued before the next pop. Batches of the worst 16-128 facets, their
-    // new facets evaluated together in parallel, were no faster on 2 cores (within the
-    // machine's 20-30% noise) and left non-manifold edges for the manifold phase where the
-    // strict order left none (elephant, knot1 at size 0.005), so the manifold phase alone
-    // inserts in batches.
-    auto refine_queue = [&](size_t& counter) {
-      while (!queue_.empty()) {
-        const Entry e = queue_.top();
-        queue_.pop();
-        if (generation_[e.eval] != e.generation) continue; // changed since it was queued
-        if (dt_.number_of_vertices() >= criteria_.max_points) {
-          r.converged = false;
-          return;
-        }
-        begin_batch();
-        const FacetEval& ev = evals_[e.eval];
-        const Inserted got = insert(ev.centre, Dt::Facet(ev.cell, ev.index));
-        if (got == Inserted::yes) ++counter;
-        // A split segment: the facet is asked again (its centre may now be free to go in).
-        if (got == Inserted::split) queue_.push(e);
-        evaluate_created();
-        if (progress && ++since_report == 250) {
-          since_report = 0;
-          reported = std::min(0.95, double(dt_.number_of_vertices()) / double(criteria_.max_points));
-          progress(reported);
-        }
-      }
-    };
-    refine_queue(r.steps);
-    // Topological refinement: facets on boundary or non-manifold edges of the restricted
-    // triangulation are refined too, until it is a closed 2-manifold (as CGAL's manifold
-    // criterion does). Their ball centres are surface points at positive distance, so this
-    // only adds points.
-    // A safety stop: when this would more than double the sample, something is wrong (a
-    // feature below the sampling's resolution, or an oracle that answers inconsistently);
-    // stop and report not converged rather than run away.
-    const size_t before_manifold = dt_.number_of_vertices();
+    refine_queue(r);
     std::vector<uint32_t> facets; // evaluations of the restricted facets
-    bool facets_current = false;  // the last round inserted nothing: its facets are the output's
-    bool manifold_done = !criteria_.manifold;
+    const bool facets_current = refine_to_manifold(r, facets);
+    write_output(r, facets, facets_current);
+    if (progress) progress(1.0);
+    return r;
+  }
+
+  // With curve samples in, initial points near them only make short edges.
+  void insert_initial_points() {
+    const double clearance = samples_.empty() ? 0 : 16 * min_split_;
+    for (const Vec3& p : domain_.initial_points())
+      if (clearance == 0 || dt_.number_of_vertices() == 0 ||
+          norm(sub(v3(dt_.nearest_vertex(pt(p))->point()), p)) >= clearance)
+        dt_.insert(pt(p));
+  }
+
+  // The last fraction sent, repeated as a poll after the refinement.
+  void poll() const {
+    if (*progress_) (*progress_)(reported_);
+  }
+
+  // Bad facets are refined worst first, strictly: after each insertion the new cells' facets
+  // are evaluated and queued before the next pop. Batches of the worst 16-128 facets, their
+  // new facets evaluated together in parallel, were no faster on 2 cores (within the
+  // machine's 20-30% noise) and left non-manifold edges for the manifold phase where the
+  // strict order left none (elephant, knot1 at size 0.005), so the manifold phase alone
+  // inserts in batches.
+  void refine_queue(RefinementResult& r) {
+    while (!queue_.empty()) {
+      const Entry e = queue_.top();
+      queue_.pop();
+      if (generation_[e.eval] != e.generation) continue; // changed since it was queued
+      if (dt_.number_of_vertices() >= criteria_.max_points) {
+        r.converged = false;
+        return;
+      }
+      begin_batch();
+      const FacetEval& ev = evals_[e.eval];
+      const Inserted got = insert(ev.centre, Dt::Facet(ev.cell, ev.index));
+      if (got == Inserted::yes) ++r.steps;
+      // A split segment: the facet is asked again (its centre may now be free to go in).
+      if (got == Inserted::split) queue_.push(e);
+      evaluate_created();
+      if (*progress_ && ++since_report_ == 250) {
+        since_report_ = 0;
+        reported_ = std::min(0.95, double(dt_.number_of_vertices()) / double(criteria_.max_points));
+        (*progress_)(reported_);
+      }
+    }
+  }
+
+  using Edge = std::pair<const void*, const void*>; // by its vertices' addresses, ordered
+  static Edge facet_edge(const Dt::Facet& f, int k) {
+    const void* a = &*f.first->vertex((f.second + 1 + k) & 3);
+    const void* b = &*f.first->vertex((f.second + 1 + (k + 1) % 3) & 3);
+    return a < b ? Edge{a, b} : Edge{b, a};
+  }
+
+  // Topological refinement: facets on boundary or non-manifold edges of the restricted
+  // triangulation are refined too, until it is a closed 2-manifold (as CGAL's manifold
+  // criterion does). Their ball centres are surface points at positive distance, so this
+  // only adds points. A safety stop: when this would more than double the sample, something
+  // is wrong (a feature below the sampling's resolution, or an oracle that answers
+  // inconsistently); stop and report not converged rather than run away. Returns whether
+  // `facets` are the output's (the last round inserted nothing).
+  bool refine_to_manifold(RefinementResult& r, std::vector<uint32_t>& facets) {
+    const size_t before_manifold = dt_.number_of_vertices();
+    bool manifold_done = !criteria_.manifold, facets_current = false;
     for (int round = 0; criteria_.manifold && r.converged && round < 200; ++round) {
       poll();
       if (r.manifold_steps > before_manifold) {
@@ -695,43 +714,14 @@ public:
         break;
       }
       facets = restricted_facets();
-      // Edges by their vertices' addresses, sorted: an edge is bad unless it occurs twice.
-      using Edge = std::pair<const void*, const void*>;
-      auto edge = [](const Dt::Facet& f, int k) {
-        const void* a = &*f.first->vertex((f.second + 1 + k) & 3);
-        const void* b = &*f.first->vertex((f.second + 1 + (k + 1) % 3) & 3);
-        return a < b ? Edge{a, b} : Edge{b, a};
-      };
+      // Sorted: an edge is bad unless it occurs twice.
       std::vector<Edge> edges;
       edges.reserve(3 * facets.size());
       for (const uint32_t id : facets)
         for (int k = 0; k < 3; ++k)
-          edges.push_back(edge(facet(id), k));
+          edges.push_back(facet_edge(facet(id), k));
       std::sort(edges.begin(), edges.end());
-      auto count = [&](const Edge& e) {
-        const auto range = std::equal_range(edges.begin(), edges.end(), e);
-        return range.second - range.first;
-      };
-      // Per bad edge, only its facet with the largest ball, largest first, and only while that
-      // facet still exists: inserting every facet's centre at once crowded points around
-      // non-manifold spots and the manifold phase cascaded (armadillo at size 0.0032).
-      // On an open surface its protected boundary segments are the edges allowed one facet.
-      const std::vector<Edge> allowed = boundary_segments();
-      std::vector<std::pair<Edge, size_t>> largest; // bad edge -> facet index
-      for (size_t n = 0; n < facets.size(); ++n)
-        for (int k = 0; k < 3; ++k) {
-          const Edge e = edge(facet(facets[n]), k);
-          const auto c = count(e);
-          if (c != 2 && !(c == 1 && std::binary_search(allowed.begin(), allowed.end(), e)))
-            largest.emplace_back(e, n);
-        }
-      std::sort(largest.begin(), largest.end(), [&](const auto& x, const auto& y) {
-        return x.first != y.first ? x.first < y.first
-                                  : evals_[facets[x.second]].radius > evals_[facets[y.second]].radius;
-      });
-      std::vector<size_t> chosen;
-      for (size_t n = 0; n < largest.size(); ++n)
-        if (n == 0 || largest[n].first != largest[n - 1].first) chosen.push_back(largest[n].second);
+      std::vector<size_t> chosen = bad_edge_facets(facets, edges);
       // Every edge manifold: pinched vertices (a link of several cycles) next; per such vertex
       // its facet with the largest ball.
       if (chosen.empty()) chosen = pinched_vertex_facets(facets);
@@ -741,52 +731,91 @@ public:
         // edge) are split, their halves' faces narrower, and the rounds go on.
         const size_t splits = split_missing_segments(edges);
         if (splits == 0) {
-          facets_current = true;
-          manifold_done = true;
+          facets_current = manifold_done = true;
           break;
         }
         r.manifold_steps += splits;
         evaluate_created();
-        refine_queue(r.steps);
+        refine_queue(r);
         continue;
       }
-      std::sort(chosen.begin(), chosen.end());
-      chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
-      std::sort(chosen.begin(), chosen.end(), [&](size_t x, size_t y) {
-        const double rx = evals_[facets[x]].radius, ry = evals_[facets[y]].radius;
-        return rx != ry ? rx > ry : x < y;
-      });
-      // Copied before inserting: insertions release evaluations.
-      std::vector<std::array<Vh, 3>> triples;
-      std::vector<Vec3> centres;
-      for (size_t n : chosen) {
-        const Dt::Facet f = facet(facets[n]);
-        triples.push_back({f.first->vertex((f.second + 1) & 3), f.first->vertex((f.second + 2) & 3),
-                           f.first->vertex((f.second + 3) & 3)});
-        centres.push_back(evals_[facets[n]].centre);
-      }
-      size_t added = 0;
-      begin_batch();
-      for (size_t m = 0; m < chosen.size(); ++m) {
-        if ((m & 63) == 63) poll();
-        Ch c;
-        int i, j, k;
-        if (!dt_.is_facet(triples[m][0], triples[m][1], triples[m][2], c, i, j, k)) continue;
-        if (insert(centres[m], Dt::Facet(c, 6 - i - j - k)) != Inserted::no) ++added;
-      }
-      evaluate_created();
+      const size_t added = insert_centres(facets, chosen);
       if (!added) {
         facets_current = true;
         break;
       }
       r.manifold_steps += added;
-      refine_queue(r.steps);
+      refine_queue(r);
     }
-
     // Out of rounds, or every bad facet's centre was a vertex already: not a closed 2-manifold.
     if (!manifold_done) r.converged = false;
+    return facets_current;
+  }
 
-    // The output: restricted facets, oriented so the normal points to the outer side.
+  // Per bad edge, only its facet with the largest ball (as indices into facets): inserting
+  // every facet's centre at once crowded points around non-manifold spots and the manifold
+  // phase cascaded (armadillo at size 0.0032). On an open surface its protected boundary
+  // segments are the edges allowed one facet.
+  std::vector<size_t> bad_edge_facets(const std::vector<uint32_t>& facets,
+                                      const std::vector<Edge>& edges) const {
+    auto count = [&](const Edge& e) {
+      const auto range = std::equal_range(edges.begin(), edges.end(), e);
+      return range.second - range.first;
+    };
+    const std::vector<Edge> allowed = boundary_segments();
+    std::vector<std::pair<Edge, size_t>> largest; // bad edge -> facet index
+    for (size_t n = 0; n < facets.size(); ++n)
+      for (int k = 0; k < 3; ++k) {
+        const Edge e = facet_edge(facet(facets[n]), k);
+        const auto c = count(e);
+        if (c != 2 && !(c == 1 && std::binary_search(allowed.begin(), allowed.end(), e)))
+          largest.emplace_back(e, n);
+      }
+    std::sort(largest.begin(), largest.end(), [&](const auto& x, const auto& y) {
+      return x.first != y.first ? x.first < y.first
+                                : evals_[facets[x.second]].radius > evals_[facets[y.second]].radius;
+    });
+    std::vector<size_t> chosen;
+    for (size_t n = 0; n < largest.size(); ++n)
+      if (n == 0 || largest[n].first != largest[n - 1].first) chosen.push_back(largest[n].second);
+    return chosen;
+  }
+
+  // Inserts the ball centres of the chosen facets, largest ball first, of those still there;
+  // returns how many went in.
+  size_t insert_centres(const std::vector<uint32_t>& facets, std::vector<size_t> chosen) {
+    std::sort(chosen.begin(), chosen.end());
+    chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
+    std::sort(chosen.begin(), chosen.end(), [&](size_t x, size_t y) {
+      const double rx = evals_[facets[x]].radius, ry = evals_[facets[y]].radius;
+      return rx != ry ? rx > ry : x < y;
+    });
+    // Copied before inserting: insertions release evaluations.
+    std::vector<std::array<Vh, 3>> triples;
+    std::vector<Vec3> centres;
+    for (size_t n : chosen) {
+      const Dt::Facet f = facet(facets[n]);
+      triples.push_back({f.first->vertex((f.second + 1) & 3), f.first->vertex((f.second + 2) & 3),
+                         f.first->vertex((f.second + 3) & 3)});
+      centres.push_back(evals_[facets[n]].centre);
+    }
+    size_t added = 0;
+    begin_batch();
+    for (size_t m = 0; m < chosen.size(); ++m) {
+      if ((m & 63) == 63) poll();
+      Ch c;
+      int i, j, k;
+      if (!dt_.is_facet(triples[m][0], triples[m][1], triples[m][2], c, i, j, k)) continue;
+      if (insert(centres[m], Dt::Facet(c, 6 - i - j - k)) != Inserted::no) ++added;
+    }
+    evaluate_created();
+    return added;
+  }
+
+  // The output: restricted facets, oriented so the normal points to the outer side, and
+  // their measures; certified only if every facet meets the bounds (a bad facet whose centre
+  // could not go in, a vertex already, is left in the output).
+  void write_output(RefinementResult& r, std::vector<uint32_t>& facets, bool facets_current) {
     r.min_angle = 180;
     poll();
     if (!facets_current) facets = restricted_facets();
@@ -813,8 +842,6 @@ public:
       r.max_radius = std::max(r.max_radius, e.radius);
       r.max_distance = std::max(r.max_distance, e.distance);
       r.max_size_ratio = std::max(r.max_size_ratio, e.radius / e.size);
-      // Certified only if every facet meets the bounds: a bad facet whose centre could not go
-      // in (a vertex already) is left in the output.
       if (badness(e) > 1 + 1e-12) ++r.bad_facets;
     }
     if (r.bad_facets > 0) r.converged = false;
@@ -823,8 +850,6 @@ public:
     r.points = dt_.number_of_vertices();
     r.curve_samples = curve_samples_;
     r.curve_splits = curve_splits_;
-    if (progress) progress(1.0);
-    return r;
   }
 
   // Makes the winding agree across the manifold edges, then turns each component outward by a
@@ -871,7 +896,7 @@ public:
   }
 
   // The segments between consecutive samples of boundary curves, by vertex addresses, sorted.
-  std::vector<std::pair<const void*, const void*>> boundary_segments() const {
+  std::vector<Edge> boundary_segments() const {
     std::vector<std::pair<const void*, const void*>> out;
     for (uint32_t c = 0; c < samples_.size(); ++c) {
       if (!criteria_.curves[c].boundary || samples_[c].size() < 2) continue;
@@ -890,7 +915,7 @@ public:
   // Splits every protected segment longer than min_split_ that is not an edge of the
   // restricted facets (`edges`: theirs, by vertex addresses, sorted); returns how many. Starts
   // a batch the caller evaluates.
-  size_t split_missing_segments(const std::vector<std::pair<const void*, const void*>>& edges) {
+  size_t split_missing_segments(const std::vector<Edge>& edges) {
     std::vector<std::tuple<uint32_t, double, double>> missing;
     for (uint32_t c = 0; c < samples_.size(); ++c) {
       const auto& samples = samples_[c];
@@ -1005,6 +1030,9 @@ private:
   std::unordered_map<const void*, std::vector<std::pair<uint32_t, double>>> on_curve_;
   double min_split_ = 0;
   size_t curve_samples_ = 0, curve_splits_ = 0;
+  const ProgressFn* progress_ = nullptr;
+  size_t since_report_ = 0;
+  double reported_ = 0;
   std::vector<Vec3> bisected_;
 };
 
