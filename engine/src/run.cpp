@@ -50,6 +50,104 @@ nlohmann::json describe_mesh(const delone_mesh_t& m) {
   return j;
 }
 
+// The inputs' count, presence, emptiness and scale against what the operation takes.
+void check_inputs(const Operation& op, const char* op_id, const delone_mesh* inputs, size_t input_count) {
+  if (input_count < op.desc.min_inputs || input_count > op.desc.max_inputs)
+    fail(DELONE_ERROR_INVALID_ARGUMENT,
+         "'" + std::string(op_id) + "' takes " + std::to_string(op.desc.min_inputs) +
+             (op.desc.max_inputs != op.desc.min_inputs ? " to " + std::to_string(op.desc.max_inputs) : "") +
+             " input mesh(es), got " + std::to_string(input_count));
+  for (size_t i = 0; i < input_count; ++i) {
+    if (!inputs || !inputs[i]) fail(DELONE_ERROR_INVALID_ARGUMENT, "input " + std::to_string(i) + " is null");
+    if (inputs[i]->data.vertex_count() == 0)
+      fail(DELONE_ERROR_BAD_INPUT, "input " + std::to_string(i) + " is empty (no vertices)");
+    check_input_scale(inputs[i]->data, i);
+  }
+  if ((op.desc.flags & DELONE_OP_NEEDS_TRIANGLES) && inputs[0]->data.triangles.empty())
+    fail(DELONE_ERROR_BAD_INPUT,
+         "'" + std::string(op_id) + "' needs a triangle mesh, but the input is a point set");
+}
+
+// The plugin's entry on the pumped thread (serialised unless the operation is concurrent);
+// an exception that escaped it becomes an error naming the plugin.
+delone_status call_plugin(delone_context_t& ctx, Operation& op, const char* op_id,
+                          const nlohmann::json& params, const delone_mesh* inputs, size_t input_count,
+                          delone_mesh& produced) {
+  std::unique_lock<std::mutex> serial(op.serial, std::defer_lock);
+  if (!(op.desc.flags & DELONE_OP_CONCURRENT)) serial.lock();
+  const std::string normalized = params.dump();
+  delone_status s = DELONE_ERROR_INTERNAL;
+  std::exception_ptr thrown;
+  run_pumped(&ctx, [&] {
+    try {
+      s = op.desc.run(&ctx, normalized.c_str(), inputs, input_count, &produced);
+    } catch (...) {
+      thrown = std::current_exception();
+    }
+  });
+  trace_run_end(&ctx);
+  const std::string who = "operation '" + std::string(op_id) + "' (plugin '" + op.plugin + "')";
+  try {
+    if (thrown) std::rethrow_exception(thrown);
+  } catch (const std::bad_alloc&) {
+    fail(DELONE_ERROR_OUT_OF_MEMORY, who + " ran out of memory");
+  } catch (const std::exception& e) {
+    fail(DELONE_ERROR_INTERNAL, who + " failed with an exception: " + e.what());
+  } catch (...) {
+    fail(DELONE_ERROR_INTERNAL, who + " failed with an unknown exception");
+  }
+  return s;
+}
+
+// The run's outcome: its time limit, a cancel, the plugin's status, and a valid output mesh.
+void check_outcome(const delone_context_t& ctx, const Operation& op, const char* op_id, delone_status s,
+                   delone_mesh produced, const delone_mesh* inputs, size_t input_count) {
+  if (ctx.timed_out)
+    fail(DELONE_ERROR_OPERATION_FAILED, "operation '" + std::string(op_id) +
+                                            "' stopped at its time limit of " +
+                                            nlohmann::json(ctx.time_limit).dump() + " s (in stage '" +
+                                            ctx.stage + "'); nothing was written; raise time_limit");
+  if (ctx.cancelled || s == DELONE_ERROR_CANCELLED)
+    fail(DELONE_ERROR_CANCELLED, "operation '" + std::string(op_id) + "' was cancelled");
+  if (s != DELONE_OK)
+    fail(s, ctx.error.empty() ? "operation '" + std::string(op_id) + "' failed: " + delone_status_name(s)
+                              : ctx.error);
+  if (op.desc.flags & DELONE_OP_PRODUCES_MESH) {
+    if (!produced) fail(DELONE_ERROR_INTERNAL, "operation '" + std::string(op_id) + "' returned no mesh");
+    produced->data.validate("output of '" + std::string(op_id) + "'");
+    // A result of a glTF input keeps its look (materials, textures), so a remeshed textured
+    // model still shows its texture where its UVs were carried.
+    if (!produced->data.look && input_count > 0) produced->data.look = inputs[0]->data.look;
+  }
+}
+
+// The report, written whatever happened: the plugin's own sections, the status and message,
+// the parameters as validated, the inputs and output, and the timings.
+delone_report make_report(const delone_context_t& ctx, const char* op_id, const Operation* op,
+                          delone_status status, const std::string& message, const nlohmann::json& params,
+                          const delone_mesh* inputs, size_t input_count, delone_mesh produced,
+                          double seconds) {
+  nlohmann::json j = ctx.report;
+  j["operation"] = op_id ? op_id : "";
+  if (op) j["plugin"] = op->plugin;
+  j["status"] = delone_status_name(status);
+  j["message"] = message;
+  j["params"] = params;
+  nlohmann::json in = nlohmann::json::array();
+  for (size_t i = 0; inputs && i < input_count; ++i)
+    if (inputs[i]) in.push_back(describe_mesh(*inputs[i]));
+  j["inputs"] = in;
+  if (produced) j["output"] = describe_mesh(*produced);
+  nlohmann::json timings = ctx.timings;
+  timings["total"] = seconds;
+  j["timings"] = timings;
+  auto r = std::make_unique<delone_report_t>();
+  r->json = j.dump(2);
+  r->status = status;
+  r->message = message;
+  return r.release();
+}
+
 } // namespace
 } // namespace delone
 
@@ -109,65 +207,9 @@ DELONE_API delone_status delone_run(delone_engine engine, const char* op_id, con
     params = validate_params(op->schema, parse_params(params_json, op_id), op_id);
     if (const auto limit = params.find("time_limit"); limit != params.end() && limit->is_number())
       ctx.time_limit = limit->get<double>();
-    if (input_count < op->desc.min_inputs || input_count > op->desc.max_inputs)
-      fail(DELONE_ERROR_INVALID_ARGUMENT,
-           "'" + std::string(op_id) + "' takes " + std::to_string(op->desc.min_inputs) +
-               (op->desc.max_inputs != op->desc.min_inputs ? " to " + std::to_string(op->desc.max_inputs)
-                                                           : "") +
-               " input mesh(es), got " + std::to_string(input_count));
-    for (size_t i = 0; i < input_count; ++i) {
-      if (!inputs || !inputs[i])
-        fail(DELONE_ERROR_INVALID_ARGUMENT, "input " + std::to_string(i) + " is null");
-      if (inputs[i]->data.vertex_count() == 0)
-        fail(DELONE_ERROR_BAD_INPUT, "input " + std::to_string(i) + " is empty (no vertices)");
-      check_input_scale(inputs[i]->data, i);
-    }
-    if ((op->desc.flags & DELONE_OP_NEEDS_TRIANGLES) && inputs[0]->data.triangles.empty())
-      fail(DELONE_ERROR_BAD_INPUT,
-           "'" + std::string(op_id) + "' needs a triangle mesh, but the input is a point set");
-
-    std::unique_lock<std::mutex> serial(op->serial, std::defer_lock);
-    if (!(op->desc.flags & DELONE_OP_CONCURRENT)) serial.lock();
-    const std::string normalized = params.dump();
-    delone_status s = DELONE_ERROR_INTERNAL;
-    std::exception_ptr thrown;
-    run_pumped(&ctx, [&] {
-      try {
-        s = op->desc.run(&ctx, normalized.c_str(), inputs, input_count, &produced);
-      } catch (...) {
-        thrown = std::current_exception();
-      }
-    });
-    trace_run_end(&ctx);
-    try {
-      if (thrown) std::rethrow_exception(thrown);
-    } catch (const std::bad_alloc&) {
-      fail(DELONE_ERROR_OUT_OF_MEMORY,
-           "operation '" + std::string(op_id) + "' (plugin '" + op->plugin + "') ran out of memory");
-    } catch (const std::exception& e) {
-      fail(DELONE_ERROR_INTERNAL, "operation '" + std::string(op_id) + "' (plugin '" + op->plugin +
-                                      "') failed with an exception: " + e.what());
-    } catch (...) {
-      fail(DELONE_ERROR_INTERNAL, "operation '" + std::string(op_id) + "' (plugin '" + op->plugin +
-                                      "') failed with an unknown exception");
-    }
-    if (ctx.timed_out)
-      fail(DELONE_ERROR_OPERATION_FAILED, "operation '" + std::string(op_id) +
-                                              "' stopped at its time limit of " +
-                                              nlohmann::json(ctx.time_limit).dump() + " s (in stage '" +
-                                              ctx.stage + "'); nothing was written; raise time_limit");
-    if (ctx.cancelled || s == DELONE_ERROR_CANCELLED)
-      fail(DELONE_ERROR_CANCELLED, "operation '" + std::string(op_id) + "' was cancelled");
-    if (s != DELONE_OK)
-      fail(s, ctx.error.empty() ? "operation '" + std::string(op_id) + "' failed: " + delone_status_name(s)
-                                : ctx.error);
-    if (op->desc.flags & DELONE_OP_PRODUCES_MESH) {
-      if (!produced) fail(DELONE_ERROR_INTERNAL, "operation '" + std::string(op_id) + "' returned no mesh");
-      produced->data.validate("output of '" + std::string(op_id) + "'");
-      // A result of a glTF input keeps its look (materials, textures), so a remeshed textured
-      // model still shows its texture where its UVs were carried.
-      if (!produced->data.look && input_count > 0) produced->data.look = inputs[0]->data.look;
-    }
+    check_inputs(*op, op_id, inputs, input_count);
+    const delone_status s = call_plugin(ctx, *op, op_id, params, inputs, input_count, produced);
+    check_outcome(ctx, *op, op_id, s, produced, inputs, input_count);
   });
   const std::string message = status == DELONE_OK ? "" : delone_last_error();
   if (status != DELONE_OK && produced) {
@@ -175,28 +217,10 @@ DELONE_API delone_status delone_run(delone_engine engine, const char* op_id, con
     produced = nullptr;
   }
 
-  // The report is written whatever happened.
   const delone_status report_status = guarded([&] {
-    if (!report) return;
-    nlohmann::json j = ctx.report;
-    j["operation"] = op_id ? op_id : "";
-    if (op) j["plugin"] = op->plugin;
-    j["status"] = delone_status_name(status);
-    j["message"] = message;
-    j["params"] = params;
-    nlohmann::json in = nlohmann::json::array();
-    for (size_t i = 0; inputs && i < input_count; ++i)
-      if (inputs[i]) in.push_back(describe_mesh(*inputs[i]));
-    j["inputs"] = in;
-    if (produced) j["output"] = describe_mesh(*produced);
-    nlohmann::json timings = ctx.timings;
-    timings["total"] = std::chrono::duration<double>(clock::now() - start).count();
-    j["timings"] = timings;
-    auto r = std::make_unique<delone_report_t>();
-    r->json = j.dump(2);
-    r->status = status;
-    r->message = message;
-    *report = r.release();
+    if (report)
+      *report = make_report(ctx, op_id, op, status, message, params, inputs, input_count, produced,
+                            std::chrono::duration<double>(clock::now() - start).count());
   });
   if (report_status != DELONE_OK && status == DELONE_OK) status = report_status;
 

@@ -1,4 +1,5 @@
 #include <delone_common/attribute_transfer.hpp>
+#include <delone_common/edge_table.hpp>
 #include <delone_common/union_find.hpp>
 #include <delone_geometry/closest_point.hpp>
 
@@ -29,28 +30,13 @@ struct Charts {
   size_t count = 0;
 };
 
-uint32_t next_corner(uint32_t c) {
-  return c - c % 3 + (c % 3 + 1) % 3;
-}
-
 // The corner-edge across each corner-edge (3t + k runs from corner k to k + 1) over manifold
 // edges; kNoSource on boundaries and non-manifold edges.
 std::vector<uint32_t> edges_across(const SurfaceMesh& m) {
-  const size_t nt = m.triangle_count();
-  std::vector<std::pair<uint64_t, uint32_t>> edges(3 * nt);
-  for (uint32_t c = 0; c < 3 * nt; ++c) {
-    const uint32_t a = m.triangles[c], b = m.triangles[next_corner(c)];
-    edges[c] = {(uint64_t(std::min(a, b)) << 32) | std::max(a, b), c};
-  }
-  std::sort(edges.begin(), edges.end());
-  std::vector<uint32_t> across(3 * nt, kNoSource);
-  for (size_t i = 0; i + 1 < edges.size(); ++i) {
-    if (edges[i].first != edges[i + 1].first ||
-        (i + 2 < edges.size() && edges[i + 2].first == edges[i].first) ||
-        (i > 0 && edges[i - 1].first == edges[i].first))
-      continue;
-    across[edges[i].second] = edges[i + 1].second, across[edges[i + 1].second] = edges[i].second;
-  }
+  std::vector<uint32_t> across =
+      EdgeTable(m.triangles, m.vertex_count()).manifold_opposites(m.triangles.size());
+  for (uint32_t& c : across)
+    if (c == kNoEdge) c = kNoSource;
   return across;
 }
 

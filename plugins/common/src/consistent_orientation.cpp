@@ -1,4 +1,5 @@
 #include <delone_common/consistent_orientation.hpp>
+#include <delone_common/edge_table.hpp>
 
 #include <algorithm>
 #include <utility>
@@ -8,26 +9,11 @@ namespace delone {
 std::vector<uint32_t> orient_components(SurfaceMesh& mesh, size_t* flipped) {
   const size_t nf = mesh.triangle_count();
   constexpr uint32_t none = UINT32_MAX;
-  // The triangle across each manifold edge, by sorting the edges (a hash map of edges was
-  // most of the time on 100k-triangle outputs).
-  std::vector<std::pair<uint64_t, uint32_t>> edges(3 * nf);
-  for (uint32_t f = 0; f < nf; ++f)
-    for (uint32_t k = 0; k < 3; ++k) {
-      const uint32_t a = mesh.triangles[3 * f + k], b = mesh.triangles[3 * f + (k + 1) % 3];
-      edges[3 * f + k] = {(uint64_t(std::min(a, b)) << 32) | std::max(a, b), 3 * f + k};
-    }
-  std::sort(edges.begin(), edges.end());
-  std::vector<uint32_t> across(3 * nf, none);
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    while (j < edges.size() && edges[j].first == edges[i].first)
-      ++j;
-    if (j - i == 2) { // boundary or non-manifold edges: no agreement to enforce
-      across[edges[i].second] = edges[i + 1].second / 3;
-      across[edges[i + 1].second] = edges[i].second / 3;
-    }
-    i = j;
-  }
+  // The triangle across each manifold edge (boundary or non-manifold edges: no agreement to
+  // enforce).
+  std::vector<uint32_t> across = EdgeTable(mesh.triangles, mesh.vertex_count()).manifold_opposites(3 * nf);
+  for (uint32_t& c : across)
+    if (c != none) c /= 3;
   // Whether face f, as given, traverses the edge a->b in that direction.
   auto has_directed = [&](uint32_t f, uint32_t a, uint32_t b) {
     for (int k = 0; k < 3; ++k)

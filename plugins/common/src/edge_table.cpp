@@ -57,4 +57,14 @@ uint32_t EdgeTable::find(uint32_t a, uint32_t b) const {
   return it != keys_.end() && *it == k ? uint32_t(it - keys_.begin()) : kNoEdge;
 }
 
+std::vector<uint32_t> EdgeTable::manifold_opposites(size_t corner_count) const {
+  std::vector<uint32_t> opposite(corner_count, kNoEdge);
+  for (size_t e = 0; e < edge_count(); ++e)
+    if (uses(e) == 2) {
+      const std::span<const uint32_t> c = corners(e);
+      opposite[c[0]] = c[1], opposite[c[1]] = c[0];
+    }
+  return opposite;
+}
+
 } // namespace delone

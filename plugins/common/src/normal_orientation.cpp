@@ -71,17 +71,12 @@ std::vector<double> squared_distance_sums(const NeighborGraph& graph, size_t n) 
   return dtm;
 }
 
-OrientationSummary orient(const std::vector<double>& xyz, NeighborGraph& graph, bool release_distances,
-                          std::vector<double>& normals, const double* viewpoint, const ProgressFn& progress) {
-  const size_t n = xyz.size() / 3;
-  OrientationSummary s;
-  std::vector<double> dtm = squared_distance_sums(graph, n);
-  if (release_distances) graph.d2 = std::vector<float>();
-  const Adjacency adjacency = reverse_adjacency(graph, n);
-  if (progress) progress(0.2);
-
+// Seeds: inliers first (a squared distance sum within four times the median), the highest
+// first among them (their normal is turned up).
+std::vector<uint32_t> seed_order(const std::vector<double>& xyz, const std::vector<double>& dtm) {
+  const size_t n = dtm.size();
   std::vector<double> sorted_dtm = dtm;
-  std::nth_element(sorted_dtm.begin(), sorted_dtm.begin() + n / 2, sorted_dtm.end());
+  std::nth_element(sorted_dtm.begin(), sorted_dtm.begin() + long(n / 2), sorted_dtm.end());
   const double far = n ? 4.0 * sorted_dtm[n / 2] : 0.0; // squared: twice the RMS distance
   std::vector<uint32_t> order(n);
   for (uint32_t i = 0; i < n; ++i)
@@ -91,6 +86,39 @@ OrientationSummary orient(const std::vector<double>& xyz, NeighborGraph& graph, 
     if (oa != ob) return ob; // inliers first
     return xyz[3 * a + 2] > xyz[3 * b + 2];
   });
+  return order;
+}
+
+// A component that clearly faces its centroid (most of the normals' weight towards it) is
+// turned to face away, as a closed surface does.
+void face_away_from_centroid(const std::vector<double>& xyz, const std::vector<uint32_t>& members,
+                             std::vector<double>& normals) {
+  double c[3] = {0, 0, 0};
+  for (uint32_t i : members)
+    for (int k = 0; k < 3; ++k)
+      c[k] += xyz[3 * i + k] / double(members.size());
+  double signed_sum = 0, total = 0;
+  for (uint32_t i : members) {
+    const double d[3] = {xyz[3 * i] - c[0], xyz[3 * i + 1] - c[1], xyz[3 * i + 2] - c[2]};
+    const double v = dot3(&normals[3 * i], d);
+    signed_sum += v;
+    total += std::abs(v);
+  }
+  if (signed_sum < -0.2 * total)
+    for (uint32_t i : members)
+      flip(normals, i);
+}
+
+OrientationSummary orient(const std::vector<double>& xyz, NeighborGraph& graph, bool release_distances,
+                          std::vector<double>& normals, const double* viewpoint, const ProgressFn& progress) {
+  const size_t n = xyz.size() / 3;
+  OrientationSummary s;
+  std::vector<double> dtm = squared_distance_sums(graph, n);
+  if (release_distances) graph.d2 = std::vector<float>();
+  const Adjacency adjacency = reverse_adjacency(graph, n);
+  if (progress) progress(0.2);
+
+  const std::vector<uint32_t> order = seed_order(xyz, dtm);
   std::vector<char> visited(n, 0);
   // Prim's algorithm with the weights 1 - |cos| in [0, 1] quantized into 256 buckets: a
   // bucket queue instead of a binary heap makes the propagation linear in the edges, and
@@ -148,22 +176,7 @@ OrientationSummary orient(const std::vector<double>& xyz, NeighborGraph& graph, 
     // The seed's normal decides the sign of the whole component, and under heavy noise it
     // can lie nearly horizontal. When the component clearly faces away from (or towards) its
     // centroid, as a closed surface does, let the majority decide instead.
-    if (!viewpoint && size > 16) {
-      double c[3] = {0, 0, 0};
-      for (uint32_t i : members)
-        for (int k = 0; k < 3; ++k)
-          c[k] += xyz[3 * i + k] / double(members.size());
-      double signed_sum = 0, total = 0;
-      for (uint32_t i : members) {
-        const double d[3] = {xyz[3 * i] - c[0], xyz[3 * i + 1] - c[1], xyz[3 * i + 2] - c[2]};
-        const double v = dot3(&normals[3 * i], d);
-        signed_sum += v;
-        total += std::abs(v);
-      }
-      if (signed_sum < -0.2 * total)
-        for (uint32_t i : members)
-          flip(normals, i);
-    }
+    if (!viewpoint && size > 16) face_away_from_centroid(xyz, members, normals);
     members.clear();
   }
   for (size_t i = 0; i < n; ++i)

@@ -1,6 +1,7 @@
 #include <delone_common/mesh_invariants.hpp>
 #include <delone_common/voronoi_cells.hpp>
 
+#include <delone_common/edge_table.hpp>
 #include <delone_common/point_neighbors.hpp>
 #include <delone_common/surface_metric.hpp>
 #include <delone_common/union_find.hpp>
@@ -111,6 +112,46 @@ std::vector<uint32_t> labelle_shewchuk_cells(const SurfaceMesh& mesh, const std:
   return owner;
 }
 
+namespace {
+
+// Triangle v with the midpoints m of its split edges (m[j] on v[j] v[j+1], UINT32_MAX where
+// not split): the pieces, wound as v, into out.
+void split_triangle(const SurfaceMesh& mesh, const uint32_t v[3], const uint32_t m[3],
+                    std::vector<uint32_t>& out) {
+  const int count = (m[0] != UINT32_MAX) + (m[1] != UINT32_MAX) + (m[2] != UINT32_MAX);
+  auto emit = [&](uint32_t a, uint32_t b, uint32_t c) { out.insert(out.end(), {a, b, c}); };
+  if (count == 0) {
+    emit(v[0], v[1], v[2]);
+  } else if (count == 3) {
+    emit(v[0], m[0], m[2]);
+    emit(m[0], v[1], m[1]);
+    emit(m[2], m[1], v[2]);
+    emit(m[0], m[1], m[2]);
+  } else if (count == 1) {
+    const int j = m[0] != UINT32_MAX ? 0 : (m[1] != UINT32_MAX ? 1 : 2); // edge v[j] v[j+1]
+    const uint32_t a = v[j], b = v[(j + 1) % 3], c = v[(j + 2) % 3], x = m[j];
+    emit(a, x, c);
+    emit(x, b, c);
+  } else {
+    const int j = m[0] == UINT32_MAX ? 0 : (m[1] == UINT32_MAX ? 1 : 2); // the edge not split
+    const uint32_t a = v[j], b = v[(j + 1) % 3], c = v[(j + 2) % 3];
+    const uint32_t bc = m[(j + 1) % 3], ca = m[(j + 2) % 3];
+    emit(c, ca, bc);
+    // The quad a, b, bc, ca by its shorter diagonal.
+    const double d1 = norm(sub(mesh.vertex(a), mesh.vertex(bc))),
+                 d2 = norm(sub(mesh.vertex(b), mesh.vertex(ca)));
+    if (d1 <= d2) {
+      emit(a, b, bc);
+      emit(a, bc, ca);
+    } else {
+      emit(a, b, ca);
+      emit(b, bc, ca);
+    }
+  }
+}
+
+} // namespace
+
 void refine_cell_boundaries(SurfaceMesh& mesh, std::vector<double>& data, size_t k,
                             std::vector<CellLabel>& labels, const CellQuery& label_of, int rounds,
                             double shortest, const ProgressFn& poll) {
@@ -130,8 +171,7 @@ void refine_cell_boundaries(SurfaceMesh& mesh, std::vector<double>& data, size_t
         const uint32_t a = mesh.triangles[3 * t + j], b = mesh.triangles[3 * t + (j + 1) % 3];
         if (labels[a].site == labels[b].site) continue;
         if (shortest > 0 && length(a, b) <= shortest) continue;
-        const uint64_t key = a < b ? (uint64_t(a) << 32 | b) : (uint64_t(b) << 32 | a);
-        mid.emplace(key, UINT32_MAX);
+        mid.emplace(edge_key(a, b), UINT32_MAX);
       }
     if (mid.empty()) return;
     std::vector<uint64_t> keys;
@@ -161,8 +201,7 @@ void refine_cell_boundaries(SurfaceMesh& mesh, std::vector<double>& data, size_t
         },
         2048);
     auto split = [&](uint32_t a, uint32_t b) {
-      const uint64_t key = a < b ? (uint64_t(a) << 32 | b) : (uint64_t(b) << 32 | a);
-      const auto it = mid.find(key);
+      const auto it = mid.find(edge_key(a, b));
       return it == mid.end() ? UINT32_MAX : it->second;
     };
     std::vector<uint32_t> out;
@@ -171,36 +210,7 @@ void refine_cell_boundaries(SurfaceMesh& mesh, std::vector<double>& data, size_t
       tick(poll, t, 0);
       const uint32_t v[3] = {mesh.triangles[3 * t], mesh.triangles[3 * t + 1], mesh.triangles[3 * t + 2]};
       const uint32_t m[3] = {split(v[0], v[1]), split(v[1], v[2]), split(v[2], v[0])};
-      const int count = (m[0] != UINT32_MAX) + (m[1] != UINT32_MAX) + (m[2] != UINT32_MAX);
-      auto emit = [&](uint32_t a, uint32_t b, uint32_t c) { out.insert(out.end(), {a, b, c}); };
-      if (count == 0) {
-        emit(v[0], v[1], v[2]);
-      } else if (count == 3) {
-        emit(v[0], m[0], m[2]);
-        emit(m[0], v[1], m[1]);
-        emit(m[2], m[1], v[2]);
-        emit(m[0], m[1], m[2]);
-      } else if (count == 1) {
-        const int j = m[0] != UINT32_MAX ? 0 : (m[1] != UINT32_MAX ? 1 : 2); // edge v[j] v[j+1]
-        const uint32_t a = v[j], b = v[(j + 1) % 3], c = v[(j + 2) % 3], x = m[j];
-        emit(a, x, c);
-        emit(x, b, c);
-      } else {
-        const int j = m[0] == UINT32_MAX ? 0 : (m[1] == UINT32_MAX ? 1 : 2); // the edge not split
-        const uint32_t a = v[j], b = v[(j + 1) % 3], c = v[(j + 2) % 3];
-        const uint32_t bc = m[(j + 1) % 3], ca = m[(j + 2) % 3];
-        emit(c, ca, bc);
-        // The quad a, b, bc, ca by its shorter diagonal.
-        const double d1 = norm(sub(mesh.vertex(a), mesh.vertex(bc))),
-                     d2 = norm(sub(mesh.vertex(b), mesh.vertex(ca)));
-        if (d1 <= d2) {
-          emit(a, b, bc);
-          emit(a, bc, ca);
-        } else {
-          emit(a, b, ca);
-          emit(b, bc, ca);
-        }
-      }
+      split_triangle(mesh, v, m, out);
     }
     mesh.triangles.swap(out);
   }

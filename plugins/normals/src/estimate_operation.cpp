@@ -72,6 +72,105 @@ bool make_outward(const Host& host, delone_mesh surface, const std::vector<doubl
   return true;
 }
 
+// The normals as estimated, on the input or (method faces) on the mesh split at creases.
+struct Estimate {
+  std::vector<double> normals;
+  SurfaceMesh mesh;             // method faces: the mesh split at creases
+  std::vector<uint32_t> source; // input vertex of each output vertex
+  OrientationSummary summary;
+  bool oriented = false;
+  std::string orientation; // as asked, "auto" resolved where it is decided
+};
+
+// Method faces: the triangles' normals averaged at vertices, split where a crease is sharper
+// than the feature angle; oriented by the winding.
+void estimate_on_faces(const Host& host, const SurfaceMesh& in, const EstimateParameters& p,
+                       const nlohmann::json& params, nlohmann::json& report, Estimate& e) {
+  host.progress(0, "faces");
+  StageTimer t(host, "estimate");
+  const std::string& w = p.weighting;
+  VertexNormals vn = vertex_normals(in,
+                                    w == "area"      ? NormalWeighting::Area
+                                    : w == "uniform" ? NormalWeighting::Uniform
+                                                     : NormalWeighting::Angle,
+                                    p.feature_angle);
+  e.normals = std::move(vn.normals);
+  e.mesh = std::move(vn.mesh);
+  e.source = std::move(vn.source);
+  report["weighting"] = w;
+  report["feature_angle"] = params.at("feature_angle"); // as given
+  report["split_vertices"] = vn.split_vertices;
+  e.oriented = true; // by the winding
+  e.summary.components = 0;
+}
+
+// The point methods: a fit over each point's k nearest neighbours (pca, jet, robust) or the
+// Voronoi poles, then an orientation over the neighbour graph or towards a viewpoint.
+void estimate_on_points(const Host& host, const SurfaceMesh& in, const EstimateParameters& p,
+                        const nlohmann::json& params, const std::string& method, nlohmann::json& report,
+                        Estimate& e) {
+  if (in.vertex_count() < 3)
+    throw PluginError(DELONE_ERROR_BAD_INPUT, "normals.estimate needs at least 3 points");
+  const size_t k = std::min<size_t>(p.k, in.vertex_count());
+  NeighborGraph graph;
+  if (method != "poles" || e.orientation == "mst" || e.orientation == "auto") {
+    StageTimer t(host, "neighbours");
+    // The tree goes once the graph is built (on 5M points, 200 MB the fit needs no more).
+    const PointIndex index(in.positions);
+    graph = knn_graph(index, in.positions, k, [&](double f) { host.progress(0.3 * f, "neighbours"); });
+    if (p.radius > 0) limit_to_radius(graph, p.radius, std::min<size_t>(6, k));
+  }
+  {
+    StageTimer t(host, "estimate");
+    auto prog = [&](double f) { host.progress(0.3 + 0.4 * f, method.c_str()); };
+    if (method == "pca")
+      e.normals = pca_normals(in.positions, graph, prog);
+    else if (method == "jet")
+      e.normals = jet_normals(in.positions, graph, p.jet_degree, prog);
+    else if (method == "poles")
+      e.normals = pole_normals(in.positions, prog);
+    else
+      e.normals = robust_normals(in.positions, graph, p.iterations, prog);
+  }
+  report["k"] = k;
+  if (p.radius > 0) report["radius"] = params.at("radius");
+  if (method == "jet") report["jet_degree"] = p.jet_degree;
+  if (method == "robust") report["iterations"] = p.iterations;
+  e.source.resize(in.vertex_count());
+  std::iota(e.source.begin(), e.source.end(), 0u);
+  if (e.orientation == "auto") e.orientation = "mst";
+  StageTimer t(host, "orient");
+  if (e.orientation == "mst" || e.orientation == "outward") {
+    e.summary = orient_normals_mst(in.positions, std::move(graph), e.normals, nullptr,
+                                   [&](double f) { host.progress(0.7 + 0.3 * f, "orient"); });
+    e.oriented = true;
+  } else if (e.orientation == "viewpoint") {
+    e.summary = orient_towards(in.positions, e.normals, p.viewpoint.data());
+    e.oriented = true;
+  }
+}
+
+// What the report says of the result: the orientation used, the points left without a
+// normal or an orientation, and the angles to a reference attribute when one is named.
+void describe(const EstimateParameters& p, const Estimate& e, const std::vector<float>& reference,
+              nlohmann::json& report) {
+  const std::vector<double>& normals = e.normals;
+  size_t missing = 0;
+  for (size_t i = 0; i < normals.size() / 3; ++i)
+    missing += normals[3 * i] == 0 && normals[3 * i + 1] == 0 && normals[3 * i + 2] == 0;
+  report["orientation"] = e.oriented ? e.orientation : "none";
+  report["not_estimated"] = missing;
+  report["unoriented"] = e.oriented ? e.summary.unoriented : normals.size() / 3;
+  report["components"] = e.summary.components;
+  if (reference.empty()) return;
+  std::vector<float> ref(3 * e.source.size());
+  for (size_t i = 0; i < e.source.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      ref[3 * i + c] = reference[3 * e.source[i] + c];
+  report["reference"] = compare(normals, ref);
+  report["reference"]["attribute"] = p.reference;
+}
+
 delone_status run(delone_context* ctx, const char* params_json, const delone_mesh* inputs, size_t,
                   delone_mesh* output) {
   return run_operation(services, ctx, params_json, [&](Host& host, const nlohmann::json& params) {
@@ -84,117 +183,39 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
       throw PluginError(
           DELONE_ERROR_INVALID_ARGUMENT,
           "method 'faces' needs a triangle mesh; the input is a point set (use pca, jet, poles or robust)");
-    std::string orientation = p.orientation;
-    const bool auto_orientation = orientation == "auto";
-    const double diagonal = in.diagonal();
-    size_t k = std::min<size_t>(p.k, in.vertex_count());
+    const bool auto_orientation = p.orientation == "auto";
     const std::vector<float> reference =
         host.read_float_attribute(inputs[0], p.reference.c_str(), DELONE_DOMAIN_VERTEX, 3);
 
     nlohmann::json report = {{"method", method}, {"points", in.vertex_count()}};
-    std::vector<double> normals;
-    SurfaceMesh out_mesh; // a mesh split at creases (method faces); else the input itself
-    std::vector<uint32_t> source;
-    OrientationSummary summary;
-    bool oriented = false;
+    Estimate e;
+    e.orientation = p.orientation;
+    if (method == "faces")
+      estimate_on_faces(host, in, p, params, report, e);
+    else
+      estimate_on_points(host, in, p, params, method, report, e);
 
-    if (method == "faces") {
-      host.progress(0, "faces");
-      StageTimer t(host, "estimate");
-      const std::string& w = p.weighting;
-      VertexNormals vn = vertex_normals(in,
-                                        w == "area"      ? NormalWeighting::Area
-                                        : w == "uniform" ? NormalWeighting::Uniform
-                                                         : NormalWeighting::Angle,
-                                        p.feature_angle);
-      normals = std::move(vn.normals);
-      out_mesh = std::move(vn.mesh);
-      source = std::move(vn.source);
-      report["weighting"] = w;
-      report["feature_angle"] = params.at("feature_angle"); // as given
-      report["split_vertices"] = vn.split_vertices;
-      oriented = true; // by the winding
-      summary.components = 0;
-    } else {
-      if (in.vertex_count() < 3)
-        throw PluginError(DELONE_ERROR_BAD_INPUT, "normals.estimate needs at least 3 points");
-      NeighborGraph graph;
-      if (method != "poles" || orientation == "mst" || orientation == "auto") {
-        StageTimer t(host, "neighbours");
-        // The tree goes once the graph is built (on 5M points, 200 MB the fit needs no more).
-        const PointIndex index(in.positions);
-        graph = knn_graph(index, in.positions, k, [&](double f) { host.progress(0.3 * f, "neighbours"); });
-        if (p.radius > 0) limit_to_radius(graph, p.radius, std::min<size_t>(6, k));
-      }
-      {
-        StageTimer t(host, "estimate");
-        auto prog = [&](double f) { host.progress(0.3 + 0.4 * f, method.c_str()); };
-        if (method == "pca")
-          normals = pca_normals(in.positions, graph, prog);
-        else if (method == "jet")
-          normals = jet_normals(in.positions, graph, p.jet_degree, prog);
-        else if (method == "poles")
-          normals = pole_normals(in.positions, prog);
-        else
-          normals = robust_normals(in.positions, graph, p.iterations, prog);
-      }
-      report["k"] = k;
-      if (p.radius > 0) report["radius"] = params.at("radius");
-      if (method == "jet") report["jet_degree"] = p.jet_degree;
-      if (method == "robust") report["iterations"] = p.iterations;
-      source.resize(in.vertex_count());
-      std::iota(source.begin(), source.end(), 0u);
-      if (orientation == "auto") orientation = "mst";
-      StageTimer t(host, "orient");
-      const std::vector<double>& vp = p.viewpoint;
-      if (orientation == "mst" || orientation == "outward") {
-        summary = orient_normals_mst(in.positions, std::move(graph), normals, nullptr,
-                                     [&](double f) { host.progress(0.7 + 0.3 * f, "orient"); });
-        oriented = true;
-      } else if (orientation == "viewpoint") {
-        summary = orient_towards(in.positions, normals, vp.data());
-        oriented = true;
-      }
-    }
-
-    const SurfaceMesh& result = method == "faces" ? out_mesh : in;
+    const SurfaceMesh& result = method == "faces" ? e.mesh : in;
     // Outward: for closed meshes, by the oracle's inside test (the "auto" choice for closed
     // meshes; open ones keep the orientation of their winding).
     const bool closed = is_mesh && compute_topology(in).closed();
-    if (orientation == "outward" || (auto_orientation && closed)) {
+    if (e.orientation == "outward" || (auto_orientation && closed)) {
       if (!closed)
         throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
                           std::string("orientation 'outward' needs a closed triangle mesh; the input is ") +
                               (is_mesh ? "open" : "a point set") + " (use mst or viewpoint)");
       StageTimer t(host, "orient");
-      report["flipped_outward"] = make_outward(host, inputs[0], result.positions, normals, diagonal);
+      report["flipped_outward"] = make_outward(host, inputs[0], result.positions, e.normals, in.diagonal());
     }
-    if (orientation == "viewpoint" && method == "faces") {
-      const std::vector<double>& vp = p.viewpoint;
-      summary = orient_towards(result.positions, normals, vp.data());
-    }
-
-    size_t missing = 0;
-    for (size_t i = 0; i < normals.size() / 3; ++i)
-      missing += normals[3 * i] == 0 && normals[3 * i + 1] == 0 && normals[3 * i + 2] == 0;
-    if (auto_orientation) orientation = closed ? "outward" : (method == "faces" ? "winding" : "mst");
-    report["orientation"] = oriented ? orientation : "none";
-    report["not_estimated"] = missing;
-    report["unoriented"] = oriented ? summary.unoriented : normals.size() / 3;
-    report["components"] = summary.components;
-    if (!reference.empty()) {
-      std::vector<float> ref(3 * source.size());
-      for (size_t i = 0; i < source.size(); ++i)
-        for (int c = 0; c < 3; ++c)
-          ref[3 * i + c] = reference[3 * source[i] + c];
-      report["reference"] = compare(normals, ref);
-      report["reference"]["attribute"] = p.reference;
-    }
+    if (e.orientation == "viewpoint" && method == "faces")
+      e.summary = orient_towards(result.positions, e.normals, p.viewpoint.data());
+    if (auto_orientation) e.orientation = closed ? "outward" : (method == "faces" ? "winding" : "mst");
+    describe(p, e, reference, report);
 
     delone_mesh out = host.create(result);
     try {
-      host.copy_attributes(inputs[0], out, DELONE_DOMAIN_VERTEX, source, "NORMAL");
-      host.set_attribute(out, "NORMAL", DELONE_DOMAIN_VERTEX, 3, to_float(normals));
+      host.copy_attributes(inputs[0], out, DELONE_DOMAIN_VERTEX, e.source, "NORMAL");
+      host.set_attribute(out, "NORMAL", DELONE_DOMAIN_VERTEX, 3, to_float(e.normals));
     } catch (...) {
       services->mesh_destroy(out);
       throw;

@@ -66,6 +66,16 @@ TEST(EdgeTable, RebuildingReusesTheTableAndEmptyMeshesHaveNoEdges) {
   EXPECT_EQ(t.edge_count(), 16u); // 12 grid edges and 4 diagonals
 }
 
+TEST(EdgeTable, OppositeCornersOnlyAcrossManifoldEdges) {
+  const std::vector<uint32_t> two{0, 1, 2, 0, 2, 3};
+  EXPECT_EQ(EdgeTable(two, 4).manifold_opposites(6),
+            (std::vector<uint32_t>{kNoEdge, kNoEdge, 3, 2, kNoEdge, kNoEdge}));
+  const std::vector<uint32_t> three{0, 1, 2, 1, 0, 3, 0, 1, 4};
+  const std::vector<uint32_t> o = EdgeTable(three, 5).manifold_opposites(9);
+  EXPECT_EQ(o[0], kNoEdge) << "the edge 0-1 has three triangles";
+  EXPECT_EQ(o[3], kNoEdge);
+}
+
 TEST(EdgeTable, CornersStepWithinTheirTriangle) {
   EXPECT_EQ(next_corner(0), 1u);
   EXPECT_EQ(next_corner(2), 0u);

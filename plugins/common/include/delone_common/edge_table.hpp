@@ -69,6 +69,9 @@ public:
   uint32_t edge_of(uint32_t c) const { return edge_of_[c]; }
   // The edge {a, b} by binary search, kNoEdge when the mesh has none.
   uint32_t find(uint32_t a, uint32_t b) const;
+  // Per corner (of `corner_count`), the other corner on its edge where the edge has exactly
+  // two (a corner table's opposites over the manifold edges); kNoEdge elsewhere.
+  std::vector<uint32_t> manifold_opposites(size_t corner_count) const;
 
 private:
   std::vector<uint64_t> keys_;
