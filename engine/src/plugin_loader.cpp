@@ -13,27 +13,15 @@ namespace delone {
 
 namespace fs = std::filesystem;
 
-// Loads one plugin file into `engine`; throws Error on refusal (the engine is unchanged).
-void load_plugin_file(delone_engine_t& engine, const std::string& path) {
-  for (const LoadedPlugin& p : engine.plugins)
-    if (std::error_code ec; fs::equivalent(p.path, path, ec)) return; // already loaded
-  void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) {
-    const char* e = ::dlerror();
-    fail(DELONE_ERROR_BAD_INPUT, "cannot load plugin '" + path + "': " + (e ? e : "dlopen failed"));
-  }
-  struct Closer {
-    void* h;
-    bool keep = false;
-    ~Closer() {
-      if (!keep) ::dlclose(h);
-    }
-  } closer{handle};
+namespace {
+
+// The entry's descriptor, checked against this engine's ABI and read as a 1.0-or-later struct
+// (a newer plugin's extra fields are not read).
+delone_plugin_desc handshake(void* handle, const std::string& path, const delone_plugin_desc*& desc) {
   auto entry = reinterpret_cast<delone_plugin_entry_fn>(::dlsym(handle, DELONE_PLUGIN_ENTRY_NAME));
   if (!entry)
     fail(DELONE_ERROR_BAD_INPUT,
          "'" + path + "' is not a Delone plugin: it does not export " DELONE_PLUGIN_ENTRY_NAME);
-  const delone_plugin_desc* desc = nullptr;
   try {
     desc = entry(&engine_services());
   } catch (...) {
@@ -49,12 +37,13 @@ void load_plugin_file(delone_engine_t& engine, const std::string& path) {
              std::to_string(DELONE_ABI_MAJOR) + "." + std::to_string(DELONE_ABI_MINOR));
   if (desc->struct_size < DELONE_PLUGIN_DESC_SIZE_1_0)
     fail(DELONE_ERROR_ABI_MISMATCH, "plugin '" + path + "' descriptor is too small");
-  // The plugin's own view of its descriptor: newer plugins' extra fields are not read.
-  const delone_plugin_desc pd =
-      read_versioned(*desc, delone_plugin_desc{}, DELONE_PLUGIN_DESC_SIZE_1_0, "delone_plugin_desc");
-  const std::string name = pd.name ? pd.name : fs::path(path).stem().string();
+  return read_versioned(*desc, delone_plugin_desc{}, DELONE_PLUGIN_DESC_SIZE_1_0, "delone_plugin_desc");
+}
 
-  // The operations are an array of the plugin's struct size, which may differ from ours.
+// The operations, an array of the plugin's struct size (which may differ from ours), each
+// checked and its schema parsed and checked.
+std::vector<std::unique_ptr<Operation>> read_operations(const delone_plugin_desc& pd,
+                                                        const std::string& name) {
   const uint32_t stride = pd.operation_count && pd.operations ? pd.operations[0].struct_size : 0;
   if (pd.operation_count && (!pd.operations || stride < DELONE_OPERATION_DESC_SIZE_1_0))
     fail(DELONE_ERROR_BAD_INPUT, "plugin '" + name + "': its operation table is malformed (struct_size " +
@@ -84,6 +73,31 @@ void load_plugin_file(delone_engine_t& engine, const std::string& path) {
     check_schema(op->schema, d.id);
     ops.push_back(std::move(op));
   }
+  return ops;
+}
+
+} // namespace
+
+// Loads one plugin file into `engine`; throws Error on refusal (the engine is unchanged).
+void load_plugin_file(delone_engine_t& engine, const std::string& path) {
+  for (const LoadedPlugin& p : engine.plugins)
+    if (std::error_code ec; fs::equivalent(p.path, path, ec)) return; // already loaded
+  void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* e = ::dlerror();
+    fail(DELONE_ERROR_BAD_INPUT, "cannot load plugin '" + path + "': " + (e ? e : "dlopen failed"));
+  }
+  struct Closer {
+    void* h;
+    bool keep = false;
+    ~Closer() {
+      if (!keep) ::dlclose(h);
+    }
+  } closer{handle};
+  const delone_plugin_desc* desc = nullptr;
+  const delone_plugin_desc pd = handshake(handle, path, desc);
+  const std::string name = pd.name ? pd.name : fs::path(path).stem().string();
+  std::vector<std::unique_ptr<Operation>> ops = read_operations(pd, name);
   for (auto& op : ops) {
     if (engine.find(op->desc.id)) {
       engine.load_log += "plugin '" + name + "': operation '" + op->desc.id +

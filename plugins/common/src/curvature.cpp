@@ -149,42 +149,32 @@ CurvatureFrame shape_operator(const Vec3& t1, const Vec3& t2, const Vec3& n, dou
                               scale(fyy, n));
 }
 
-std::vector<CurvatureFrame> estimate_curvature(const SurfaceMesh& mesh, const std::vector<double>& normals,
-                                               const CurvatureOptions& options, const ProgressFn& progress) {
-  const size_t n = mesh.vertex_count();
-  std::vector<CurvatureFrame> frames(n);
-  if (n == 0) return frames;
-  const size_t k = std::min(std::max<size_t>(options.neighbors, 7), n);
-  // Neighbourhoods: the k nearest vertices (a kd-tree), or the k nearest of the smallest edge
-  // ring around the vertex holding k (a mesh's own neighbourhood: no tree, and never the far
-  // side of a thin part; 3x faster on 1M triangles).
-  std::unique_ptr<PointIndex> index;
-  std::vector<uint32_t> start, adjacent;
-  if (options.neighborhood == CurvatureNeighborhood::Nearest) {
-    index = std::make_unique<PointIndex>(mesh.positions);
-  } else {
-    start.assign(n + 1, 0);
+namespace {
+
+// A vertex's neighbourhood on the mesh itself: the k nearest of the smallest edge ring (up to
+// the sixth) around it that holds k; per thread a visit stamp per vertex (no search of the
+// ring gathered so far) and buffers.
+class EdgeRings {
+public:
+  explicit EdgeRings(const SurfaceMesh& mesh) : mesh_(mesh), start_(mesh.vertex_count() + 1, 0) {
+    const size_t n = mesh.vertex_count();
     for (uint32_t v : mesh.triangles)
-      start[v + 1] += 2;
-    std::partial_sum(start.begin(), start.end(), start.begin());
-    adjacent.resize(start[n]);
-    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+      start_[v + 1] += 2;
+    std::partial_sum(start_.begin(), start_.end(), start_.begin());
+    adjacent_.resize(start_[n]);
+    std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
     for (size_t t = 0; t < mesh.triangle_count(); ++t)
       for (int j = 0; j < 3; ++j) {
         const uint32_t v = mesh.triangles[3 * t + j];
-        adjacent[fill[v]++] = mesh.triangles[3 * t + (j + 1) % 3];
-        adjacent[fill[v]++] = mesh.triangles[3 * t + (j + 2) % 3];
+        adjacent_[fill[v]++] = mesh.triangles[3 * t + (j + 1) % 3];
+        adjacent_[fill[v]++] = mesh.triangles[3 * t + (j + 2) % 3];
       }
   }
-  // Per thread: a visit stamp per vertex (no search of the ring gathered so far) and buffers.
-  struct RingScratch {
-    std::vector<uint32_t> stamp;
-    uint32_t generation = 0;
-    std::vector<std::pair<double, uint32_t>> by_distance;
-  };
-  tbb::enumerable_thread_specific<RingScratch> scratch;
-  auto rings = [&](uint32_t i, std::vector<uint32_t>& idx, std::vector<double>& d2) {
-    RingScratch& rs = scratch.local();
+
+  // The neighbourhood of i into idx and d2 (squared distances); returns the farthest's.
+  double nearest(uint32_t i, size_t k, std::vector<uint32_t>& idx, std::vector<double>& d2) const {
+    const size_t n = mesh_.vertex_count();
+    Scratch& rs = scratch_.local();
     if (rs.stamp.size() != n) rs.stamp.assign(n, 0), rs.generation = 0;
     if (++rs.generation == 0) std::fill(rs.stamp.begin(), rs.stamp.end(), 0), rs.generation = 1;
     idx.assign(1, i);
@@ -192,16 +182,16 @@ std::vector<CurvatureFrame> estimate_curvature(const SurfaceMesh& mesh, const st
     for (size_t ring_start = 0, ring = 0; idx.size() < k && ring < 6 && ring_start < idx.size(); ++ring) {
       const size_t ring_end = idx.size();
       for (size_t r = ring_start; r < ring_end; ++r)
-        for (uint32_t e = start[idx[r]]; e < start[idx[r] + 1]; ++e)
-          if (rs.stamp[adjacent[e]] != rs.generation)
-            rs.stamp[adjacent[e]] = rs.generation, idx.push_back(adjacent[e]);
+        for (uint32_t e = start_[idx[r]]; e < start_[idx[r] + 1]; ++e)
+          if (rs.stamp[adjacent_[e]] != rs.generation)
+            rs.stamp[adjacent_[e]] = rs.generation, idx.push_back(adjacent_[e]);
       ring_start = ring_end;
     }
-    const Vec3 p = mesh.vertex(i);
+    const Vec3 p = mesh_.vertex(i);
     auto& by_distance = rs.by_distance;
     by_distance.resize(idx.size());
     for (size_t r = 0; r < idx.size(); ++r) {
-      const Vec3 e = sub(mesh.vertex(idx[r]), p);
+      const Vec3 e = sub(mesh_.vertex(idx[r]), p);
       by_distance[r] = {dot(e, e), idx[r]};
     }
     const size_t found = std::min(k, by_distance.size());
@@ -214,7 +204,36 @@ std::vector<CurvatureFrame> estimate_curvature(const SurfaceMesh& mesh, const st
       farthest = std::max(farthest, d2[r]);
     }
     return farthest;
+  }
+
+private:
+  struct Scratch {
+    std::vector<uint32_t> stamp;
+    uint32_t generation = 0;
+    std::vector<std::pair<double, uint32_t>> by_distance;
   };
+  const SurfaceMesh& mesh_;
+  std::vector<uint32_t> start_, adjacent_;
+  mutable tbb::enumerable_thread_specific<Scratch> scratch_;
+};
+
+} // namespace
+
+std::vector<CurvatureFrame> estimate_curvature(const SurfaceMesh& mesh, const std::vector<double>& normals,
+                                               const CurvatureOptions& options, const ProgressFn& progress) {
+  const size_t n = mesh.vertex_count();
+  std::vector<CurvatureFrame> frames(n);
+  if (n == 0) return frames;
+  const size_t k = std::min(std::max<size_t>(options.neighbors, 7), n);
+  // Neighbourhoods: the k nearest vertices (a kd-tree), or the k nearest of the smallest edge
+  // ring around the vertex holding k (a mesh's own neighbourhood: no tree, and never the far
+  // side of a thin part; 3x faster on 1M triangles).
+  std::unique_ptr<PointIndex> index;
+  std::unique_ptr<EdgeRings> rings;
+  if (options.neighborhood == CurvatureNeighborhood::Nearest)
+    index = std::make_unique<PointIndex>(mesh.positions);
+  else
+    rings = std::make_unique<EdgeRings>(mesh);
   // Vertices fitted in Morton order: consecutive neighbourhoods share memory (and tree nodes).
   const std::vector<uint32_t> order = morton_order(mesh.positions);
   const size_t block = 1 << 15;
@@ -233,7 +252,7 @@ std::vector<CurvatureFrame> estimate_curvature(const SurfaceMesh& mesh, const st
               frames[i] =
                   fit_vertex(mesh, normals, options, i, idx.data(), found, found ? d2[found - 1] : 0, local);
             } else {
-              const double farthest = rings(i, idx, d2);
+              const double farthest = rings->nearest(i, k, idx, d2);
               frames[i] = fit_vertex(mesh, normals, options, i, idx.data(), idx.size(), farthest, local);
             }
           }

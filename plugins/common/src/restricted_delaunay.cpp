@@ -76,7 +76,6 @@ public:
                     uint8_t* clipped = nullptr) const {
     if (clipped) *clipped = 0;
     const Ch c = f.first;
-    const int i = f.second;
     const Dt::Facet m = dt_.mirror_facet(f);
     const bool c_inf = dt_.is_infinite(c), m_inf = dt_.is_infinite(m.first);
     if (c_inf && m_inf) return false;
@@ -93,65 +92,74 @@ public:
         return true;
       }
       if (ends) ends[0] = c, ends[1] = m.first;
+    } else if (!hull_ray(f, m, a, b, ends, clipped)) {
+      return false;
+    }
+    return clip_to_ball(f, a, b, far, clipped);
+  }
+
+  // A hull facet: its dual is a ray from the finite cell's circumcentre, away from the cell,
+  // given as a segment reaching past the domain's ball.
+  bool hull_ray(const Dt::Facet& f, const Dt::Facet& m, Vec3& a, Vec3& b, Ch* ends, uint8_t* clipped) const {
+    const bool c_inf = dt_.is_infinite(f.first);
+    const Ch fin = c_inf ? m.first : f.first;
+    const int fi = c_inf ? m.second : f.second;
+    const Point p0 = fin->vertex((fi + 1) & 3)->point(), p1 = fin->vertex((fi + 2) & 3)->point(),
+                p2 = fin->vertex((fi + 3) & 3)->point();
+    Vec3 n = v3(CGAL::ORIGIN + CGAL::cross_product(p1 - p0, p2 - p0));
+    const Vec3 opposite = v3(fin->vertex(fi)->point());
+    if (dot(n, sub(opposite, v3(p0))) > 0) n = scale(-1, n);
+    const double l = norm(n);
+    if (!(l > 0)) return false;
+    a = v3(dt_.dual(fin));
+    if (ends) ends[0] = fin, ends[1] = Ch();
+    if (clipped) *clipped = 2;
+    const double reach = norm(sub(a, domain_.centre())) + 2 * domain_.radius();
+    b = add(a, scale(reach / l, n));
+    return true;
+  }
+
+  // The surface lies in the domain's ball: clip the dual edge to it. The edge lies on the
+  // line through the facet's circumcentre along its normal; parametrise it from there, not
+  // from its ends: the circumcentre of a nearly flat cell (four samples on one flat input
+  // triangle, common once the size is below the input's edge length) can be 1e15 away, and
+  // a + t (b - a), or a quadratic with 1e24 terms, then keeps no digit near the ball, so
+  // neighbouring facets disagreed on crossings and the restricted surface got holes. An
+  // end inside the ball is kept exactly, so facets sharing it see the same point.
+  bool clip_to_ball(const Dt::Facet& f, Vec3& a, Vec3& b, bool* far, uint8_t* clipped) const {
+    const int i = f.second;
+    const Point q0 = f.first->vertex((i + 1) & 3)->point(), q1 = f.first->vertex((i + 2) & 3)->point(),
+                q2 = f.first->vertex((i + 3) & 3)->point();
+    const Vec3 d = sub(b, a);
+    Vec3 n = v3(CGAL::ORIGIN + CGAL::cross_product(q1 - q0, q2 - q0));
+    const double ln = norm(n);
+    Vec3 cc;
+    if (ln > 0 && std::isfinite(ln)) {
+      cc = v3(CGAL::circumcenter(q0, q1, q2));
+      n = scale((dot(n, d) < 0 ? -1.0 : 1.0) / ln, n); // along a -> b
     } else {
-      // A hull facet: its dual is a ray from the finite cell's circumcentre, away from the
-      // cell; clip it at the domain's ball.
-      const Ch fin = c_inf ? m.first : c;
-      const int fi = c_inf ? m.second : i;
-      const Point p0 = fin->vertex((fi + 1) & 3)->point(), p1 = fin->vertex((fi + 2) & 3)->point(),
-                  p2 = fin->vertex((fi + 3) & 3)->point();
-      Vec3 n = v3(CGAL::ORIGIN + CGAL::cross_product(p1 - p0, p2 - p0));
-      const Vec3 opposite = v3(fin->vertex(fi)->point());
-      if (dot(n, sub(opposite, v3(p0))) > 0) n = scale(-1, n);
-      const double l = norm(n);
-      if (!(l > 0)) return false;
-      a = v3(dt_.dual(fin));
-      if (ends) ends[0] = fin, ends[1] = Ch();
-      if (clipped) *clipped = 2;
-      const double reach = norm(sub(a, domain_.centre())) + 2 * domain_.radius();
-      b = add(a, scale(reach / l, n));
+      // Collinear vertices (samples on a line of a flat face, common on axis-aligned CAD
+      // parts): no circumcentre, but the two cells' circumcentres still bound the dual edge,
+      // and the facet must stay visible to be refined away.
+      const double ld = norm(d);
+      if (!(ld > 0) || !std::isfinite(ld)) return false;
+      cc = a;
+      n = scale(1 / ld, d);
     }
-    // The surface lies in the domain's ball: clip the dual edge to it. The edge lies on the
-    // line through the facet's circumcentre along its normal; parametrise it from there, not
-    // from its ends: the circumcentre of a nearly flat cell (four samples on one flat input
-    // triangle, common once the size is below the input's edge length) can be 1e15 away, and
-    // a + t (b - a), or a quadratic with 1e24 terms, then keeps no digit near the ball, so
-    // neighbouring facets disagreed on crossings and the restricted surface got holes. An
-    // end inside the ball is kept exactly, so facets sharing it see the same point.
-    {
-      const Point q0 = f.first->vertex((i + 1) & 3)->point(), q1 = f.first->vertex((i + 2) & 3)->point(),
-                  q2 = f.first->vertex((i + 3) & 3)->point();
-      const Vec3 d = sub(b, a);
-      Vec3 n = v3(CGAL::ORIGIN + CGAL::cross_product(q1 - q0, q2 - q0));
-      const double ln = norm(n);
-      Vec3 cc;
-      if (ln > 0 && std::isfinite(ln)) {
-        cc = v3(CGAL::circumcenter(q0, q1, q2));
-        n = scale((dot(n, d) < 0 ? -1.0 : 1.0) / ln, n); // along a -> b
-      } else {
-        // Collinear vertices (samples on a line of a flat face, common on axis-aligned CAD
-        // parts): no circumcentre, but the two cells' circumcentres still bound the dual edge,
-        // and the facet must stay visible to be refined away.
-        const double ld = norm(d);
-        if (!(ld > 0) || !std::isfinite(ld)) return false;
-        cc = a;
-        n = scale(1 / ld, d);
-      }
-      const double sa = dot(sub(a, cc), n), sb = dot(sub(b, cc), n);
-      if (far) *far = std::abs(sa) > 1e3 * domain_.radius() || std::abs(sb) > 1e3 * domain_.radius();
-      const Vec3 c = domain_.centre();
-      const double R = domain_.radius();
-      const double foot = dot(sub(c, cc), n);
-      const Vec3 off = sub(add(cc, scale(foot, n)), c);
-      const double disc = R * R - dot(off, off);
-      if (!(disc >= 0)) return false;
-      const double half = std::sqrt(disc);
-      const double s0 = std::max(sa, foot - half), s1 = std::min(sb, foot + half);
-      if (!(s0 <= s1)) return false;
-      const Vec3 a2 = s0 == sa ? a : add(cc, scale(s0, n)), b2 = s1 == sb ? b : add(cc, scale(s1, n));
-      a = a2, b = b2;
-      if (clipped) *clipped = uint8_t((s0 != sa ? 1 : 0) | (s1 != sb ? 2 : 0));
-    }
+    const double sa = dot(sub(a, cc), n), sb = dot(sub(b, cc), n);
+    if (far) *far = std::abs(sa) > 1e3 * domain_.radius() || std::abs(sb) > 1e3 * domain_.radius();
+    const Vec3 c = domain_.centre();
+    const double R = domain_.radius();
+    const double foot = dot(sub(c, cc), n);
+    const Vec3 off = sub(add(cc, scale(foot, n)), c);
+    const double disc = R * R - dot(off, off);
+    if (!(disc >= 0)) return false;
+    const double half = std::sqrt(disc);
+    const double s0 = std::max(sa, foot - half), s1 = std::min(sb, foot + half);
+    if (!(s0 <= s1)) return false;
+    const Vec3 a2 = s0 == sa ? a : add(cc, scale(s0, n)), b2 = s1 == sb ? b : add(cc, scale(s1, n));
+    a = a2, b = b2;
+    if (clipped) *clipped = uint8_t((s0 != sa ? 1 : 0) | (s1 != sb ? 2 : 0));
     return true;
   }
 

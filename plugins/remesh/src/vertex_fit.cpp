@@ -275,66 +275,13 @@ private:
   // moved.
   std::vector<uint32_t> relocate(std::vector<uint32_t>& active, std::vector<uint32_t>& region,
                                  std::vector<uint8_t>& is_active) {
-    const double worst = *std::max_element(triangle_error_.begin(), triangle_error_.end());
-    std::vector<uint32_t> order;
-    for (uint32_t t = 0; t < out_.triangle_count(); ++t)
-      if (triangle_error_[t] >= o_.spot_share * worst) order.push_back(t);
-    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-      return triangle_error_[a] > triangle_error_[b] || (triangle_error_[a] == triangle_error_[b] && a < b);
-    });
-    if (order.size() > o_.spot_triangles) order.resize(o_.spot_triangles);
-    std::vector<uint32_t> vertices;
-    std::vector<uint8_t> seen(out_.vertex_count(), 0);
-    for (uint32_t t : order)
-      for (uint32_t q : out_.triangle(t))
-        if (!fixed_[q] && !seen[q]) seen[q] = 1, vertices.push_back(q);
+    const std::vector<uint32_t> vertices = worst_triangles_vertices();
     activate(vertices, active, region, is_active);
     std::vector<uint32_t> moved;
     for (uint32_t s : vertices) {
-      Fan fan;
       double current = 0;
-      for (uint32_t e = fan_.begin(s); e < fan_.end(s); ++e) {
-        const uint32_t t = fan_.items[e];
-        const auto c = out_.triangle(t);
-        fan.triangles.push_back(t);
-        fan.facing.push_back(cross(sub(position(c[1]), position(c[0])), sub(position(c[2]), position(c[0]))));
-        fan.angle = std::min(fan.angle, smallest_angle(position(c[0]), position(c[1]), position(c[2])));
-        current = std::max(current, triangle_error_[t]);
-      }
-      struct Best {
-        double value;
-        uint32_t v;
-        double offset;
-      };
-      // The cell's fine vertices ranked by the input's side alone (cheap), then the best few
-      // measured both ways.
-      const uint32_t first = cell_.begin(s), count = cell_.end(s) - first;
-      std::vector<double> rough(count);
-      tbb::parallel_for(
-          tbb::blocked_range<uint32_t>(0, count, 8), [&](const tbb::blocked_range<uint32_t>& r) {
-            auto& l = lines_.local();
-            double offset = 0;
-            for (uint32_t i = r.begin(); i != r.end(); ++i)
-              rough[i] = value_at(s, fine_.vertex(cell_.items[first + i]), fan, l, offset, false);
-          });
-      std::vector<uint32_t> ranked(count);
-      for (uint32_t i = 0; i < count; ++i)
-        ranked[i] = i;
-      const size_t keep = std::min<size_t>(count, o_.spot_candidates);
-      std::partial_sort(
-          ranked.begin(), ranked.begin() + long(keep), ranked.end(),
-          [&](uint32_t a, uint32_t b) { return rough[a] < rough[b] || (rough[a] == rough[b] && a < b); });
-      std::vector<Best> full(keep);
-      tbb::parallel_for(size_t(0), keep, [&](size_t i) {
-        const uint32_t v = cell_.items[first + ranked[i]];
-        full[i].v = v;
-        full[i].value = rough[ranked[i]] < current
-                            ? value_at(s, fine_.vertex(v), fan, lines_.local(), full[i].offset, true)
-                            : std::numeric_limits<double>::infinity();
-      });
-      Best best{current, none, 0};
-      for (const Best& b : full)
-        if (b.value < best.value) best = b;
+      const Fan fan = fan_of(s, current);
+      const Spot best = best_spot(s, fan, current);
       if (best.v == none || best.value > 0.98 * current) continue;
       const double was_offset = offset_[s];
       const Vec3 was_origin{origin_[3 * s], origin_[3 * s + 1], origin_[3 * s + 2]};
@@ -362,6 +309,77 @@ private:
     std::vector<Vec3> facing;
     double angle = 180; // smallest
   };
+
+  // The free vertices of the worst triangles (within spot_share of the worst, at most
+  // spot_triangles of them, worst first).
+  std::vector<uint32_t> worst_triangles_vertices() const {
+    const double worst = *std::max_element(triangle_error_.begin(), triangle_error_.end());
+    std::vector<uint32_t> order;
+    for (uint32_t t = 0; t < out_.triangle_count(); ++t)
+      if (triangle_error_[t] >= o_.spot_share * worst) order.push_back(t);
+    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+      return triangle_error_[a] > triangle_error_[b] || (triangle_error_[a] == triangle_error_[b] && a < b);
+    });
+    if (order.size() > o_.spot_triangles) order.resize(o_.spot_triangles);
+    std::vector<uint32_t> vertices;
+    std::vector<uint8_t> seen(out_.vertex_count(), 0);
+    for (uint32_t t : order)
+      for (uint32_t q : out_.triangle(t))
+        if (!fixed_[q] && !seen[q]) seen[q] = 1, vertices.push_back(q);
+    return vertices;
+  }
+
+  // The triangles around s, their facing and smallest angle; `current` their largest error.
+  Fan fan_of(uint32_t s, double& current) const {
+    Fan fan;
+    for (uint32_t e = fan_.begin(s); e < fan_.end(s); ++e) {
+      const uint32_t t = fan_.items[e];
+      const auto c = out_.triangle(t);
+      fan.triangles.push_back(t);
+      fan.facing.push_back(cross(sub(position(c[1]), position(c[0])), sub(position(c[2]), position(c[0]))));
+      fan.angle = std::min(fan.angle, smallest_angle(position(c[0]), position(c[1]), position(c[2])));
+      current = std::max(current, triangle_error_[t]);
+    }
+    return fan;
+  }
+
+  struct Spot {
+    double value;
+    uint32_t v;
+    double offset;
+  };
+
+  // The best place for s among its cell's fine vertices: ranked by the input's side alone
+  // (cheap), then the best few measured both ways; v = none if none beats `current`.
+  Spot best_spot(uint32_t s, const Fan& fan, double current) {
+    const uint32_t first = cell_.begin(s), count = cell_.end(s) - first;
+    std::vector<double> rough(count);
+    tbb::parallel_for(tbb::blocked_range<uint32_t>(0, count, 8), [&](const tbb::blocked_range<uint32_t>& r) {
+      auto& l = lines_.local();
+      double offset = 0;
+      for (uint32_t i = r.begin(); i != r.end(); ++i)
+        rough[i] = value_at(s, fine_.vertex(cell_.items[first + i]), fan, l, offset, false);
+    });
+    std::vector<uint32_t> ranked(count);
+    for (uint32_t i = 0; i < count; ++i)
+      ranked[i] = i;
+    const size_t keep = std::min<size_t>(count, o_.spot_candidates);
+    std::partial_sort(ranked.begin(), ranked.begin() + long(keep), ranked.end(), [&](uint32_t a, uint32_t b) {
+      return rough[a] < rough[b] || (rough[a] == rough[b] && a < b);
+    });
+    std::vector<Spot> full(keep);
+    tbb::parallel_for(size_t(0), keep, [&](size_t i) {
+      const uint32_t v = cell_.items[first + ranked[i]];
+      full[i].v = v;
+      full[i].value = rough[ranked[i]] < current
+                          ? value_at(s, fine_.vertex(v), fan, lines_.local(), full[i].offset, true)
+                          : std::numeric_limits<double>::infinity();
+    });
+    Spot best{current, none, 0};
+    for (const Spot& b : full)
+      if (b.value < best.value) best = b;
+    return best;
+  }
 
   // With s at x: no triangle of its fan turned over or closing an angle below the bound (or
   // below the fan's smallest, if lower).
