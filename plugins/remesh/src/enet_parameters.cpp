@@ -7,8 +7,9 @@ namespace {
 
 using P = EnetParameters;
 
-const ParameterTable<P>& table() {
-  static const ParameterTable<P> rows = {
+// The net: its metric and how many sites (a count or a covering radius).
+ParameterTable<P> net_rows() {
+  return {
       {.key = "metric",
        .member = &P::metric_name,
        .title = "Metric",
@@ -50,6 +51,12 @@ const ParameterTable<P>& table() {
        .minimum = 0,
        .maximum = 4294967295.0,
        .advanced = true},
+  };
+}
+
+// The fine sampling distances are measured on, and what it keeps.
+ParameterTable<P> fine_surface_rows() {
+  return {
       {.key = "resolution",
        .member = &P::resolution,
        .title = "Resolution",
@@ -88,6 +95,12 @@ const ParameterTable<P>& table() {
        .minimum = 8,
        .maximum = 256,
        .advanced = true},
+  };
+}
+
+// What improves the net and its dual after the greedy sampling, and the report.
+ParameterTable<P> improvement_rows() {
+  return {
       {.key = "repair_rounds",
        .member = &P::repair_rounds,
        .title = "Repair rounds",
@@ -143,6 +156,10 @@ const ParameterTable<P>& table() {
        .maximum = 100000000,
        .advanced = true},
   };
+}
+
+const ParameterTable<P>& table() {
+  static const ParameterTable<P> rows = concatenate({net_rows(), fine_surface_rows(), improvement_rows()});
   return rows;
 }
 

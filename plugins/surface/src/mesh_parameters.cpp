@@ -7,8 +7,9 @@ namespace {
 
 using P = SurfaceParameters;
 
-const ParameterTable<P>& table() {
-  static const ParameterTable<P> rows = {
+// What is meshed: the input mesh, or an implicit surface (named or an expression) in its ball.
+ParameterTable<P> domain_rows() {
+  return {
       {.key = "domain",
        .member = &P::domain,
        .title = "Domain",
@@ -41,6 +42,12 @@ const ParameterTable<P>& table() {
        .minimum = 0,
        .maximum = 1e12,
        .exclusive_minimum = true},
+  };
+}
+
+// domain image: the 3D image and its isovalue.
+ParameterTable<P> image_rows() {
+  return {
       {.key = "image",
        .member = &P::image,
        .title = "3D image",
@@ -61,6 +68,12 @@ const ParameterTable<P>& table() {
        .description = "domain image: which values are inside; auto: below for OpenVDB level sets, above "
                       "otherwise (densities).",
        .choices = "auto|above|below"},
+  };
+}
+
+// domain points: the surface a point set samples.
+ParameterTable<P> point_rows() {
+  return {
       {.key = "method",
        .member = &P::method,
        .title = "Point set surface",
@@ -90,6 +103,12 @@ const ParameterTable<P>& table() {
        .minimum = 0,
        .maximum = 1,
        .unit = "diagonal"},
+  };
+}
+
+// The refinement criteria and its limits.
+ParameterTable<P> criteria_rows() {
+  return {
       {.key = "angle",
        .member = &P::angle,
        .title = "Minimum angle (degrees)",
@@ -142,6 +161,12 @@ const ParameterTable<P>& table() {
        .minimum = 0,
        .maximum = 100000000,
        .advanced = true},
+  };
+}
+
+// What is protected, and the manifold phase.
+ParameterTable<P> feature_rows() {
+  return {
       {.key = "feature_angle",
        .member = &P::feature_angle,
        .title = "Feature angle (degrees)",
@@ -163,6 +188,11 @@ const ParameterTable<P>& table() {
        .description = "Also refine facets on boundary or non-manifold edges until the output is a closed "
                       "2-manifold."},
   };
+}
+
+const ParameterTable<P>& table() {
+  static const ParameterTable<P> rows =
+      concatenate({domain_rows(), image_rows(), point_rows(), criteria_rows(), feature_rows()});
   return rows;
 }
 

@@ -7,8 +7,9 @@ namespace {
 
 using P = DiagramParameters;
 
-const ParameterTable<P>& table() {
-  static const ParameterTable<P> rows = {
+// The metric, the sites (given or sampled) and the orphans' repair.
+ParameterTable<P> site_rows() {
+  return {
       {.key = "metric",
        .member = &P::metric,
        .title = "Metric",
@@ -54,6 +55,12 @@ const ParameterTable<P>& table() {
        .minimum = 1,
        .maximum = 1000,
        .advanced = true},
+  };
+}
+
+// The surface the cells are computed on, and the metric's scales.
+ParameterTable<P> surface_rows() {
+  return {
       {.key = "resolution",
        .member = &P::resolution,
        .title = "Resolution",
@@ -104,6 +111,10 @@ const ParameterTable<P>& table() {
        .maximum = 256,
        .advanced = true},
   };
+}
+
+const ParameterTable<P>& table() {
+  static const ParameterTable<P> rows = concatenate({site_rows(), surface_rows()});
   return rows;
 }
 

@@ -7,8 +7,9 @@ namespace {
 
 using P = FitParameters;
 
-const ParameterTable<P>& table() {
-  static const ParameterTable<P> rows = {
+// The distance graph to fit (the plane's, or over a surface's vertex ids).
+ParameterTable<P> graph_rows() {
+  return {
       {.key = "graph",
        .member = &P::graph,
        .title = "Distance graph edges",
@@ -25,6 +26,12 @@ const ParameterTable<P>& table() {
        .description =
            "A JSON file {\"points\": [[u, v], ...], \"edges\": [[a, b, L], ...]} (instead of graph and "
            "graph_points)."},
+  };
+}
+
+// The fit: the embedding's dimension, the spline map on the plane, the solver.
+ParameterTable<P> spline_rows() {
+  return {
       {.key = "dimension",
        .member = &P::dimension,
        .title = "Dimension m",
@@ -87,6 +94,12 @@ const ParameterTable<P>& table() {
        .description = "The output square is a resolution x resolution grid of triangle pairs.",
        .minimum = 2,
        .maximum = 2048},
+  };
+}
+
+// On a surface: target lengths from a density, and the position's weight.
+ParameterTable<P> surface_rows() {
+  return {
       {.key = "length_attribute",
        .member = &P::length_attribute,
        .title = "Length density attribute",
@@ -101,6 +114,10 @@ const ParameterTable<P>& table() {
        .minimum = 0,
        .maximum = 1000},
   };
+}
+
+const ParameterTable<P>& table() {
+  static const ParameterTable<P> rows = concatenate({graph_rows(), spline_rows(), surface_rows()});
   return rows;
 }
 

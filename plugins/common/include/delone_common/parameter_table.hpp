@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -40,6 +41,15 @@ template <class Params> struct Parameter {
 };
 
 template <class Params> using ParameterTable = std::vector<Parameter<Params>>;
+
+// An operation's table from its groups of rows (as its README groups the keys), in order.
+template <class Params>
+ParameterTable<Params> concatenate(std::initializer_list<ParameterTable<Params>> groups) {
+  ParameterTable<Params> rows;
+  for (const ParameterTable<Params>& g : groups)
+    rows.insert(rows.end(), g.begin(), g.end());
+  return rows;
+}
 
 // A whole number as a JSON integer (3, not 3.0: messages and reports quote the schema's bounds
 // and defaults as the user wrote them).
