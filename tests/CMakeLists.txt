@@ -73,10 +73,13 @@ add_executable(delone_internal_tests
   unit/curvature_and_nets_test.cpp
   unit/seg_voronoi_test.cpp
   unit/embedding_fit_test.cpp
-  unit/parameter_schema_test.cpp)
+  unit/parameter_schema_test.cpp
+  unit/normals_vs_cgal_test.cpp)
 delone_strict(delone_internal_tests)
+# CGAL's own estimators, as the reference the point-set normals are compared with.
+include(CGAL_Eigen3_support)
 target_link_libraries(delone_internal_tests PRIVATE delone_internal delone_plugin_common delone_remesh_core
-  delone_test_support
+  delone_test_support CGAL::CGAL CGAL::Eigen3_support
   GTest::gtest_main)
 gtest_discover_tests(delone_internal_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

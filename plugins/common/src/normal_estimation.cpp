@@ -48,6 +48,9 @@ bool weighted_frame(const std::vector<double>& xyz, const uint32_t* nb, size_t k
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
   es.computeDirect(c);
+  // The closed form loses the small eigenvalues of a nearly degenerate covariance (six
+  // collinear points came out with a "normal"): those few are solved iteratively.
+  if (es.eigenvalues()[1] <= 1e-6 * std::abs(es.eigenvalues()[2])) es.compute(c);
   eigenvalues = es.eigenvalues(); // ascending
   frame = es.eigenvectors();
   // Degenerate: all points on a line (two vanishing eigenvalues) or all identical.
@@ -62,6 +65,11 @@ void store(std::vector<double>& out, size_t i, const Vec& n) {
 }
 
 } // namespace
+
+NeighborGraph normal_neighbourhoods(const PointIndex& index, const std::vector<double>& xyz, size_t k,
+                                    const ProgressFn& progress) {
+  return knn_graph(index, xyz, std::min(k + 1, xyz.size() / 3), progress);
+}
 
 std::vector<double> pca_normals(const std::vector<double>& xyz, const NeighborGraph& graph,
                                 const ProgressFn& progress) {

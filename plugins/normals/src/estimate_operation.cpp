@@ -111,14 +111,15 @@ void estimate_on_points(const Host& host, const SurfaceMesh& in, const EstimateP
                         Estimate& e) {
   if (in.vertex_count() < 3)
     throw PluginError(DELONE_ERROR_BAD_INPUT, "normals.estimate needs at least 3 points");
-  const size_t k = std::min<size_t>(p.k, in.vertex_count());
+  const size_t k = std::min<size_t>(p.k, in.vertex_count() - 1); // neighbours besides the point
   NeighborGraph graph;
   if (method != "poles" || e.orientation == "mst" || e.orientation == "auto") {
     StageTimer t(host, "neighbours");
     // The tree goes once the graph is built (on 5M points, 200 MB the fit needs no more).
     const PointIndex index(in.positions);
-    graph = knn_graph(index, in.positions, k, [&](double f) { host.progress(0.3 * f, "neighbours"); });
-    if (p.radius > 0) limit_to_radius(graph, p.radius, std::min<size_t>(6, k));
+    graph = normal_neighbourhoods(index, in.positions, k,
+                                  [&](double f) { host.progress(0.3 * f, "neighbours"); });
+    if (p.radius > 0) limit_to_radius(graph, p.radius, std::min<size_t>(6, k + 1));
   }
   {
     StageTimer t(host, "estimate");

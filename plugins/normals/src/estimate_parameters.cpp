@@ -19,7 +19,7 @@ const ParameterTable<P>& table() {
       {.key = "k",
        .member = &P::k,
        .title = "Neighbours",
-       .description = "Number of nearest neighbours (the point itself included).",
+       .description = "Number of nearest neighbours besides the point itself (as CGAL counts them).",
        .minimum = 3,
        .maximum = 512},
       {.key = "radius",

@@ -11,7 +11,7 @@ namespace delone::normals {
 
 struct EstimateParameters {
   std::string method = "auto"; // faces for meshes, robust for point sets
-  size_t k = 18;
+  size_t k = 17; // neighbours besides the point: the 18-point neighbourhoods of earlier versions
   double radius = 0;
   int jet_degree = 2;
   int iterations = 3;

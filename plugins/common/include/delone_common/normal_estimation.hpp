@@ -9,6 +9,11 @@
 
 namespace delone {
 
+// The neighbourhoods the estimators fit: each point and its k nearest others (k + 1 points,
+// as CGAL's pca/jet/vcm_estimate_normals count k), at most the whole set.
+NeighborGraph normal_neighbourhoods(const PointIndex& index, const std::vector<double>& xyz, size_t k,
+                                    const ProgressFn& progress = {});
+
 // The normal of the least-squares plane of each neighbourhood: the eigenvector of the
 // smallest eigenvalue of the covariance (Hoppe et al. 1992).
 std::vector<double> pca_normals(const std::vector<double>& xyz, const NeighborGraph& graph,
