@@ -36,8 +36,9 @@ for n in $sizes; do
     "$build/bin/delone_bench_normals_cgal" "$f" pca 18
     "$build/bin/delone_bench_normals_cgal" "$f" jet 18
     if [ "$noise" = "0.001" ]; then
-      # VCM: offset radius of 1 on armadillo (diagonal 229), 18 convolution neighbours.
-      "$build/bin/delone_bench_normals_cgal" "$f" vcm 18 1.0
+      # VCM by radii: offset 3 and convolution 2 average spacings (the overload taking a
+      # neighbour count is broken in CGAL 5.5); 18 neighbours for the MST orientation.
+      "$build/bin/delone_bench_normals_cgal" "$f" vcm 18
     fi
     /usr/bin/python3 "$here/bench/normals_peer_open3d.py" "$f" 18 2>/dev/null | grep peer
   done

@@ -2,9 +2,11 @@
 // mst_orient_normals on an XYZ file with reference normals, timed per stage, with the same
 // error measures as Delone's report (unoriented angle mean and 90th percentile; fraction
 // oriented like the reference; points with a zero reference normal, i.e. outliers, skipped).
-// Usage: delone_bench_normals_cgal POINTS.xyz METHOD(pca|jet|vcm) K [VCM_OFFSET_RADIUS]
+// Usage: delone_bench_normals_cgal POINTS.xyz METHOD(pca|jet|vcm) K [VCM_OFFSET_RADIUS
+// VCM_CONVOLUTION_RADIUS]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/read_points.h>
+#include <CGAL/compute_average_spacing.h>
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/mst_orient_normals.h>
 #include <CGAL/pca_estimate_normals.h>
@@ -25,7 +27,8 @@ using NormalMap = CGAL::Nth_of_tuple_property_map<1, Item>;
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: %s POINTS.xyz pca|jet|vcm K [VCM_OFFSET_RADIUS]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s POINTS.xyz pca|jet|vcm K [VCM_OFFSET_RADIUS VCM_CONVOLUTION_RADIUS]\n",
+                 argv[0]);
     return 2;
   }
   const std::string method = argv[2];
@@ -44,8 +47,17 @@ int main(int argc, char** argv) {
     CGAL::pca_estimate_normals<CGAL::Parallel_if_available_tag>(points, k, params);
   else if (method == "jet")
     CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(points, k, params);
-  else
-    CGAL::vcm_estimate_normals(points, argc > 4 ? std::stod(argv[4]) : 1.0, k, params);
+  else {
+    // The radius overload: CGAL 5.5's overload taking a neighbour count instead of the
+    // convolution radius gives random normals. Radii default to 3 and 2 average spacings (of
+    // the 6 nearest neighbours), as the issue measured.
+    const double spacing = CGAL::compute_average_spacing<CGAL::Parallel_if_available_tag>(points, 6, params);
+    const double offset = argc > 4 ? std::stod(argv[4]) : 3 * spacing;
+    const double convolution = argc > 5 ? std::stod(argv[5]) : 2 * spacing;
+    std::fprintf(stderr, "vcm: average spacing %g, offset radius %g, convolution radius %g\n", spacing,
+                 offset, convolution);
+    CGAL::vcm_estimate_normals(points, offset, convolution, params);
+  }
   const double estimate = std::chrono::duration<double>(clock::now() - t0).count();
   t0 = clock::now();
   const auto unoriented = CGAL::mst_orient_normals(points, k, params);

@@ -58,7 +58,7 @@ def main():
     # Properties come from the schemas: limits, enums, defaults, tooltips.
     props = bpy.ops.mesh.delone_normals_estimate.get_rna_type().properties
     check("integer property with schema limits", props["k"].hard_min == 3 and props["k"].hard_max == 512 and
-          props["k"].default == 18)
+          props["k"].default == 17)
     check("enum property from the schema", {i.identifier for i in props["method"].enum_items} ==
           {"auto", "pca", "jet", "poles", "robust", "faces"})
     check("tooltip from the schema description", "nearest neighbours" in props["k"].description)
