@@ -30,6 +30,9 @@ find_package(CGAL REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(TBB REQUIRED CONFIG)
+# CGAL_LINKED_WITH_TBB for every target that includes CGAL (the concurrent triangulations of
+# the VCM; one setting across translation units, so their CGAL templates agree).
+include(CGAL_TBB_support)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)

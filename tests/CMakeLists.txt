@@ -79,7 +79,7 @@ delone_strict(delone_internal_tests)
 # CGAL's own estimators, as the reference the point-set normals are compared with.
 include(CGAL_Eigen3_support)
 target_link_libraries(delone_internal_tests PRIVATE delone_internal delone_plugin_common delone_remesh_core
-  delone_test_support CGAL::CGAL CGAL::Eigen3_support
+  delone_test_support CGAL::CGAL CGAL::TBB_support CGAL::Eigen3_support
   GTest::gtest_main)
 gtest_discover_tests(delone_internal_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
@@ -95,6 +95,7 @@ add_executable(delone_unit_tests
   unit/common/edge_flips_test.cpp
   unit/common/edge_table_test.cpp
   unit/common/triangle_fans_test.cpp
+  unit/common/convex_cell_test.cpp
   unit/common/voronoi_dual_test.cpp
   unit/common/angle_repair_test.cpp
   unit/common/parameter_table_test.cpp)

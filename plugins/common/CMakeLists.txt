@@ -12,6 +12,8 @@ add_library(delone_plugin_common STATIC
   src/morton_order.cpp
   src/normal_estimation.cpp
   src/voronoi_poles.cpp
+  src/convex_cell.cpp
+  src/voronoi_covariance.cpp
   src/normal_orientation.cpp
   src/vertex_normals.cpp
   src/restricted_delaunay.cpp
@@ -38,7 +40,7 @@ add_library(delone_plugin_common STATIC
 delone_strict(delone_plugin_common)
 target_include_directories(delone_plugin_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(delone_plugin_common PUBLIC delone_headers delone_geometry nlohmann_json::nlohmann_json TBB::tbb Eigen3::Eigen
-  PRIVATE CGAL::CGAL)
+  PRIVATE CGAL::CGAL CGAL::TBB_support)
 
 # OpenSubdiv: Debian's CMake config references a libosdCPU.a it does not ship, so the shared
 # library is found directly.

@@ -92,7 +92,11 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"armadillo", 0, 0, "jet", 18, 11.7, 22.3}, Case{"armadillo", 0, 0, "robust", 18, 12.3, 24},
         Case{"armadillo", 0, 0, "poles", 18, 12.2, 26}, Case{"armadillo", 0.001, 0, "pca", 18, 17.8, 32},
         Case{"armadillo", 0.001, 0, "robust", 18, 19, 34}, Case{"armadillo", 0.005, 0, "robust", 64, 40, 70},
-        Case{"armadillo", 0.001, 0.05, "robust", 18, 19, 34}),
+        Case{"armadillo", 0.001, 0.05, "robust", 18, 19, 34}, Case{"sphere", 0, 0, "vcm", 18, 1.1, 1.85},
+        Case{"sphere", 0.001, 0, "vcm", 18, 3.1, 5.3}, Case{"sphere", 0.005, 0, "vcm", 18, 8.5, 15},
+        Case{"sphere", 0.001, 0.05, "vcm", 18, 2.4, 4.2}, Case{"torus", 0, 0, "vcm", 18, 1.3, 2.3},
+        Case{"torus", 0.001, 0, "vcm", 18, 4.3, 7.5}, Case{"armadillo", 0.001, 0, "vcm", 18, 16, 30},
+        Case{"armadillo", 0.001, 0.05, "vcm", 18, 18, 34}),
     [](const auto& info) {
       std::string n = std::string(info.param.shape) + "_" + info.param.method + "_k" +
                       std::to_string(info.param.k) + "_noise" +
@@ -100,6 +104,60 @@ INSTANTIATE_TEST_SUITE_P(
                       std::to_string(int(info.param.outliers * 100));
       return n;
     });
+
+// method vcm: the radii in average spacings are reported as lengths; the distance to the
+// measure of the 12 nearest gives better normals than the distance to the points at 0.5%
+// noise (22.2 against 24.9 degrees when written); equal points share one cell, so doubling
+// every point changes no normal.
+TEST(PointNormalsVcm, RadiiDistanceToMeasureAndEqualPoints) {
+  const Mesh noisy = points_of(sample("armadillo", 0.005, 0));
+  const auto plain = estimate(noisy, R"({"method": "vcm"})");
+  const auto dtm = estimate(noisy, R"({"method": "vcm", "dtm_k": 12})");
+  EXPECT_NEAR(plain["offset_radius"].get<double>(), 3 * plain["average_spacing"].get<double>(), 1e-12);
+  EXPECT_NEAR(plain["convolution_radius"].get<double>(), 2 * plain["average_spacing"].get<double>(), 1e-12);
+  EXPECT_EQ(plain["failed_cells"], 0);
+  EXPECT_EQ(dtm["failed_cells"], 0);
+  EXPECT_GT(dtm["empty_cells"].get<int>(), 0); // hidden power sites, counted
+  EXPECT_LT(dtm["reference"]["mean_error_degrees"].get<double>(),
+            plain["reference"]["mean_error_degrees"].get<double>() - 1.0);
+
+  const test::PointSample s = sample("sphere", 0.001, 0);
+  test::PointSample twice = s;
+  twice.xyz.insert(twice.xyz.end(), s.xyz.begin(), s.xyz.end());
+  twice.normals.insert(twice.normals.end(), s.normals.begin(), s.normals.end());
+  const std::string params = R"({"method": "vcm", "orientation": "none"})";
+  const Mesh single = points_of(s), pairs = points_of(twice);
+  RunResult once = engine().run("normals.estimate", params, {&single});
+  RunResult doubled = engine().run("normals.estimate", params, {&pairs});
+  ASSERT_EQ(once.status, DELONE_OK) << once.message;
+  ASSERT_EQ(doubled.status, DELONE_OK) << doubled.message;
+  const auto a = once.output.attribute<float>("NORMAL"), b = doubled.output.attribute<float>("NORMAL");
+  ASSERT_EQ(b.size(), 2 * a.size());
+  double worst = 0;
+  for (size_t i = 0; i < a.size(); i += 3)
+    for (size_t copy : {size_t(0), a.size()}) {
+      const double c = a[i] * b[copy + i] + a[i + 1] * b[copy + i + 1] + a[i + 2] * b[copy + i + 2];
+      worst = std::max(worst, 1 - std::abs(c));
+    }
+  EXPECT_LT(worst, 1e-6);
+}
+
+// Points on a line have no normal under the VCM either (their cells are slabs of the ball,
+// with no principal axis), and a set of one repeated point has no spacing to measure in.
+TEST(PointNormalsVcm, DegenerateSetsAreReportedNotInvented) {
+  std::vector<double> line;
+  for (int i = 0; i < 50; ++i)
+    line.insert(line.end(), {double(i), 0, 0});
+  Mesh m;
+  m.set_positions(line);
+  const auto n = estimate(m, R"({"method": "vcm"})");
+  EXPECT_EQ(n["not_estimated"], 50);
+  Mesh same;
+  same.set_positions({1, 2, 3, 1, 2, 3, 1, 2, 3, 1, 2, 3});
+  RunResult r = engine().run("normals.estimate", R"({"method": "vcm"})", {&same});
+  EXPECT_EQ(r.status, DELONE_ERROR_BAD_INPUT);
+  EXPECT_EQ(r.message, "method vcm: every point is at the same place (average spacing 0)");
+}
 
 TEST(PointNormalsRadius, OnlyNeighboursWithinTheRadiusCount) {
   const Mesh m = points_of(sample("sphere", 0.001, 0));
@@ -181,8 +239,9 @@ TEST(PointOrientation, ClearErrorsForImpossibleRequests) {
   const Mesh m = points_of(sample("sphere", 0, 0));
   RunResult r = engine().run("normals.estimate", R"({"method": "faces"})", {&m});
   EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
-  EXPECT_EQ(r.message,
-            "method 'faces' needs a triangle mesh; the input is a point set (use pca, jet, poles or robust)");
+  EXPECT_EQ(
+      r.message,
+      "method 'faces' needs a triangle mesh; the input is a point set (use pca, jet, poles, robust or vcm)");
   r = engine().run("normals.estimate", R"({"orientation": "outward"})", {&m});
   EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(

@@ -1,11 +1,14 @@
 // The point-set normals against CGAL 5.5's on the same points and the same k: the same
 // neighbourhoods (each point and its k nearest others, CGAL's count) give the same fits.
 #include <delone_common/normal_estimation.hpp>
+#include <delone_common/voronoi_covariance.hpp>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/compute_average_spacing.h>
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/pca_estimate_normals.h>
 #include <CGAL/property_map.h>
+#include <CGAL/vcm_estimate_normals.h>
 
 #include <gtest/gtest.h>
 
@@ -78,6 +81,24 @@ TEST(NormalsAgainstCgal, PcaEqualsPcaEstimateNormalsAtEqualK) {
   std::vector<Item> theirs = items(xyz);
   CGAL::pca_estimate_normals<CGAL::Sequential_tag>(theirs, 18, kParams);
   EXPECT_LT(largest_difference(ours, theirs), 1e-4);
+}
+
+// The Voronoi covariance measure: the same cells (CGAL's icosahedron cut by the Delaunay
+// neighbours' bisectors), the same convolution and the same principal axis at the same radii.
+TEST(NormalsAgainstCgal, VcmEqualsVcmEstimateNormalsAtEqualRadii) {
+  const std::vector<double> xyz = noisy_ellipsoid();
+  const PointIndex index(xyz);
+  std::vector<Item> theirs = items(xyz);
+  const double spacing = CGAL::compute_average_spacing<CGAL::Sequential_tag>(theirs, 6, kParams);
+  EXPECT_NEAR(average_spacing(xyz, index, 6), spacing, 1e-12 * spacing);
+  for (const auto& [offset, convolution] : {std::pair{3.0, 2.0}, std::pair{8.0, 0.0}, std::pair{1.5, 4.0}}) {
+    std::vector<Item> cgal = items(xyz);
+    CGAL::vcm_estimate_normals(cgal, offset * spacing, convolution * spacing, kParams);
+    const VcmNormals ours = vcm_normals(xyz, {offset * spacing, convolution * spacing, 0, false});
+    EXPECT_EQ(ours.failed_cells, 0u);
+    EXPECT_LT(largest_difference(ours.normals, cgal), 1e-4)
+        << "offset " << offset << ", convolution " << convolution;
+  }
 }
 
 // The neighbourhoods count the point and k others, and stop at the whole set.

@@ -40,6 +40,14 @@ size_t PointIndex::knn(const double* q, size_t k, uint32_t* indices, double* squ
   return tree_->tree.knnSearch(q, k, indices, squared_distances);
 }
 
+size_t PointIndex::within(const double* q, double radius,
+                          std::vector<std::pair<uint32_t, double>>& found) const {
+  found.clear();
+  nanoflann::SearchParams params;
+  params.sorted = false;
+  return tree_->tree.radiusSearch(q, radius * radius, found, params); // squared, for L2
+}
+
 NeighborGraph knn_graph(const PointIndex& index, const std::vector<double>& xyz, size_t k,
                         const ProgressFn& progress) {
   const size_t n = xyz.size() / 3;

@@ -9,6 +9,7 @@
 #include <delone_common/normal_orientation.hpp>
 #include <delone_common/plugin_host.hpp>
 #include <delone_common/vertex_normals.hpp>
+#include <delone_common/voronoi_covariance.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -104,6 +105,28 @@ void estimate_on_faces(const Host& host, const SurfaceMesh& in, const EstimatePa
   e.summary.components = 0;
 }
 
+// The Voronoi covariance measure at radii in average spacings.
+void estimate_by_vcm(const Host& host, const SurfaceMesh& in, const EstimateParameters& p,
+                     nlohmann::json& report, Estimate& e) {
+  StageTimer t(host, "estimate");
+  VcmOptions o;
+  o.offset_radius = p.vcm_offset;
+  o.convolution_radius = p.vcm_convolution;
+  o.dtm_neighbours = p.dtm_k;
+  o.in_average_spacings = true;
+  VcmNormals v = vcm_normals(in.positions, o, [&](double f) { host.progress(0.7 * f, "vcm"); });
+  if (!(v.average_spacing > 0))
+    throw PluginError(DELONE_ERROR_BAD_INPUT,
+                      "method vcm: every point is at the same place (average spacing 0)");
+  e.normals = std::move(v.normals);
+  report["average_spacing"] = v.average_spacing;
+  report["offset_radius"] = v.offset_radius;
+  report["convolution_radius"] = v.convolution_radius;
+  report["dtm_k"] = p.dtm_k;
+  report["failed_cells"] = v.failed_cells;
+  if (p.dtm_k > 0) report["empty_cells"] = v.hidden_sites;
+}
+
 // The point methods: a fit over each point's k nearest neighbours (pca, jet, robust) or the
 // Voronoi poles, then an orientation over the neighbour graph or towards a viewpoint.
 void estimate_on_points(const Host& host, const SurfaceMesh& in, const EstimateParameters& p,
@@ -112,16 +135,24 @@ void estimate_on_points(const Host& host, const SurfaceMesh& in, const EstimateP
   if (in.vertex_count() < 3)
     throw PluginError(DELONE_ERROR_BAD_INPUT, "normals.estimate needs at least 3 points");
   const size_t k = std::min<size_t>(p.k, in.vertex_count() - 1); // neighbours besides the point
+  // pca, jet and robust fit the k nearest; every method orients over them by the MST.
+  const bool fits_neighbours = method != "poles" && method != "vcm";
+  const bool by_mst = e.orientation == "mst" || e.orientation == "auto" || e.orientation == "outward";
   NeighborGraph graph;
-  if (method != "poles" || e.orientation == "mst" || e.orientation == "auto") {
-    StageTimer t(host, "neighbours");
+  const auto build_graph = [&](const char* stage, double from) {
+    StageTimer t(host, stage);
     // The tree goes once the graph is built (on 5M points, 200 MB the fit needs no more).
     const PointIndex index(in.positions);
     graph = normal_neighbourhoods(index, in.positions, k,
-                                  [&](double f) { host.progress(0.3 * f, "neighbours"); });
+                                  [&](double f) { host.progress(from + 0.3 * f, stage); });
+  };
+  if (fits_neighbours) {
+    build_graph("neighbours", 0);
     if (p.radius > 0) limit_to_radius(graph, p.radius, std::min<size_t>(6, k + 1));
   }
-  {
+  if (method == "vcm") {
+    estimate_by_vcm(host, in, p, report, e);
+  } else {
     StageTimer t(host, "estimate");
     auto prog = [&](double f) { host.progress(0.3 + 0.4 * f, method.c_str()); };
     if (method == "pca")
@@ -133,7 +164,9 @@ void estimate_on_points(const Host& host, const SurfaceMesh& in, const EstimateP
     else
       e.normals = robust_normals(in.positions, graph, p.iterations, prog);
   }
-  report["k"] = k;
+  // The orientation's own graph, when the estimate did not need one.
+  if (!fits_neighbours && by_mst) build_graph("orient", 0.7);
+  report["k"] = k; // the fit's neighbours, or the orientation graph's for vcm and poles
   if (p.radius > 0) report["radius"] = params.at("radius");
   if (method == "jet") report["jet_degree"] = p.jet_degree;
   if (method == "robust") report["iterations"] = p.iterations;
@@ -181,9 +214,8 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     std::string method = p.method;
     if (method == "auto") method = is_mesh ? "faces" : "robust";
     if (method == "faces" && !is_mesh)
-      throw PluginError(
-          DELONE_ERROR_INVALID_ARGUMENT,
-          "method 'faces' needs a triangle mesh; the input is a point set (use pca, jet, poles or robust)");
+      throw PluginError(DELONE_ERROR_INVALID_ARGUMENT, "method 'faces' needs a triangle mesh; the input is a "
+                                                       "point set (use pca, jet, poles, robust or vcm)");
     const bool auto_orientation = p.orientation == "auto";
     const std::vector<float> reference =
         host.read_float_attribute(inputs[0], p.reference.c_str(), DELONE_DOMAIN_VERTEX, 3);

@@ -13,9 +13,9 @@ const ParameterTable<P>& table() {
        .member = &P::method,
        .title = "Method",
        .description =
-           "pca, jet, poles or robust for points and vertices; faces from a mesh's triangles; auto: "
-           "faces for meshes, robust for point sets.",
-       .choices = "auto|pca|jet|poles|robust|faces"},
+           "pca, jet, poles, robust or vcm for points and vertices; faces from a mesh's triangles; "
+           "auto: faces for meshes, robust for point sets.",
+       .choices = "auto|pca|jet|poles|robust|vcm|faces"},
       {.key = "k",
        .member = &P::k,
        .title = "Neighbours",
@@ -42,6 +42,29 @@ const ParameterTable<P>& table() {
        .minimum = 0,
        .maximum = 20,
        .advanced = true},
+      {.key = "vcm_offset",
+       .member = &P::vcm_offset,
+       .title = "VCM offset radius (spacings)",
+       .description =
+           "method vcm: the ball each Voronoi cell is cut to, in average spacings (to the 6 nearest, "
+           "as CGAL measures them); about the smallest feature size.",
+       .minimum = 0.1,
+       .maximum = 100},
+      {.key = "vcm_convolution",
+       .member = &P::vcm_convolution,
+       .title = "VCM convolution radius (spacings)",
+       .description =
+           "method vcm: the cells of the points this close are summed, in average spacings; about the "
+           "noise's amplitude; 0 keeps each point's own cell.",
+       .minimum = 0,
+       .maximum = 100},
+      {.key = "dtm_k",
+       .member = &P::dtm_k,
+       .title = "VCM distance-to-measure neighbours",
+       .description = "method vcm: above 0, cells of the distance to the measure of this many nearest points "
+                      "(robust to noise); 0, the points' cells (as CGAL's vcm_estimate_normals).",
+       .minimum = 0,
+       .maximum = 512},
       {.key = "orientation",
        .member = &P::orientation,
        .title = "Orientation",

@@ -15,6 +15,9 @@ struct EstimateParameters {
   double radius = 0;
   int jet_degree = 2;
   int iterations = 3;
+  double vcm_offset = 3;      // average spacings
+  double vcm_convolution = 2; // average spacings
+  size_t dtm_k = 0;
   std::string orientation = "auto"; // outward for closed meshes, the winding for open ones, mst for points
   std::vector<double> viewpoint = {0, 0, 0};
   std::string weighting = "angle";

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace delone {
@@ -20,6 +21,9 @@ public:
   size_t size() const;
   // The k nearest points to q (q itself first when it is a point of the set), nearest first.
   size_t knn(const double* q, size_t k, uint32_t* indices, double* squared_distances) const;
+  // The points closer than `radius` to q, in no order: (index, squared
+  // distance) pairs; returns their count.
+  size_t within(const double* q, double radius, std::vector<std::pair<uint32_t, double>>& found) const;
 
 private:
   struct Tree;
