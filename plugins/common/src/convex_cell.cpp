@@ -105,6 +105,14 @@ bool ConvexCell::clip(const Vec& normal, double offset) {
     failed_ = true;
     return true;
   }
+  // Each new corner is where the cut crosses the edge from a removed corner to a kept one:
+  // on that edge, which the three planes' intersection would only be up to rounding.
+  for (Boundary& b : boundary_) {
+    const Vec& out = triangles_[b.removed].x;
+    const Vec edge = triangles_[b.kept].x - out;
+    const double along = normal.dot(edge);
+    b.x = along < 0 ? Vec(out + std::clamp((offset - normal.dot(out)) / along, 0.0, 1.0) * edge) : out;
+  }
   const uint16_t added = uint16_t(planes_.size());
   planes_.emplace_back(normal[0], normal[1], normal[2], offset);
   // The fan around the new plane, one corner per boundary edge (a, b): (a, b, new), linked to
@@ -126,7 +134,7 @@ bool ConvexCell::clip(const Vec& normal, double offset) {
     v.planes = {b.a, b.b, added};
     v.next = {b.kept, slots_[(k + 1) % m], slots_[(k + m - 1) % m]};
     v.twin = {b.kept_edge, 2, 1};
-    v.x = corner(v.planes);
+    v.x = b.x;
     triangles_[b.kept].next[b.kept_edge] = t;
     triangles_[b.kept].twin[b.kept_edge] = 0;
     removed_[t] = 0;
@@ -160,7 +168,7 @@ bool ConvexCell::trace_boundary(size_t count) {
     const uint16_t a = v.planes[e], b = v.planes[(e + 1) % 3];
     if (plane_mark_[a] == generation_) return false; // the cycle passes a plane twice
     plane_mark_[a] = generation_;
-    boundary_.push_back({a, b, v.next[e], v.twin[e]});
+    boundary_.push_back({a, b, v.next[e], v.twin[e], t, Vec::Zero()});
     if (b == first) break;
     // Turn about b: the edge of t leaving b, then across it while the corner there is removed.
     int f = (e + 1) % 3;

@@ -46,6 +46,8 @@ private:
   struct Boundary {
     uint16_t a, b, kept; // a boundary edge (a, b) and the kept corner across it
     uint8_t kept_edge;   // that corner's edge (b, a)
+    uint16_t removed;    // the removed corner on the edge
+    Eigen::Vector3d x;   // where the cut crosses the edge
   };
   Eigen::Vector3d corner(const std::array<uint16_t, 3>& t) const;
   static int slot_of(const Vertex& v, uint16_t a, uint16_t b);
