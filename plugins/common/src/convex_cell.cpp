@@ -49,23 +49,35 @@ void ConvexCell::reset_to_box(const Vec& centre, double half) {
       n[axis] = side;
       planes_.emplace_back(n[0], n[1], n[2], half + n.dot(centre));
     }
-  // A corner is the triangle of its three planes, turned counter-clockwise seen from outside.
-  triangles_.clear();
-  for (int x = 0; x < 2; ++x)
-    for (int y = 0; y < 2; ++y)
-      for (int z = 0; z < 2; ++z) {
-        std::array<uint16_t, 3> t = {uint16_t(x), uint16_t(2 + y), uint16_t(4 + z)};
-        const Vec a = planes_[t[0]].head<3>(), b = planes_[t[1]].head<3>(), c = planes_[t[2]].head<3>();
-        if ((b - a).cross(c - a).dot(a + b + c) < 0) std::swap(t[1], t[2]);
-        triangles_.push_back({t, {}, {}, corner(t)});
-      }
-  // Each edge's twin: the corner holding the same two planes the other way round.
+  // The cube's corners, linked once: every cell starts from them.
+  static const std::vector<Vertex> cube = [] {
+    const auto normal = [](uint16_t plane) {
+      Vec n = Vec::Zero();
+      n[plane / 2] = plane % 2 ? -1.0 : 1.0;
+      return n;
+    };
+    std::vector<Vertex> corners;
+    // A corner is the triangle of its three planes, turned counter-clockwise seen from outside.
+    for (int x = 0; x < 2; ++x)
+      for (int y = 0; y < 2; ++y)
+        for (int z = 0; z < 2; ++z) {
+          std::array<uint16_t, 3> t = {uint16_t(x), uint16_t(2 + y), uint16_t(4 + z)};
+          const Vec a = normal(t[0]), b = normal(t[1]), c = normal(t[2]);
+          if ((b - a).cross(c - a).dot(a + b + c) < 0) std::swap(t[1], t[2]);
+          corners.push_back({t, {}, {}, Vec::Zero()});
+        }
+    // Each edge's twin: the corner holding the same two planes the other way round.
+    for (Vertex& v : corners)
+      for (int e = 0; e < 3; ++e)
+        for (uint16_t u = 0; u < corners.size(); ++u) {
+          const int back = slot_of(corners[u], v.planes[(e + 1) % 3], v.planes[e]);
+          if (back < 3) v.next[e] = u, v.twin[e] = uint8_t(back);
+        }
+    return corners;
+  }();
+  triangles_ = cube;
   for (Vertex& v : triangles_)
-    for (int e = 0; e < 3; ++e)
-      for (uint16_t u = 0; u < triangles_.size(); ++u) {
-        const int back = slot_of(triangles_[u], v.planes[(e + 1) % 3], v.planes[e]);
-        if (back < 3) v.next[e] = u, v.twin[e] = uint8_t(back);
-      }
+    v.x = corner(v.planes);
   empty_ = !(half > 0);
   failed_ = false;
   scale_ = half + centre.norm();

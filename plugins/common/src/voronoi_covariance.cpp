@@ -246,7 +246,7 @@ CellCovariances measure_cells(Triangulation& t, const Sites& s, double offset, c
     WalkMarks marks;
   };
   tbb::enumerable_thread_specific<Scratch> scratches;
-  parallel_for_polled(s.centre.size(), 256, progress, 0.5, [&](const tbb::blocked_range<size_t>& r) {
+  parallel_for_polled(s.centre.size(), 2048, progress, 0.5, [&](const tbb::blocked_range<size_t>& r) {
     Scratch& local = scratches.local();
     CellScratch& scratch = local.cell;
     for (size_t o = r.begin(); o != r.end(); ++o) {
