@@ -10,6 +10,13 @@ namespace {
 
 const char* kTypes[] = {"integer", "number", "boolean", "string", "array"};
 
+// A schema's "type": a plugin's schema is untrusted, and json::value() throws a type_error
+// (not a refusal) on a type that is not a string.
+std::string type_of(const nlohmann::json& schema) {
+  const auto t = schema.find("type");
+  return t != schema.end() && t->is_string() ? t->get<std::string>() : std::string();
+}
+
 std::string describe(const nlohmann::json& v) {
   if (v.is_string()) return "the string " + v.dump();
   if (v.is_boolean()) return std::string("the boolean ") + (v.get<bool>() ? "true" : "false");
@@ -45,7 +52,7 @@ bool type_matches(const std::string& type, const nlohmann::json& v) {
 void check_value(const std::string& key, const nlohmann::json& prop, const nlohmann::json& v,
                  const std::string& op_id) {
   const std::string where = "parameter '" + key + "' of '" + op_id + "'";
-  const std::string type = prop.value("type", "");
+  const std::string type = type_of(prop);
   if (!type_matches(type, v))
     fail(DELONE_ERROR_INVALID_ARGUMENT, where + ": expected " +
                                             (type == "integer" ? "an integer"
@@ -97,7 +104,7 @@ void check_property(const std::string& key, const nlohmann::json& prop, const st
   };
   if (!prop.is_object()) bad("is not an object");
   const auto type_it = prop.find("type");
-  const std::string type = type_it != prop.end() && type_it->is_string() ? type_it->get<std::string>() : "";
+  const std::string type = type_of(prop);
   bool known = false;
   for (const char* t : kTypes)
     known |= (type == t);
@@ -116,7 +123,7 @@ void check_property(const std::string& key, const nlohmann::json& prop, const st
 } // namespace
 
 void check_schema(const nlohmann::json& schema, const std::string& op_id) {
-  if (!schema.is_object() || schema.value("type", "") != "object")
+  if (!schema.is_object() || type_of(schema) != "object")
     fail(DELONE_ERROR_INVALID_ARGUMENT, "schema of '" + op_id + "' is not an object schema");
   if (const auto r = schema.find("required");
       r != schema.end() &&
@@ -155,7 +162,7 @@ nlohmann::json validate_params(const nlohmann::json& schema, const nlohmann::jso
     }
     check_value(key, props[key], value, op_id);
     // Integers given as 3.0 are stored as integers so plugins can read them as such.
-    if (props[key].value("type", "") == "integer" && value.is_number_float())
+    if (type_of(props[key]) == "integer" && value.is_number_float())
       out[key] = static_cast<int64_t>(value.get<double>());
     else
       out[key] = value;

@@ -34,18 +34,26 @@ TEST(ParameterSchema, KeywordsOfTheWrongTypeAreRefusedByName) {
             "schema of 't.op': property 'k' has an enum that is not a list");
   EXPECT_EQ(schema_error(R"({"type": "object", "required": [1], "properties": {}})"),
             "schema of 't.op': required is not a list of names");
-  EXPECT_EQ(schema_error(R"({"type": "object", "properties": {"k": {"type": "integer", "default": 3}}})"), "");
+  EXPECT_EQ(schema_error(R"({"type": "object", "properties": {"k": {"type": "integer", "default": 3}}})"),
+            "");
+  // The schema's own type a number (fuzz_parameters, 2026-12-22): refused, not a type_error.
+  EXPECT_EQ(schema_error(R"({"type": 4444444444444444444444, "title": "x"})"),
+            "schema of 't.op' is not an object schema");
+  EXPECT_EQ(schema_error(R"({"type": ["object"]})"), "schema of 't.op' is not an object schema");
 }
 
 TEST(ParameterSchema, AnOptionalKeyWithoutADefaultIsRefused) {
   EXPECT_EQ(schema_error(R"({"type": "object", "properties": {"k": {"type": "number", "minimum": 0}}})"),
             "schema of 't.op': optional parameter 'k' has no default (give it one, or list it in required)");
-  EXPECT_EQ(schema_error(R"({"type": "object", "required": ["k"], "properties": {"k": {"type": "number"}}})"), "");
-  EXPECT_EQ(schema_error(R"({"type": "object", "properties": {"k": {"type": "boolean", "default": false}}})"), "");
+  EXPECT_EQ(schema_error(R"({"type": "object", "required": ["k"], "properties": {"k": {"type": "number"}}})"),
+            "");
+  EXPECT_EQ(schema_error(R"({"type": "object", "properties": {"k": {"type": "boolean", "default": false}}})"),
+            "");
 }
 
 TEST(ParameterSchema, AnIntegerBeyondInt64IsRefused) {
-  const auto schema = nlohmann::json::parse(R"({"type": "object", "properties": {"n": {"type": "integer"}}})");
+  const auto schema =
+      nlohmann::json::parse(R"({"type": "object", "properties": {"n": {"type": "integer"}}})");
   try {
     delone::validate_params(schema, nlohmann::json::parse(R"({"n": 1e300})"), "t.op");
     FAIL() << "accepted";

@@ -17,6 +17,7 @@
 #include <atomic>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <numeric>
 
@@ -268,11 +269,14 @@ CellCovariances measure_cells(Triangulation& t, const Sites& s, double offset, c
 }
 
 // The bounding box the concurrent triangulation's locks are laid over.
+// Padded, so that a flat or collinear set does not give the grid a zero extent to divide by.
 CGAL::Bbox_3 bounding_box(const Sites& s) {
-  CGAL::Bbox_3 box;
+  Vec lo = Vec::Constant(std::numeric_limits<double>::max()), hi = -lo;
   for (const Vec& c : s.centre)
-    box += CGAL::Bbox_3(c[0], c[1], c[2], c[0], c[1], c[2]);
-  return box;
+    lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+  if (s.centre.empty()) lo = hi = Vec::Zero();
+  const double pad = 1e-3 * (hi - lo).maxCoeff() + 1e-9 * std::max(lo.cwiseAbs().maxCoeff(), 1.0);
+  return CGAL::Bbox_3(lo[0] - pad, lo[1] - pad, lo[2] - pad, hi[0] + pad, hi[1] + pad, hi[2] + pad);
 }
 
 // The Voronoi cells of the sites, from CGAL's Delaunay triangulation built concurrently.
