@@ -15,12 +15,15 @@ mesh="$build/testdata/data/meshes/armadillo.off"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 delone_run() { # file method k [more --set] -> JSON line with the engine's stage timings (I/O excluded)
-  "$build/bin/delone" run normals.estimate -i "$1" -o "$tmp/out.xyz" --set method="$2" --set k="$3" "${@:4}" \
+  # method "default" sets nothing: the defaults (adaptive neighbourhoods) as a user gets them.
+  local set=(--set method="$2" --set k="$3")
+  [ "$2" = default ] && set=()
+  "$build/bin/delone" run normals.estimate -i "$1" -o "$tmp/out.xyz" "${set[@]}" "${@:4}" \
     --report "$tmp/r.json" --progress none
   /usr/bin/python3 - "$tmp/r.json" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1])); n = r["normals"]; t = r["timings"]; ref = n["reference"]
-print(json.dumps({"peer": "Delone " + n["method"], "points": n["points"], "k": n["k"],
+print(json.dumps({"peer": "Delone " + n["method"], "points": n["points"], "k": n.get("adaptive", {}).get("k", n["k"]),
   "estimate_s": round(t.get("neighbours", 0) + t["estimate"], 3), "orient_s": round(t["orient"], 3),
   "unoriented": n["unoriented"], "mean_error_degrees": round(ref["mean_error_degrees"], 2),
   "p90_error_degrees": round(ref["p90_error_degrees"], 2), "oriented_like_reference": round(ref["oriented_like_reference"], 4)}))
@@ -35,6 +38,7 @@ for n in $sizes; do
     f="$tmp/armadillo_${n}_${noise}_${outliers}.xyz"
     "$build/bin/delone_bench_make_points" "$mesh" "$n" "$noise" "$outliers" "$f" >/dev/null
     echo "# armadillo, $n points, noise $noise of the diagonal, outliers $outliers"
+    delone_run "$f" default 0 | sed 's/"Delone adaptive"/"Delone default (adaptive)"/'
     delone_run "$f" pca 18
     delone_run "$f" jet 18
     delone_run "$f" robust 18

@@ -96,6 +96,7 @@ add_executable(delone_unit_tests
   unit/common/edge_table_test.cpp
   unit/common/triangle_fans_test.cpp
   unit/common/convex_cell_test.cpp
+  unit/common/normal_scale_test.cpp
   unit/common/voronoi_dual_test.cpp
   unit/common/angle_repair_test.cpp
   unit/common/parameter_table_test.cpp)

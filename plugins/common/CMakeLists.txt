@@ -11,6 +11,7 @@ add_library(delone_plugin_common STATIC
   src/point_neighbors.cpp
   src/morton_order.cpp
   src/normal_estimation.cpp
+  src/normal_scale.cpp
   src/voronoi_poles.cpp
   src/convex_cell.cpp
   src/voronoi_covariance.cpp

@@ -60,7 +60,7 @@ def main():
     check("integer property with schema limits", props["k"].hard_min == 3 and props["k"].hard_max == 512 and
           props["k"].default == 17)
     check("enum property from the schema", {i.identifier for i in props["method"].enum_items} ==
-          {"auto", "pca", "jet", "poles", "robust", "vcm", "faces"})
+          {"auto", "pca", "jet", "poles", "robust", "vcm", "faces", "adaptive"})
     check("tooltip from the schema description", "nearest neighbours" in props["k"].description)
     check("vector property from an array schema", props["viewpoint"].array_length == 3)
 

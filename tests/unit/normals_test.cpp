@@ -62,7 +62,9 @@ class PointNormals : public ::testing::TestWithParam<Case> {};
 TEST_P(PointNormals, AngularErrorAndOrientation) {
   const Case c = GetParam();
   const Mesh m = points_of(sample(c.shape, c.noise, c.outliers));
-  const auto n = estimate(m, nlohmann::json{{"method", c.method}, {"k", c.k}}.dump());
+  nlohmann::json params = {{"method", c.method}};
+  if (c.k > 0) params["k"] = c.k; // adaptive chooses its own
+  const auto n = estimate(m, params.dump());
   const auto ref = n["reference"];
   EXPECT_LE(ref["mean_error_degrees"].get<double>(), c.max_mean);
   EXPECT_LE(ref["p90_error_degrees"].get<double>(), c.max_p90);
@@ -96,7 +98,14 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"sphere", 0.001, 0, "vcm", 18, 3.1, 5.3}, Case{"sphere", 0.005, 0, "vcm", 18, 8.5, 15},
         Case{"sphere", 0.001, 0.05, "vcm", 18, 2.4, 4.2}, Case{"torus", 0, 0, "vcm", 18, 1.3, 2.3},
         Case{"torus", 0.001, 0, "vcm", 18, 4.3, 7.5}, Case{"armadillo", 0.001, 0, "vcm", 18, 16, 30},
-        Case{"armadillo", 0.001, 0.05, "vcm", 18, 18, 34}),
+        Case{"armadillo", 0.001, 0.05, "vcm", 18, 18, 34}, Case{"sphere", 0, 0, "adaptive", 0, 0.76, 1.4},
+        Case{"sphere", 0.001, 0, "adaptive", 0, 1.25, 2.2}, Case{"sphere", 0.005, 0, "adaptive", 0, 4.5, 7.7},
+        Case{"sphere", 0.001, 0.05, "adaptive", 0, 1.7, 2.9}, Case{"torus", 0, 0, "adaptive", 0, 1.5, 2.8},
+        Case{"torus", 0.001, 0, "adaptive", 0, 3.3, 5.7}, Case{"torus", 0.005, 0, "adaptive", 0, 8.9, 15.6},
+        Case{"armadillo", 0, 0, "adaptive", 0, 10.2, 20.5},
+        Case{"armadillo", 0.001, 0, "adaptive", 0, 15.8, 29.4},
+        Case{"armadillo", 0.005, 0, "adaptive", 0, 30, 56.5},
+        Case{"armadillo", 0.001, 0.05, "adaptive", 0, 16, 29.8}),
     [](const auto& info) {
       std::string n = std::string(info.param.shape) + "_" + info.param.method + "_k" +
                       std::to_string(info.param.k) + "_noise" +
@@ -140,6 +149,65 @@ TEST(PointNormalsVcm, RadiiDistanceToMeasureAndEqualPoints) {
       worst = std::max(worst, 1 - std::abs(c));
     }
   EXPECT_LT(worst, 1e-6);
+}
+
+// The default for point sets chooses its neighbourhood: as accurate as the best of the fixed
+// k = 6, 10, 25, 64 (within 7%: the bench's 52 cases are within 6%), more neighbours as the
+// noise grows, and at least as accurate as the VCM at CGAL's radii on noisy points (which
+// Delone's vcm equals: NormalsAgainstCgal.VcmEqualsVcmEstimateNormalsAtEqualRadii).
+TEST(PointNormalsAdaptive, AsAccurateAsTheBestFixedKAndTheVcm) {
+  size_t previous_k = 0;
+  for (const double noise : {0.0, 0.001, 0.005}) {
+    SCOPED_TRACE(noise);
+    const Mesh m = points_of(sample("armadillo", noise, 0));
+    const auto a = estimate(m, "{}");
+    EXPECT_EQ(a["method"], "adaptive");
+    const size_t k = a["adaptive"]["k"];
+    EXPECT_EQ(a["k"], k);
+    EXPECT_GT(k, previous_k);
+    previous_k = k;
+    EXPECT_EQ(a["adaptive"]["max_k"], 64);
+    EXPECT_EQ(a["adaptive"]["measured"], true);
+    EXPECT_EQ(a["not_estimated"], 0);
+    const double error = a["reference"]["mean_error_degrees"];
+    double best = 180;
+    for (const int fixed : {6, 10, 25, 64}) {
+      const auto f = estimate(m, nlohmann::json{{"method", "pca"}, {"k", fixed}}.dump());
+      best = std::min(best, f["reference"]["mean_error_degrees"].get<double>());
+    }
+    EXPECT_LE(error, 1.07 * best);
+    if (noise > 0) {
+      const auto v = estimate(m, R"({"method": "vcm"})");
+      EXPECT_LE(error, v["reference"]["mean_error_degrees"].get<double>());
+      // The noise measured across the surface: 0.1% and 0.5% of the diagonal (229) are 0.23
+      // and 1.15; a 64-point patch underestimates the larger (its radius is about 2 noises).
+      const double truth = noise * 229.0, measured = a["adaptive"]["noise"];
+      EXPECT_GT(measured, (noise < 0.005 ? 0.7 : 0.4) * truth);
+      EXPECT_LT(measured, 1.2 * truth);
+    }
+  }
+}
+
+// The neighbourhood is bounded by max_k, and sets too small to measure get the smallest.
+TEST(PointNormalsAdaptive, BoundedAndSmallSets) {
+  const Mesh noisy = points_of(sample("sphere", 0.005, 0));
+  const auto capped = estimate(noisy, R"({"max_k": 20})");
+  EXPECT_EQ(capped["adaptive"]["k"], 20);
+  EXPECT_EQ(capped["adaptive"]["max_k"], 20);
+  std::vector<double> few;
+  for (int i = 0; i < 100; ++i)
+    few.insert(few.end(), {std::cos(0.3 * i) * (1 + 0.01 * i), std::sin(0.3 * i), 0.02 * i});
+  Mesh m;
+  m.set_positions(few);
+  const auto small = estimate(m, "{}");
+  EXPECT_EQ(small["adaptive"]["measured"], false);
+  EXPECT_EQ(small["adaptive"]["k"], 6);
+  EXPECT_FALSE(small["adaptive"].contains("noise"));
+  Mesh four;
+  four.set_positions({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0.1});
+  const auto tiny = estimate(four, "{}");
+  EXPECT_EQ(tiny["adaptive"]["k"], 3);
+  EXPECT_EQ(tiny["not_estimated"], 0);
 }
 
 // Points on a line have no normal under the VCM either (their cells are slabs of the ball,
@@ -239,9 +307,9 @@ TEST(PointOrientation, ClearErrorsForImpossibleRequests) {
   const Mesh m = points_of(sample("sphere", 0, 0));
   RunResult r = engine().run("normals.estimate", R"({"method": "faces"})", {&m});
   EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
-  EXPECT_EQ(
-      r.message,
-      "method 'faces' needs a triangle mesh; the input is a point set (use pca, jet, poles, robust or vcm)");
+  EXPECT_EQ(r.message, "method 'faces' needs a triangle mesh; the input is a point set (use adaptive, pca, "
+                       "jet, poles, robust or "
+                       "vcm)");
   r = engine().run("normals.estimate", R"({"orientation": "outward"})", {&m});
   EXPECT_EQ(r.status, DELONE_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(

@@ -7,6 +7,7 @@
 #include <delone_common/mesh_topology.hpp>
 #include <delone_common/normal_estimation.hpp>
 #include <delone_common/normal_orientation.hpp>
+#include <delone_common/normal_scale.hpp>
 #include <delone_common/plugin_host.hpp>
 #include <delone_common/vertex_normals.hpp>
 #include <delone_common/voronoi_covariance.hpp>
@@ -127,6 +128,30 @@ void estimate_by_vcm(const Host& host, const SurfaceMesh& in, const EstimatePara
   if (p.dtm_k > 0) report["empty_cells"] = v.hidden_sites;
 }
 
+// Method adaptive: the neighbours each PCA fit uses, from the noise, spacing and curvature
+// measured on the points, at most max_k (automatic: 64 up to 250k points, falling as
+// 1 / sqrt(n) to 32 at a million, where a 64-point query alone costs 4 s on 2 cores).
+size_t choose_scale(const std::vector<double>& xyz, const PointIndex& index, const EstimateParameters& p,
+                    nlohmann::json& report) {
+  const size_t n = xyz.size() / 3;
+  NormalScaleOptions o;
+  o.max_k = p.max_k > 0 ? p.max_k
+                        : size_t(std::clamp(std::round(64 * std::sqrt(250000.0 / double(n))), 32.0, 64.0));
+  o.min_k = std::min(o.min_k, o.max_k);
+  const NormalScale s = choose_normal_scale(index, xyz, o);
+  nlohmann::json a = {{"k", s.k}, {"max_k", o.max_k}, {"measured", s.measured}};
+  if (s.measured) {
+    a["noise"] = s.noise;
+    a["spacing"] = s.spacing;
+    a["noise_ratio"] = s.noise_ratio;
+    a["curvature_ratio"] =
+        std::isfinite(s.curvature_ratio) ? nlohmann::json(s.curvature_ratio) : nlohmann::json();
+    a["probes"] = s.probes;
+  }
+  report["adaptive"] = a;
+  return s.k;
+}
+
 // The point methods: a fit over each point's k nearest neighbours (pca, jet, robust) or the
 // Voronoi poles, then an orientation over the neighbour graph or towards a viewpoint.
 void estimate_on_points(const Host& host, const SurfaceMesh& in, const EstimateParameters& p,
@@ -134,8 +159,8 @@ void estimate_on_points(const Host& host, const SurfaceMesh& in, const EstimateP
                         Estimate& e) {
   if (in.vertex_count() < 3)
     throw PluginError(DELONE_ERROR_BAD_INPUT, "normals.estimate needs at least 3 points");
-  const size_t k = std::min<size_t>(p.k, in.vertex_count() - 1); // neighbours besides the point
-  // pca, jet and robust fit the k nearest; every method orients over them by the MST.
+  size_t k = std::min<size_t>(p.k, in.vertex_count() - 1); // neighbours besides the point
+  // pca, jet, robust and adaptive fit the k nearest; every method orients over them by the MST.
   const bool fits_neighbours = method != "poles" && method != "vcm";
   const bool by_mst = e.orientation == "mst" || e.orientation == "auto" || e.orientation == "outward";
   NeighborGraph graph;
@@ -143,8 +168,12 @@ void estimate_on_points(const Host& host, const SurfaceMesh& in, const EstimateP
     StageTimer t(host, stage);
     // The tree goes once the graph is built (on 5M points, 200 MB the fit needs no more).
     const PointIndex index(in.positions);
-    graph = normal_neighbourhoods(index, in.positions, k,
+    if (method == "adaptive") k = choose_scale(in.positions, index, p, report);
+    // A fit over fewer than 17 neighbours still orients over 17 (the MST needs the links).
+    const size_t linked = method == "adaptive" ? std::min(std::max<size_t>(k, 17), in.vertex_count() - 1) : k;
+    graph = normal_neighbourhoods(index, in.positions, linked,
                                   [&](double f) { host.progress(from + 0.3 * f, stage); });
+    if (linked > k) graph.counts.assign(in.vertex_count(), uint32_t(k + 1));
   };
   if (fits_neighbours) {
     build_graph("neighbours", 0);
@@ -155,7 +184,7 @@ void estimate_on_points(const Host& host, const SurfaceMesh& in, const EstimateP
   } else {
     StageTimer t(host, "estimate");
     auto prog = [&](double f) { host.progress(0.3 + 0.4 * f, method.c_str()); };
-    if (method == "pca")
+    if (method == "pca" || method == "adaptive")
       e.normals = pca_normals(in.positions, graph, prog);
     else if (method == "jet")
       e.normals = jet_normals(in.positions, graph, p.jet_degree, prog);
@@ -166,6 +195,7 @@ void estimate_on_points(const Host& host, const SurfaceMesh& in, const EstimateP
   }
   // The orientation's own graph, when the estimate did not need one.
   if (!fits_neighbours && by_mst) build_graph("orient", 0.7);
+  if (method == "adaptive") graph.counts.clear();
   report["k"] = k; // the fit's neighbours, or the orientation graph's for vcm and poles
   if (p.radius > 0) report["radius"] = params.at("radius");
   if (method == "jet") report["jet_degree"] = p.jet_degree;
@@ -212,10 +242,11 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
     const SurfaceMesh in = host.read(inputs[0]);
     const bool is_mesh = !in.triangles.empty();
     std::string method = p.method;
-    if (method == "auto") method = is_mesh ? "faces" : "robust";
+    if (method == "auto") method = is_mesh ? "faces" : "adaptive";
     if (method == "faces" && !is_mesh)
-      throw PluginError(DELONE_ERROR_INVALID_ARGUMENT, "method 'faces' needs a triangle mesh; the input is a "
-                                                       "point set (use pca, jet, poles, robust or vcm)");
+      throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
+                        "method 'faces' needs a triangle mesh; the input is a "
+                        "point set (use adaptive, pca, jet, poles, robust or vcm)");
     const bool auto_orientation = p.orientation == "auto";
     const std::vector<float> reference =
         host.read_float_attribute(inputs[0], p.reference.c_str(), DELONE_DOMAIN_VERTEX, 3);

@@ -13,15 +13,25 @@ const ParameterTable<P>& table() {
        .member = &P::method,
        .title = "Method",
        .description =
-           "pca, jet, poles, robust or vcm for points and vertices; faces from a mesh's triangles; "
-           "auto: faces for meshes, robust for point sets.",
-       .choices = "auto|pca|jet|poles|robust|vcm|faces"},
+           "adaptive, pca, jet, poles, robust or vcm for points and vertices; faces from a mesh's "
+           "triangles; auto: faces for meshes, adaptive for point sets. adaptive is PCA over a "
+           "neighbourhood it chooses from the points' noise, spacing and curvature (k is not used).",
+       // New choices go last: MeshLab scripts store an enum as its index.
+       .choices = "auto|pca|jet|poles|robust|vcm|faces|adaptive"},
       {.key = "k",
        .member = &P::k,
        .title = "Neighbours",
        .description = "Number of nearest neighbours besides the point itself (as CGAL counts them).",
        .minimum = 3,
        .maximum = 512},
+      {.key = "max_k",
+       .member = &P::max_k,
+       .title = "Largest neighbourhood",
+       .description = "method adaptive: the most neighbours it may choose; 0: 64 up to 250k points, "
+                      "falling to 32 at a million (where larger queries cost more than the fit gains).",
+       .minimum = 0,
+       .maximum = 512,
+       .advanced = true},
       {.key = "radius",
        .member = &P::radius,
        .title = "Radius",

@@ -10,8 +10,9 @@
 namespace delone::normals {
 
 struct EstimateParameters {
-  std::string method = "auto"; // faces for meshes, robust for point sets
-  size_t k = 17; // neighbours besides the point: the 18-point neighbourhoods of earlier versions
+  std::string method = "auto"; // faces for meshes, adaptive for point sets
+  size_t k = 17;    // neighbours besides the point: the 18-point neighbourhoods of earlier versions
+  size_t max_k = 0; // method adaptive; 0: automatic
   double radius = 0;
   int jet_degree = 2;
   int iterations = 3;
