@@ -101,10 +101,10 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"armadillo", 0.001, 0.05, "vcm", 18, 18, 34}, Case{"sphere", 0, 0, "adaptive", 0, 0.76, 1.4},
         Case{"sphere", 0.001, 0, "adaptive", 0, 1.25, 2.2}, Case{"sphere", 0.005, 0, "adaptive", 0, 4.5, 7.7},
         Case{"sphere", 0.001, 0.05, "adaptive", 0, 1.7, 2.9}, Case{"torus", 0, 0, "adaptive", 0, 1.5, 2.8},
-        Case{"torus", 0.001, 0, "adaptive", 0, 3.3, 5.7}, Case{"torus", 0.005, 0, "adaptive", 0, 8.9, 15.6},
+        Case{"torus", 0.001, 0, "adaptive", 0, 3.3, 5.7}, Case{"torus", 0.005, 0, "adaptive", 0, 5.9, 10.9},
         Case{"armadillo", 0, 0, "adaptive", 0, 10.2, 20.5},
         Case{"armadillo", 0.001, 0, "adaptive", 0, 15.8, 29.4},
-        Case{"armadillo", 0.005, 0, "adaptive", 0, 30, 56.5},
+        Case{"armadillo", 0.005, 0, "adaptive", 0, 27, 52.2},
         Case{"armadillo", 0.001, 0.05, "adaptive", 0, 16, 29.8}),
     [](const auto& info) {
       std::string n = std::string(info.param.shape) + "_" + info.param.method + "_k" +
@@ -152,9 +152,10 @@ TEST(PointNormalsVcm, RadiiDistanceToMeasureAndEqualPoints) {
 }
 
 // The default for point sets chooses its neighbourhood: as accurate as the best of the fixed
-// k = 6, 10, 25, 64 (within 7%: the bench's 52 cases are within 6%), more neighbours as the
-// noise grows, and at least as accurate as the VCM at CGAL's radii on noisy points (which
-// Delone's vcm equals: NormalsAgainstCgal.VcmEqualsVcmEstimateNormalsAtEqualRadii).
+// k = 6, 10, 25, 64 (within 7%: the bench's 52 cases are within 6%; at 0.5% noise, averaged
+// once past k = 64, better than all of them), more neighbours as the noise grows, and at least as accurate as
+// the VCM at CGAL's radii on noisy points (which Delone's vcm equals:
+// NormalsAgainstCgal.VcmEqualsVcmEstimateNormalsAtEqualRadii).
 TEST(PointNormalsAdaptive, AsAccurateAsTheBestFixedKAndTheVcm) {
   size_t previous_k = 0;
   for (const double noise : {0.0, 0.001, 0.005}) {
@@ -168,6 +169,8 @@ TEST(PointNormalsAdaptive, AsAccurateAsTheBestFixedKAndTheVcm) {
     previous_k = k;
     EXPECT_EQ(a["adaptive"]["max_k"], 64);
     EXPECT_EQ(a["adaptive"]["measured"], true);
+    // At 0.5% the noise asks for 81 neighbours, more than the 64 allowed: averaged once.
+    EXPECT_EQ(a["adaptive"]["averaging_passes"], noise == 0.005 ? 1 : 0);
     EXPECT_EQ(a["not_estimated"], 0);
     const double error = a["reference"]["mean_error_degrees"];
     double best = 180;

@@ -135,6 +135,30 @@ std::vector<double> jet_normals(const std::vector<double>& xyz, const NeighborGr
   return out;
 }
 
+void average_normals(std::vector<double>& normals, const NeighborGraph& graph, int passes,
+                     const ProgressFn& progress) {
+  const size_t n = normals.size() / 3;
+  std::vector<double> next(normals.size());
+  for (int pass = 0; pass < passes; ++pass) {
+    for_points(n, {}, [&](size_t i) {
+      const Vec own = point(normals, i);
+      Vec sum = Vec::Zero();
+      const uint32_t* nb = graph.row(i);
+      for (size_t j = 0; j < graph.count(i); ++j) {
+        const Vec other = point(normals, nb[j]);
+        sum += own.dot(other) < 0 ? Vec(-other) : other;
+      }
+      const double l = sum.norm();
+      // A point without a normal stays without (it is counted as not estimated).
+      const Vec mean = own.squaredNorm() > 0 && l > 0 ? Vec(sum / l) : Vec::Zero();
+      for (int c = 0; c < 3; ++c)
+        next[3 * i + size_t(c)] = mean[c];
+    });
+    normals.swap(next);
+    if (progress) progress(double(pass + 1) / double(passes));
+  }
+}
+
 std::vector<double> distance_to_measure(const NeighborGraph& graph) {
   const size_t n = graph.k ? graph.idx.size() / graph.k : 0;
   std::vector<double> d(n, 0.0);

@@ -74,8 +74,14 @@ NormalScale choose_normal_scale(const PointIndex& index, const std::vector<doubl
   const double by_curvature = std::isfinite(s.curvature_ratio) && s.curvature_ratio > 0
                                   ? 25 * std::pow(0.5 / s.curvature_ratio, 0.75)
                                   : 0;
-  const double k = std::clamp(std::round(std::max(by_noise, by_curvature)), double(min_k), double(o.max_k));
+  s.wanted_k = std::max(by_noise, by_curvature);
+  const double k = std::clamp(std::round(s.wanted_k), double(min_k), double(o.max_k));
   s.k = std::min(size_t(k), n - 1);
+  // Averaging widens the support for the noise, not for a flat surface: the noise's own
+  // demand decides (an ellipsoid at 0.1% noise asks for 137 by its flatness; averaged twice
+  // its error rose from 2.59 to 3.04 degrees).
+  if (by_noise > double(o.max_k) + 0.5)
+    s.averaging_passes = 1 + int(std::floor(std::log2(by_noise / double(o.max_k))));
   return s;
 }
 

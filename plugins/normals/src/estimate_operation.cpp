@@ -131,15 +131,16 @@ void estimate_by_vcm(const Host& host, const SurfaceMesh& in, const EstimatePara
 // Method adaptive: the neighbours each PCA fit uses, from the noise, spacing and curvature
 // measured on the points, at most max_k (automatic: 64 up to 250k points, falling as
 // 1 / sqrt(n) to 32 at a million, where a 64-point query alone costs 4 s on 2 cores).
-size_t choose_scale(const std::vector<double>& xyz, const PointIndex& index, const EstimateParameters& p,
-                    nlohmann::json& report) {
+NormalScale choose_scale(const std::vector<double>& xyz, const PointIndex& index, const EstimateParameters& p,
+                         nlohmann::json& report) {
   const size_t n = xyz.size() / 3;
   NormalScaleOptions o;
   o.max_k = p.max_k > 0 ? p.max_k
                         : size_t(std::clamp(std::round(64 * std::sqrt(250000.0 / double(n))), 32.0, 64.0));
   o.min_k = std::min(o.min_k, o.max_k);
   const NormalScale s = choose_normal_scale(index, xyz, o);
-  nlohmann::json a = {{"k", s.k}, {"max_k", o.max_k}, {"measured", s.measured}};
+  nlohmann::json a = {
+      {"k", s.k}, {"max_k", o.max_k}, {"measured", s.measured}, {"averaging_passes", s.averaging_passes}};
   if (s.measured) {
     a["noise"] = s.noise;
     a["spacing"] = s.spacing;
@@ -148,8 +149,9 @@ size_t choose_scale(const std::vector<double>& xyz, const PointIndex& index, con
         std::isfinite(s.curvature_ratio) ? nlohmann::json(s.curvature_ratio) : nlohmann::json();
     a["probes"] = s.probes;
   }
+  if (s.measured) a["wanted_k"] = s.wanted_k;
   report["adaptive"] = a;
-  return s.k;
+  return s;
 }
 
 // The point methods: a fit over each point's k nearest neighbours (pca, jet, robust) or the
@@ -164,11 +166,15 @@ void estimate_on_points(const Host& host, const SurfaceMesh& in, const EstimateP
   const bool fits_neighbours = method != "poles" && method != "vcm";
   const bool by_mst = e.orientation == "mst" || e.orientation == "auto" || e.orientation == "outward";
   NeighborGraph graph;
+  NormalScale scale; // method adaptive
   const auto build_graph = [&](const char* stage, double from) {
     StageTimer t(host, stage);
     // The tree goes once the graph is built (on 5M points, 200 MB the fit needs no more).
     const PointIndex index(in.positions);
-    if (method == "adaptive") k = choose_scale(in.positions, index, p, report);
+    if (method == "adaptive") {
+      scale = choose_scale(in.positions, index, p, report);
+      k = scale.k;
+    }
     // A fit over fewer than 17 neighbours still orients over 17 (the MST needs the links).
     const size_t linked = method == "adaptive" ? std::min(std::max<size_t>(k, 17), in.vertex_count() - 1) : k;
     graph = normal_neighbourhoods(index, in.positions, linked,
@@ -192,6 +198,8 @@ void estimate_on_points(const Host& host, const SurfaceMesh& in, const EstimateP
       e.normals = pole_normals(in.positions, prog);
     else
       e.normals = robust_normals(in.positions, graph, p.iterations, prog);
+    if (method == "adaptive" && scale.averaging_passes > 0)
+      average_normals(e.normals, graph, scale.averaging_passes);
   }
   // The orientation's own graph, when the estimate did not need one.
   if (!fits_neighbours && by_mst) build_graph("orient", 0.7);

@@ -1,6 +1,8 @@
 // The neighbourhood scale of normal estimation on surfaces whose noise and spacing are known:
-// a noisy plane (the noise and spacing measured, the k the rule gives) and a clean sphere
-// (no noise seen: the smallest neighbourhood).
+// a noisy plane (the noise and spacing measured, the k the rule gives, the averaging past the
+// bound), a noisy sphere (its curvature term against the analytic one) and a clean sphere (no
+// noise seen: the smallest neighbourhood); averaging normals over a neighbourhood.
+#include <delone_common/normal_estimation.hpp>
 #include <delone_common/normal_scale.hpp>
 
 #include <gtest/gtest.h>
@@ -40,7 +42,49 @@ TEST(NormalScale, MeasuresTheNoiseAndSpacingOfANoisyPlane) {
     // no neighbourhood is too large: the largest allowed.
     EXPECT_LT(s.curvature_ratio, 0.15);
     EXPECT_EQ(s.k, 64u);
+    // The noise alone asks for 71.4 x the measured ratio (14, 28 and 51 here: 0.8 measures
+    // 0.72), under 64: not averaged; with at most 16 neighbours it is over the bound by 1.8
+    // and 3.2 times at 0.4 and 0.8: averaged 1 + floor(log2) = 1 and 2 times.
+    EXPECT_EQ(s.averaging_passes, 0);
+    NormalScaleOptions o;
+    o.max_k = 16;
+    const NormalScale capped = choose_normal_scale(index, xyz, o);
+    EXPECT_EQ(capped.k, 16u);
+    EXPECT_EQ(capped.averaging_passes, ratio < 0.4 ? 0 : ratio < 0.8 ? 1 : 2);
   }
+}
+
+// Averaging over the neighbourhood: a noisy plane's normals come closer to the plane's, a
+// clean plane's stay exactly, opposite neighbours count with their sign turned, and a point
+// without a normal stays without.
+TEST(NormalScale, AveragingNormalsOverTheNeighbourhood) {
+  const std::vector<double> xyz = noisy_plane(20000, 0.5 * std::sqrt(1.0 / 20000));
+  const PointIndex index(xyz);
+  const NeighborGraph graph = knn_graph(index, xyz, 11);
+  const auto mean_angle = [](const std::vector<double>& n) {
+    double sum = 0;
+    for (size_t i = 0; i < n.size(); i += 3)
+      sum += std::acos(std::min(1.0, std::abs(n[i + 2])));
+    return sum / double(n.size() / 3);
+  };
+  std::vector<double> normals = pca_normals(xyz, graph);
+  for (size_t i = 0; i < normals.size(); i += 6)
+    for (int c = 0; c < 3; ++c)
+      normals[i + size_t(c)] = -normals[i + size_t(c)]; // unoriented: every other one flipped
+  const double before = mean_angle(normals);
+  average_normals(normals, graph, 1);
+  const double once = mean_angle(normals);
+  average_normals(normals, graph, 1);
+  EXPECT_LT(once, 0.6 * before);
+  EXPECT_LT(mean_angle(normals), once);
+  std::vector<double> flat(xyz.size(), 0.0);
+  for (size_t i = 0; i < flat.size(); i += 3)
+    flat[i + 2] = i % 2 ? 1 : -1;
+  flat[0] = flat[1] = flat[2] = 0; // point 0: no normal
+  average_normals(flat, graph, 2);
+  EXPECT_EQ(flat[2], 0.0);
+  for (size_t i = 3; i < flat.size(); i += 3)
+    ASSERT_EQ(std::abs(flat[i + 2]), 1.0) << i / 3;
 }
 
 // n points uniform on the sphere of radius r, moved along the radius by noise of deviation sigma.

@@ -39,6 +39,13 @@ std::vector<double> pole_normals(const std::vector<double>& xyz, const ProgressF
 std::vector<double> robust_normals(const std::vector<double>& xyz, const NeighborGraph& graph, int iterations,
                                    const ProgressFn& progress = {});
 
+// Each normal replaced by the mean of its neighbourhood's (the graph's rows, the point
+// included), each turned to agree with it first (unoriented), `passes` times: a wider
+// support for the noise without a larger query (the normals' own neighbourhoods overlap
+// the point's, so one pass reaches about twice the radius).
+void average_normals(std::vector<double>& normals, const NeighborGraph& graph, int passes,
+                     const ProgressFn& progress = {});
+
 // Distance to the empirical measure with mass m0 = k / n at each point: the root mean squared
 // distance to its k nearest neighbours (paper 000, section 11.2).
 std::vector<double> distance_to_measure(const NeighborGraph& graph);

@@ -17,6 +17,8 @@ struct NormalScaleOptions {
 
 struct NormalScale {
   size_t k = 0;               // the neighbours each fit uses, besides the point
+  double wanted_k = 0;        // what the rule asked for before the bounds
+  int averaging_passes = 0;   // where it asked for more than max_k: see below
   bool measured = false;      // false: too few points to measure; k is min_k (or all)
   double noise = 0;           // standard deviation of the points across the surface (length)
   double spacing = 0;         // distance between samples on the surface (length)
@@ -33,7 +35,10 @@ struct NormalScale {
 // with k as the noise averages out (about (s / h) / k) and grows with k as the patch bends,
 // so the best k grows with s / h and falls with the curvature; the rule's constants were
 // fitted to the best fixed k on armadillo, elephant, bull, hand, dino, knot and an ellipsoid
-// at 0.1% and 0.5% noise (bench/README.md, "Adaptive neighbourhoods").
+// at 0.1% and 0.5% noise (bench/README.md, "Adaptive neighbourhoods"). Where the noise alone asks
+// for more than max_k (dense noisy scans, where a larger query costs more than the budget),
+// the normals are averaged over the neighbourhood afterwards instead, which widens it
+// without a larger query: one pass, and one more for each doubling of the noise's k / max_k.
 NormalScale choose_normal_scale(const PointIndex& index, const std::vector<double>& xyz,
                                 const NormalScaleOptions& options = {});
 
