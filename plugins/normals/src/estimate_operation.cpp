@@ -306,9 +306,10 @@ const delone_operation_desc estimate_operation = {
     sizeof(delone_operation_desc),
     "normals.estimate",
     "Estimate normals",
-    "Per-point normals of a point set (PCA, osculating jets, Voronoi poles, robust reweighted PCA) or "
-    "per-vertex "
-    "normals of a mesh (angle- or area-weighted faces, split at creases), oriented consistently by a minimum "
+    "Per-point normals of a point set (by default PCA over a neighbourhood chosen from the points' noise, "
+    "spacing and curvature; or PCA, osculating jets, Voronoi poles, robust reweighted PCA, the Voronoi "
+    "covariance measure) or per-vertex normals of a mesh (angle- or area-weighted faces, split at creases), "
+    "oriented consistently by a minimum "
     "spanning tree, towards a viewpoint, or outward of a closed mesh. Writes the NORMAL attribute; with a "
     "reference "
     "normal attribute in the input, reports the angular error and the orientation agreement.",

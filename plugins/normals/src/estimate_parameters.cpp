@@ -13,9 +13,8 @@ const ParameterTable<P>& table() {
        .member = &P::method,
        .title = "Method",
        .description =
-           "adaptive, pca, jet, poles, robust or vcm for points and vertices; faces from a mesh's "
-           "triangles; auto: faces for meshes, adaptive for point sets. adaptive is PCA over a "
-           "neighbourhood it chooses from the points' noise, spacing and curvature (k is not used).",
+           "adaptive (k chosen from the data), pca, jet, poles, robust or vcm for points and vertices; "
+           "faces from triangles. auto: faces for meshes, adaptive for points.",
        // New choices go last: MeshLab scripts store an enum as its index.
        .choices = "auto|pca|jet|poles|robust|vcm|faces|adaptive"},
       {.key = "k",
