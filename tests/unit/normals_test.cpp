@@ -191,6 +191,20 @@ TEST(PointNormalsAdaptive, AsAccurateAsTheBestFixedKAndTheVcm) {
   }
 }
 
+// A sparse clean sampling: 64 neighbours span a bending part of the surface, which must not
+// read as noise (3000 points of elephant: k 28 and 40% worse than k = 6 before the third
+// scale; 8 and 8.7% worse after).
+TEST(PointNormalsAdaptive, SparseCleanSamplingsStaySmall) {
+  const Mesh elephant = Mesh::read(test::mesh_path("elephant.off"));
+  const Mesh m =
+      points_of(test::sample_points(elephant.positions(), elephant.triangles(), {}, 3000, 0, 0, 7));
+  const auto a = estimate(m, "{}");
+  EXPECT_LE(a["adaptive"]["k"].get<int>(), 10);
+  const auto fixed = estimate(m, R"({"method": "pca", "k": 6})");
+  EXPECT_LE(a["reference"]["mean_error_degrees"].get<double>(),
+            1.12 * fixed["reference"]["mean_error_degrees"].get<double>());
+}
+
 // The neighbourhood is bounded by max_k, and sets too small to measure get the smallest.
 TEST(PointNormalsAdaptive, BoundedAndSmallSets) {
   const Mesh noisy = points_of(sample("sphere", 0.005, 0));

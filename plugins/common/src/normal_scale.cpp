@@ -10,7 +10,7 @@
 namespace delone {
 namespace {
 
-constexpr size_t kSmall = 32, kLarge = 64; // the two scales measured (points, with the probe)
+constexpr size_t kNear = 16, kSmall = 32, kLarge = 64; // the scales measured (points, with the probe)
 
 // Ascending covariance eigenvalues of the first `count` points of a neighbourhood.
 Eigen::Vector3d spread(const std::vector<double>& xyz, const uint32_t* nb, size_t count) {
@@ -45,7 +45,7 @@ NormalScale choose_normal_scale(const PointIndex& index, const std::vector<doubl
   s.k = std::min(min_k, n ? n - 1 : 0);
   if (n < 2 * kLarge) return s; // too few points for a 64-point patch to be local
   const size_t probes = std::min(n, std::max<size_t>(o.probes, 1));
-  std::vector<double> noise(probes), excess(probes), area(probes);
+  std::vector<double> noise(probes), excess(probes), area(probes), near(probes);
   tbb::parallel_for(size_t(0), probes, [&](size_t j) {
     const size_t i = size_t((double(j) + 0.5) * double(n) / double(probes));
     uint32_t nb[kLarge];
@@ -57,10 +57,18 @@ NormalScale choose_normal_scale(const PointIndex& index, const std::vector<doubl
     const double l32 = small[0] * double(kSmall) / double(kSmall - 3),
                  l64 = large[0] * double(kLarge) / double(kLarge - 3);
     noise[j] = (4 * l32 - l64) / 3; // s^2 + c k^2 at k and 2k
+    const double l16 = spread(xyz, nb, kNear)[0] * double(kNear) / double(kNear - 3);
+    near[j] = (4 * l16 - l32) / 3;
     excess[j] = l64 - l32;
     area[j] = 2 * M_PI * (large[1] + large[2]) / double(kLarge); // h^2
   });
-  const double s2 = std::max(median(noise), 0.0), h2 = median(area);
+  // Where 64 points span a bending part (sparse samplings) the spread grows faster than k^2
+  // and the pair (32, 64) reads the bend as noise; the pair (16, 32) is then lower (3000 clean
+  // points of elephant: k 28 -> 8, 18.9 -> 14.6 degrees). It is trusted only for noise under
+  // half a spacing: a 16-point patch (radius 2.3 spacings) cuts the tails of more (armadillo
+  // at 0.5%: 19.3 -> 22.3 degrees if it were taken).
+  const double h2 = median(area), near_s2 = median(near);
+  const double s2 = std::max(near_s2 < 0.25 * h2 ? std::min(median(noise), near_s2) : median(noise), 0.0);
   s.measured = true;
   s.probes = probes;
   s.noise = std::sqrt(s2);

@@ -35,9 +35,11 @@ TEST(NormalScale, MeasuresTheNoiseAndSpacingOfANoisyPlane) {
     ASSERT_TRUE(s.measured);
     EXPECT_EQ(s.probes, 16384u);
     EXPECT_NEAR(s.spacing / h, 1.0, 0.03);
-    // Within 5%, and 12% at 0.8 (the 32 nearest reach 4 deviations only: the tails are cut).
-    EXPECT_NEAR(s.noise / (ratio * h), 1.0, ratio < 0.8 ? 0.05 : 0.12);
-    EXPECT_NEAR(s.noise_ratio / ratio, 1.0, ratio < 0.8 ? 0.05 : 0.12);
+    // Within 5%, 10% at 0.4 (the 16 nearest, taken under half a spacing of noise, reach 6
+    // deviations) and 12% at 0.8 (the 32 nearest reach 4: the tails are cut).
+    const double tolerance = ratio < 0.4 ? 0.05 : ratio < 0.8 ? 0.1 : 0.12;
+    EXPECT_NEAR(s.noise / (ratio * h), 1.0, tolerance);
+    EXPECT_NEAR(s.noise_ratio / ratio, 1.0, tolerance);
     // A plane does not bend (the out-of-plane spread does not grow from 32 to 64 points), so
     // no neighbourhood is too large: the largest allowed.
     EXPECT_LT(s.curvature_ratio, 0.15);

@@ -30,15 +30,16 @@ struct NormalScale {
 // Noise and curvature from the out-of-plane variance lambda0(k) of the k nearest: on a
 // surface with noise of variance s^2 it grows as s^2 + c k^2 (curvature moves the points off
 // the plane by kappa r^2, r^2 proportional to k), so lambda0(32) and lambda0(64) give both
-// (medians over the probes). The spacing h follows from the in-plane variances,
-// lambda1 + lambda2 = k h^2 / (2 pi) for a disk of k samples. The error of a PCA normal falls
-// with k as the noise averages out (about (s / h) / k) and grows with k as the patch bends,
-// so the best k grows with s / h and falls with the curvature; the rule's constants were
-// fitted to the best fixed k on armadillo, elephant, bull, hand, dino, knot and an ellipsoid
-// at 0.1% and 0.5% noise (bench/README.md, "Adaptive neighbourhoods"). Where the noise alone asks
-// for more than max_k (dense noisy scans, where a larger query costs more than the budget),
-// the normals are averaged over the neighbourhood afterwards instead, which widens it
-// without a larger query: one pass, and one more for each doubling of the noise's k / max_k.
+// (medians over the probes; lambda0(16) and lambda0(32) too, the lower noise of the two
+// pairs taken under half a spacing of noise, where 64 points may span a bend). The spacing h follows from the
+// in-plane variances, lambda1 + lambda2 = k h^2 / (2 pi) for a disk of k samples. The error of a PCA normal
+// falls with k as the noise averages out (about (s / h) / k) and grows with k as the patch bends, so the best
+// k grows with s / h and falls with the curvature; the rule's constants were fitted to the best fixed k on
+// armadillo, elephant, bull, hand, dino, knot and an ellipsoid at 0.1% and 0.5% noise (bench/README.md,
+// "Adaptive neighbourhoods"). Where the noise alone asks for more than max_k (dense noisy scans, where a
+// larger query costs more than the budget), the normals are averaged over the neighbourhood afterwards
+// instead, which widens it without a larger query: one pass, and one more for each doubling of the noise's k
+// / max_k.
 NormalScale choose_normal_scale(const PointIndex& index, const std::vector<double>& xyz,
                                 const NormalScaleOptions& options = {});
 
