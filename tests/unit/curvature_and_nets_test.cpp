@@ -21,6 +21,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 #include <queue>
 
 using namespace delone;
@@ -165,6 +166,53 @@ TEST(MetricRefinement, EdgesEndShorterThanTheBoundAndTopologyAndConstraintsSurvi
   EXPECT_NEAR(length, 1.0, 1e-12);
   for (const auto& t : metric) // averaged tensors of identical ones stay the identity
     EXPECT_DOUBLE_EQ(t[0], 1.0);
+}
+
+TEST(MetricRefinement, ANonManifoldFinIsRefinedWithoutHangingVertices) {
+  // Three triangles on one spine edge (a book of three pages) and a fourth on a page's far
+  // edge: every edge ends at most the bound, the spine stays an edge of three triangles along
+  // its whole length, and the boundary keeps its length (a hanging vertex, where one side split
+  // an edge and the other did not, would leave both sides' pieces on the boundary).
+  SurfaceMesh m;
+  m.positions = {0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -0.6, 0.8, 0.5, -0.6, -0.8, 1.2, 1.1, 0.3};
+  m.triangles = {0, 1, 2, 1, 0, 3, 0, 1, 4, 1, 5, 2};
+  std::vector<MetricTensor> metric(m.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});
+  auto uses = [](const SurfaceMesh& mesh) {
+    std::map<uint64_t, int> count;
+    for (size_t c = 0; c < mesh.triangles.size(); ++c)
+      ++count[edge_key(mesh.triangles[c], mesh.triangles[next_corner(uint32_t(c))])];
+    return count;
+  };
+  auto length_used = [&](const SurfaceMesh& mesh, int times) {
+    double sum = 0;
+    for (const auto& [key, n] : uses(mesh))
+      if (n == times) sum += norm(sub(mesh.vertex(key_low(key)), mesh.vertex(key_high(key))));
+    return sum;
+  };
+  const double boundary = length_used(m, 1);
+  double area = 0;
+  for (size_t t = 0; t < m.triangle_count(); ++t)
+    area += triangle_area(m.vertex(m.triangles[3 * t]), m.vertex(m.triangles[3 * t + 1]),
+                          m.vertex(m.triangles[3 * t + 2]));
+  std::vector<uint64_t> none;
+  const MetricRefinement r = refine_to_metric(m, metric, none, 0.05, 1000000);
+  EXPECT_FALSE(r.limited);
+  EXPECT_LE(r.longest, 0.05);
+  EXPECT_GT(r.longest, 0.025);
+  EXPECT_GT(m.vertex_count(), 1000u);
+  EXPECT_NEAR(length_used(m, 3), 1.0, 1e-12); // the spine
+  EXPECT_NEAR(length_used(m, 1), boundary, 1e-9);
+  for (const auto& [key, n] : uses(m))
+    EXPECT_TRUE(n == 1 || n == 2 || n == 3) << n;
+  double refined = 0, longest = 0;
+  for (size_t t = 0; t < m.triangle_count(); ++t) {
+    const auto v = m.triangle(t);
+    refined += triangle_area(m.vertex(v[0]), m.vertex(v[1]), m.vertex(v[2]));
+    for (int j = 0; j < 3; ++j)
+      longest = std::max(longest, norm(sub(m.vertex(v[j]), m.vertex(v[(j + 1) % 3]))));
+  }
+  EXPECT_NEAR(refined, area, 1e-9);
+  EXPECT_DOUBLE_EQ(longest, r.longest); // the report's longest edge is the mesh's
 }
 
 TEST(MetricRefinement, StopsAtTheSampleLimitAndSaysSo) {
