@@ -215,6 +215,35 @@ TEST(MetricRefinement, ANonManifoldFinIsRefinedWithoutHangingVertices) {
   EXPECT_DOUBLE_EQ(longest, r.longest); // the report's longest edge is the mesh's
 }
 
+TEST(MetricRefinement, KeepsItsLastStageUnderAVertexBudget) {
+  // The coarse stage: a mesh of the first vertices of the result (the refinement only appends),
+  // of the input's topology, the last one of at most the budget's vertices.
+  const SurfaceMesh torus = to_surface(test::torus(2, 0.7, 24, 12));
+  SurfaceMesh m = torus;
+  std::vector<MetricTensor> metric(m.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});
+  std::vector<uint64_t> none;
+  std::vector<uint32_t> coarse;
+  refine_to_metric(m, metric, none, 0.05, 10000000, {}, &coarse, 4000);
+  ASSERT_FALSE(coarse.empty());
+  const uint32_t used = *std::max_element(coarse.begin(), coarse.end()) + 1;
+  EXPECT_LE(used, 4000u);
+  EXPECT_GT(used, 4000u / 4); // the last such stage: the next one more than doubles
+  EXPECT_GT(m.vertex_count(), 4 * size_t(used));
+  SurfaceMesh stage;
+  stage.positions.assign(m.positions.begin(), m.positions.begin() + 3 * used);
+  stage.triangles = coarse;
+  const Topology a = compute_topology(torus), b = compute_topology(stage);
+  EXPECT_TRUE(b.manifold());
+  EXPECT_EQ(b.euler, a.euler);
+  EXPECT_EQ(b.boundary_loops, a.boundary_loops);
+  EXPECT_EQ(b.components, a.components);
+  // The input itself when it is within the budget.
+  SurfaceMesh again = torus;
+  std::vector<MetricTensor> metric2(again.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});
+  refine_to_metric(again, metric2, none, 0.05, 10000000, {}, &coarse, 300);
+  EXPECT_EQ(coarse, torus.triangles);
+}
+
 TEST(MetricRefinement, StopsAtTheSampleLimitAndSaysSo) {
   SurfaceMesh m = to_surface(test::grid(4));
   std::vector<MetricTensor> metric(m.vertex_count(), MetricTensor{1, 0, 0, 1, 0, 1});

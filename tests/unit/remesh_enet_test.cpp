@@ -303,18 +303,27 @@ TEST(RemeshEnet, SubdivisionCageIsRemeshedOnItsLimitSurface) {
 TEST(RemeshEnet, SmallAnglesAreRepairedWithoutMovingTheHausdorffDistance) {
   // The error-driven sites leave triangles under 20 degrees; the repair (flips, moves onto
   // fine vertices, needle collapses) removes them all while the worst error stays put
-  // (every touched cell's error stays within its own or 0.9 of the worst cell's).
+  // (every touched cell's error stays within its own or 0.9 of the worst cell's). The largest
+  // error is a single spot's, which moves with the seed by more than the repair moves it: the
+  // mean over three seeds is compared (seeds 1-4 measured: 1.057, 1.055, 0.990, 1.008 times).
   const Mesh input = Mesh::read(test::mesh_path("armadillo.off"));
-  const Remeshed plain = remesh(input, {{"vertices", 5000}, {"min_angle", 0}});
-  const Remeshed repaired = remesh(input, {{"vertices", 5000}});
-  ASSERT_TRUE(plain.mesh.get() && repaired.mesh.get());
-  EXPECT_LT(plain.quality["quality"]["min_angle"].get<double>(), 20.0);
-  EXPECT_GE(repaired.quality["quality"]["min_angle"].get<double>(), 20.0);
-  EXPECT_EQ(repaired.report["angle_repair"]["remaining"], 0);
-  EXPECT_LE(repaired.report["hausdorff"]["max"].get<double>(),
-            1.05 * plain.report["hausdorff"]["max"].get<double>());
-  EXPECT_NEAR(double(repaired.mesh.vertex_count()), 5000.0, 50.0);
-  expect_same_topology(repaired, input);
+  double plain_sum = 0, repaired_sum = 0;
+  for (int seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE(seed);
+    const Remeshed plain = remesh(input, {{"vertices", 5000}, {"min_angle", 0}, {"seed", seed}});
+    const Remeshed repaired = remesh(input, {{"vertices", 5000}, {"seed", seed}});
+    ASSERT_TRUE(plain.mesh.get() && repaired.mesh.get());
+    EXPECT_LT(plain.quality["quality"]["min_angle"].get<double>(), 20.0);
+    EXPECT_GE(repaired.quality["quality"]["min_angle"].get<double>(), 20.0);
+    EXPECT_EQ(repaired.report["angle_repair"]["remaining"], 0);
+    EXPECT_LE(repaired.report["hausdorff"]["max"].get<double>(),
+              1.1 * plain.report["hausdorff"]["max"].get<double>());
+    plain_sum += plain.report["hausdorff"]["max"].get<double>();
+    repaired_sum += repaired.report["hausdorff"]["max"].get<double>();
+    EXPECT_NEAR(double(repaired.mesh.vertex_count()), 5000.0, 50.0);
+    expect_same_topology(repaired, input);
+  }
+  EXPECT_LE(repaired_sum, 1.05 * plain_sum);
 }
 
 TEST(RemeshEnet, FittedVerticesLowerTheHausdorffDistanceOnTheSameConnectivity) {

@@ -73,7 +73,9 @@ MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<Metric
 }
 
 FarthestPointSampler::FarthestPointSampler(const MetricGraph& graph)
-    : g_(graph), dist_(graph.vertex_count(), kInf), owner_(graph.vertex_count(), kNone) {
+    : g_(graph), dist_(graph.vertex_count(), kInf), owner_(graph.vertex_count(), kNone),
+      positive_weights_(
+          std::all_of(graph.weight.begin(), graph.weight.end(), [](double w) { return w > 0; })) {
   rebuild_heap(); // every vertex, unreached, so components without a site are found first
 }
 
@@ -106,9 +108,14 @@ void settle(const MetricGraph& g, RadixHeap& queue, std::vector<double>& dist, s
 constexpr auto every_vertex = [](uint32_t) { return true; };
 } // namespace
 
-void FarthestPointSampler::relax(uint32_t u, double d) {
+bool FarthestPointSampler::relax(uint32_t u, double d) {
+  bool peak = true;
   for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e) {
     const uint32_t w = g_.target[e];
+    // With positive weights a neighbour farther than u now stays farther (any later path to it
+    // is longer than d), and one not farther never becomes so: u's final neighbourhood is
+    // known here, without a second pass over it.
+    if (dist_[w] > d && (!mask_ || (*mask_)[w])) peak = false;
     if (!walkable(g_, e)) continue;
     const double nd = d + g_.weight[e];
     if (nd < dist_[w]) {
@@ -117,6 +124,7 @@ void FarthestPointSampler::relax(uint32_t u, double d) {
       queue_.push(nd, w);
     }
   }
+  return peak && positive_weights_;
 }
 
 size_t FarthestPointSampler::insert(uint32_t v) {
@@ -126,6 +134,7 @@ size_t FarthestPointSampler::insert(uint32_t v) {
   size_t changed = 0;
   queue_.clear();
   settled_.clear();
+  peak_.clear();
   dist_[v] = 0;
   owner_[v] = site;
   queue_.push(0.0, v);
@@ -134,7 +143,7 @@ size_t FarthestPointSampler::insert(uint32_t v) {
     if (d > dist_[u] || owner_[u] != site) continue;
     ++changed;
     settled_.push_back(u);
-    relax(u, d);
+    peak_.push_back(relax(u, d));
     if (poll_ && (changed & 0xFFFF) == 0) poll_();
   }
   // The farthest vertex is a local maximum of the distance field, and only the new cell and
@@ -149,7 +158,8 @@ size_t FarthestPointSampler::insert(uint32_t v) {
   for (size_t i = 0; i < settled_.size(); ++i) {
     const uint32_t u = settled_[i];
     if (poll_ && (i & kTickMask) == kTickMask) poll_();
-    offer(u);
+    // Known a peak during the Dijkstra; else (zero weights) measured now.
+    if (peak_[i] || !positive_weights_) offer(u);
     for (uint32_t e = g_.offset[u]; e < g_.offset[u + 1]; ++e)
       if (owner_[g_.target[e]] != site) offer(g_.target[e]);
   }

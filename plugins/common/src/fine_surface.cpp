@@ -92,6 +92,8 @@ void reorder_spatially(FineSurface& fine, const ProgressFn& poll) {
   std::sort(fine.constrained.begin(), fine.constrained.end());
   for (uint32_t& c : fine.corners)
     c = index[c];
+  for (uint32_t& v : fine.coarse.fine_vertex)
+    v = index[v];
 }
 
 // From shape operators at the vertices of fine.mesh: the metric, the kept curves and the
@@ -127,8 +129,24 @@ void finish_fine_surface(FineSurface& fine, const SurfaceMesh& input,
   // error).
   const double target = o.epsilon > 0 ? mu / (eps / 0.85) / (eps / 0.85) : double(o.vertices);
   fine.resolution = o.resolution > 0 ? o.resolution : (dense_input(fine.mesh.vertex_count(), target) ? 2 : 3);
-  fine.refinement = refine_to_metric(fine.mesh, fine.metric, fine.constrained, eps / fine.resolution,
-                                     o.max_samples, [&](double f) { stage("sampling", f); });
+  // With keep_coarse, the last stage of the refinement with at most six vertices per site (its
+  // vertices stay, and keep their numbers: the refinement only appends), for the greedy net's
+  // first sites.
+  std::vector<uint32_t> coarse_triangles;
+  fine.refinement = refine_to_metric(
+      fine.mesh, fine.metric, fine.constrained, eps / fine.resolution, o.max_samples,
+      [&](double f) { stage("sampling", f); }, o.keep_coarse ? &coarse_triangles : nullptr,
+      size_t(6 * target));
+  if (!coarse_triangles.empty()) {
+    CoarseSurface& coarse = fine.coarse;
+    coarse.mesh.triangles = std::move(coarse_triangles);
+    const size_t n = *std::max_element(coarse.mesh.triangles.begin(), coarse.mesh.triangles.end()) + 1;
+    coarse.mesh.positions.assign(fine.mesh.positions.begin(), fine.mesh.positions.begin() + 3 * long(n));
+    coarse.metric.assign(fine.metric.begin(), fine.metric.begin() + long(n));
+    coarse.fine_vertex.resize(n);
+    for (uint32_t v = 0; v < n; ++v)
+      coarse.fine_vertex[v] = v;
+  }
   reorder_spatially(fine, [&](double f) { stage("sampling", f); });
 }
 

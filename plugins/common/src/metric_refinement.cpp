@@ -25,16 +25,20 @@ constexpr uint32_t kNone = 0xffffffffu;
 class MetricRefiner {
 public:
   MetricRefiner(SurfaceMesh& mesh, std::vector<MetricTensor>& metric, std::vector<uint64_t>& constrained,
-                double max_length, size_t max_vertices, const ProgressFn& progress)
+                double max_length, size_t max_vertices, const ProgressFn& progress,
+                std::vector<uint32_t>* coarse, size_t coarse_vertices)
       : mesh_(mesh), tri_(mesh.triangles), metric_(metric), constrained_(constrained),
-        max_length_(max_length), max_vertices_(max_vertices), progress_(progress) {}
+        max_length_(max_length), max_vertices_(max_vertices), progress_(progress), coarse_(coarse),
+        coarse_vertices_(coarse_vertices) {}
 
   MetricRefinement run() {
     build_rings();
     fresh_.resize(tri_.size() / 3);
     for (uint32_t t = 0; t < fresh_.size(); ++t)
       fresh_[t] = t;
+    if (coarse_) coarse_->clear();
     for (pass_ = 0; pass_ < 64; ++pass_) {
+      if (coarse_ && mesh_.vertex_count() <= coarse_vertices_) *coarse_ = tri_;
       if (!mark_long_edges()) break;
       const size_t added = close_marks();
       if (mesh_.vertex_count() + added > max_vertices_) {
@@ -336,6 +340,8 @@ private:
   const double max_length_;
   const size_t max_vertices_;
   const ProgressFn& progress_;
+  std::vector<uint32_t>* coarse_;
+  const size_t coarse_vertices_;
   int pass_ = 0;
   MetricRefinement r_;
   std::vector<uint32_t> ring_, mid_;                // per corner
@@ -353,8 +359,10 @@ private:
 
 MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& metric,
                                   std::vector<uint64_t>& constrained, double max_length, size_t max_vertices,
-                                  const ProgressFn& progress) {
-  return MetricRefiner(mesh, metric, constrained, max_length, max_vertices, progress).run();
+                                  const ProgressFn& progress, std::vector<uint32_t>* coarse,
+                                  size_t coarse_vertices) {
+  return MetricRefiner(mesh, metric, constrained, max_length, max_vertices, progress, coarse, coarse_vertices)
+      .run();
 }
 
 } // namespace delone

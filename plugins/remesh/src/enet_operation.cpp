@@ -97,6 +97,7 @@ EnetOptions enet_options(const EnetParameters& given) {
                                      : parse_metric_kind(metric);
   if (o.max_anisotropy <= 0) o.max_anisotropy = is_anisotropic(metric) ? 6 : 2;
   if (is_anisotropic(metric)) o.flip_angle = 0, o.min_angle = 0;
+  o.keep_coarse = true; // the net's first sites are found on it
   return o;
 }
 

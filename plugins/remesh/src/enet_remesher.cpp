@@ -204,9 +204,48 @@ private:
     // One Dijkstra from them all (armadillo x16's 16 corners: 0.35 s inserted one by one).
     if (!corners.empty())
       sampler_->reset(corners);
+    else if (r_.fine.constrained.empty() && r_.fine.coarse.mesh.vertex_count() > 0)
+      return seed_from_coarse();
     else if (m_.vertex_count() > 0)
       insert(uint32_t(splitmix(o_.seed) % m_.vertex_count()));
     return sampler_->sites().size();
+  }
+
+  // The greedy net's first sites, down to four times the net's radius, found on the coarse
+  // stage of the fine sampling (edges up to epsilon, a ninth of the vertices) and then taken
+  // on by one Dijkstra from them all: the first insertions each sweep a large part of the
+  // surface, and on the fine graph the first sixteenth of the sites cost as much as the rest
+  // (armadillo at 20k: 8.2M vertices settled for 907k fine vertices). Their spacing is measured
+  // on the coarse graph, a few percent longer than the fine one's, and far above the net's
+  // radius, so the net's packing radius is still set by the fine greedy sites that follow (and
+  // it is measured, not assumed). Returns the sites inserted at infinite distance (one per
+  // component).
+  size_t seed_from_coarse() {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    const CoarseSurface& c = r_.fine.coarse;
+    const MetricGraph graph = build_metric_graph(c.mesh, c.metric, {});
+    FarthestPointSampler coarse(graph);
+    coarse.set_poll([this] { poll_(0); });
+    coarse.insert(uint32_t(splitmix(o_.seed) % c.mesh.vertex_count()));
+    size_t seeds = 1;
+    const size_t limit = o_.epsilon > 0 ? m_.vertex_count() : std::max<size_t>(1, o_.vertices / 4);
+    while (coarse.sites().size() < limit) {
+      const uint32_t v = coarse.farthest();
+      const double d = coarse.distance()[v];
+      if (d <= 4 * r_.estimated_epsilon) break;
+      if (d == inf)
+        ++seeds;
+      else
+        ++r_.greedy_sites, r_.greedy_radius = d;
+      coarse.insert(v);
+    }
+    std::vector<uint32_t> sites;
+    for (uint32_t v : coarse.sites()) {
+      sites.push_back(c.fine_vertex[v]);
+      is_site_[sites.back()] = 1;
+    }
+    sampler_->reset(sites);
+    return seeds;
   }
 
   // Greedy insertion until `target` sites or the farthest candidate is within `radius`.

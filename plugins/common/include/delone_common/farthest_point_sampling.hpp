@@ -59,7 +59,9 @@ public:
 private:
   void rebuild_heap();
   bool local_max(uint32_t u) const; // no candidate neighbour is farther
-  void relax(uint32_t u, double d); // Dijkstra's step from settled vertex u, at distance d
+  // Dijkstra's step from settled vertex u, at distance d; true if u is a local maximum among
+  // the candidates (known then when every weight is positive).
+  bool relax(uint32_t u, double d);
   const MetricGraph& g_;
   const std::vector<uint8_t>* mask_ = nullptr;
   std::vector<double> dist_;
@@ -69,6 +71,8 @@ private:
   RadixHeap queue_;                              // Dijkstra's queue, reused
   std::vector<std::pair<double, uint32_t>> far_; // lazy max-heap of (distance, vertex)
   std::vector<uint32_t> settled_;                // the last insertion's new cell
+  std::vector<uint8_t> peak_;                    // per settled_ vertex: a local maximum
+  bool positive_weights_ = true;
   std::function<void()> poll_;
 };
 

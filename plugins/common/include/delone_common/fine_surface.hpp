@@ -21,7 +21,7 @@ struct FineSurfaceOptions {
   double epsilon = 0;            // target covering radius in metric units (0: use vertices)
   double delta = 1;              // curvature: delta = this / bounding-box diagonal
   double isophotic_scale = 0.02; // isophotic: s = this * diagonal
-  double max_anisotropy = 0; // 0: 2 (the operations choose 6 for their anisotropic metrics)
+  double max_anisotropy = 0;     // 0: 2 (the operations choose 6 for their anisotropic metrics)
   double feature_size_min = 0.002, feature_size_max = 0.1; // graded: F clamped, times diagonal
   double resolution = 0; // fine edges at most epsilon / resolution in the metric (0: automatic)
   size_t max_samples = 4000000;
@@ -31,6 +31,16 @@ struct FineSurfaceOptions {
   // When given (one per input vertex): the metric itself, instead of one made from curvature
   // (an SEG embedding's pullback).
   std::vector<MetricTensor> vertex_metric;
+  // Keep the coarse stage of the refinement (edges at most epsilon), on which a greedy net's
+  // first sites are found cheaply (FineSurface::coarse).
+  bool keep_coarse = false;
+};
+
+// The refinement's coarse stage: a mesh of a subset of the fine vertices.
+struct CoarseSurface {
+  SurfaceMesh mesh;
+  std::vector<MetricTensor> metric;
+  std::vector<uint32_t> fine_vertex; // per coarse vertex, its index in the fine mesh
 };
 
 // The fine sampling: a refinement of the input (or of a limit surface) with its metric.
@@ -42,6 +52,7 @@ struct FineSurface {
   size_t input_vertices = 0; // before refinement: the input's, or the limit sampling's
   double resolution = 3;     // the one used
   MetricRefinement refinement;
+  CoarseSurface coarse; // with keep_coarse, where the coarse stage is much coarser than the fine
 };
 
 using StageFn = std::function<void(const char* stage, double fraction)>; // may throw to cancel

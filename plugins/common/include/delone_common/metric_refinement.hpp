@@ -23,8 +23,12 @@ struct MetricRefinement {
 // with a split edge also splits its longest one, so angles stay bounded away from zero.
 // `constrained` (sorted edge keys: creases, boundaries) is kept up to date: both halves of a
 // split constrained edge are constrained. The winding of every triangle is kept.
+// With `coarse`: the triangles of the last stage (the input, or the mesh after a pass) with at
+// most coarse_vertices vertices (empty if none is); the refinement only appends vertices, so
+// its vertices are the first ones of the result.
 MetricRefinement refine_to_metric(SurfaceMesh& mesh, std::vector<MetricTensor>& metric,
                                   std::vector<uint64_t>& constrained, double max_length, size_t max_vertices,
-                                  const ProgressFn& progress = {});
+                                  const ProgressFn& progress = {}, std::vector<uint32_t>* coarse = nullptr,
+                                  size_t coarse_vertices = 0);
 
 } // namespace delone
