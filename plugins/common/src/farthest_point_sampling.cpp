@@ -20,55 +20,70 @@ MetricGraph build_metric_graph(const SurfaceMesh& mesh, const std::vector<Metric
                                const std::vector<uint64_t>& constrained,
                                const std::function<void(double)>& progress) {
   const size_t n = mesh.vertex_count();
+  const std::vector<uint32_t>& tri = mesh.triangles;
   // Mesh edges only: shortcuts across faces would shorten paths but let a cell jump over its
-  // neighbour's vertices, making pieces the dual cannot see.
-  EdgeTableOptions polled;
-  polled.poll = progress, polled.fraction = 0.2;
-  const EdgeTable table(mesh.triangles, n, polled);
-  if (progress) progress(0.4);
-  std::vector<std::pair<uint64_t, uint8_t>> edges; // key, bit 0: constrained, bit 1: boundary
-  edges.reserve(table.edge_count());
-  for (size_t e = 0; e < table.edge_count(); ++e) {
-    tick(progress, e, 0.4);
-    const bool c = std::binary_search(constrained.begin(), constrained.end(), table.key(e));
-    edges.push_back({table.key(e), uint8_t((c ? 1 : 0) | (table.uses(e) == 1 ? 2 : 0))});
+  // neighbour's vertices, making pieces the dual cannot see. Each vertex's neighbours through
+  // its triangles, with repeats (an edge of two triangles is seen twice from each end), sorted
+  // per vertex: the repeats count the edge's triangles. (An edge table sorted whole took 0.3 s
+  // and 200 MB on 900k vertices.)
+  std::vector<uint32_t> start(n + 1, 0);
+  for (size_t c = 0; c < tri.size(); ++c) {
+    const uint32_t a = tri[c], b = tri[next_corner(uint32_t(c))];
+    if (a != b) ++start[a + 1], ++start[b + 1];
+    tick(progress, c, 0);
   }
-  std::vector<double> weight(edges.size());
-  tbb::parallel_for(
-      tbb::blocked_range<size_t>(0, edges.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t i = r.begin(); i != r.end(); ++i) {
-          const uint32_t a = uint32_t(edges[i].first >> 32), b = uint32_t(edges[i].first & 0xffffffffu);
-          weight[i] = metric_length(metric[a], metric[b], sub(mesh.vertex(a), mesh.vertex(b)));
-        }
-      });
-  if (progress) progress(0.7);
+  for (size_t v = 0; v < n; ++v)
+    start[v + 1] += start[v];
+  std::vector<uint32_t> seen(start[n]);
+  {
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (size_t c = 0; c < tri.size(); ++c) {
+      const uint32_t a = tri[c], b = tri[next_corner(uint32_t(c))];
+      if (a != b) seen[fill[a]++] = b, seen[fill[b]++] = a;
+      tick(progress, c, 0.1);
+    }
+  }
+  if (progress) progress(0.3);
   MetricGraph g;
   g.offset.assign(n + 1, 0);
-  for (size_t i = 0; i < edges.size(); ++i) {
-    ++g.offset[(edges[i].first >> 32) + 1];
-    ++g.offset[(edges[i].first & 0xffffffffu) + 1];
-    tick(progress, i, 0.7);
-  }
-  for (size_t i = 0; i < n; ++i)
-    g.offset[i + 1] += g.offset[i];
-  g.target.resize(g.offset[n]);
-  g.weight.resize(g.offset[n]);
-  g.edge_constrained.assign(g.offset[n], 0);
-  g.edge_boundary.assign(g.offset[n], 0);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t v = r.begin(); v != r.end(); ++v) {
+      std::sort(seen.begin() + start[v], seen.begin() + start[v + 1]);
+      uint32_t distinct = 0;
+      for (uint32_t i = start[v]; i < start[v + 1]; ++i)
+        distinct += i == start[v] || seen[i] != seen[i - 1];
+      g.offset[v + 1] = distinct;
+    }
+  });
+  for (size_t v = 0; v < n; ++v)
+    g.offset[v + 1] += g.offset[v];
+  if (progress) progress(0.5);
+  const size_t entries = g.offset[n];
+  g.target.resize(entries);
+  g.weight.resize(entries);
+  g.edge_constrained.assign(entries, 0);
+  g.edge_boundary.assign(entries, 0);
   g.vertex_constrained.assign(n, 0);
-  std::vector<uint32_t> fill(g.offset.begin(), g.offset.end() - 1);
-  for (size_t i = 0; i < edges.size(); ++i) {
-    const auto [e, kind] = edges[i];
-    const uint32_t a = uint32_t(e >> 32), b = uint32_t(e & 0xffffffffu);
-    const uint8_t c = kind & 1, boundary = kind >> 1;
-    if (c) g.vertex_constrained[a] = g.vertex_constrained[b] = 1;
-    const double w = weight[i];
-    g.target[fill[a]] = b, g.weight[fill[a]] = w, g.edge_constrained[fill[a]] = c,
-    g.edge_boundary[fill[a]++] = boundary;
-    g.target[fill[b]] = a, g.weight[fill[b]] = w, g.edge_constrained[fill[b]] = c,
-    g.edge_boundary[fill[b]++] = boundary;
-    tick(progress, i, 0.8);
-  }
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t v = r.begin(); v != r.end(); ++v) {
+      uint32_t e = g.offset[v];
+      for (uint32_t i = start[v]; i < start[v + 1];) {
+        uint32_t j = i + 1;
+        while (j < start[v + 1] && seen[j] == seen[i])
+          ++j;
+        const uint32_t w = seen[i], a = std::min(uint32_t(v), w), b = std::max(uint32_t(v), w);
+        g.target[e] = w;
+        g.edge_boundary[e] = j - i == 1; // seen once from each end: one triangle
+        // In the same order from both ends, so the two directions weigh the same.
+        g.weight[e] = metric_length(metric[a], metric[b], sub(mesh.vertex(a), mesh.vertex(b)));
+        if (!constrained.empty() &&
+            std::binary_search(constrained.begin(), constrained.end(), edge_key(a, b)))
+          g.edge_constrained[e] = 1, g.vertex_constrained[v] = 1;
+        ++e, i = j;
+      }
+    }
+  });
+  if (progress) progress(0.9);
   return g;
 }
 

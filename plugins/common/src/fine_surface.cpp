@@ -87,6 +87,25 @@ void reorder_spatially(FineSurface& fine, const ProgressFn& poll) {
     fine.mesh.triangles[i] = index[fine.mesh.triangles[i]];
     tick(poll, i, 1);
   }
+  // The triangles in the order of their smallest vertex (a counting sort, stable): the
+  // refinement appends a triangle's children far from it, and every pass over the triangles
+  // (the graph's edge table, the metric area, the dual) then jumped about the vertices (the
+  // graph stage took twice as long).
+  const std::vector<uint32_t>& t = fine.mesh.triangles;
+  const size_t nt = t.size() / 3;
+  std::vector<uint32_t> start(order.size() + 1, 0);
+  auto smallest = [&](size_t f) { return std::min({t[3 * f], t[3 * f + 1], t[3 * f + 2]}); };
+  for (size_t f = 0; f < nt; ++f)
+    ++start[smallest(f) + 1];
+  for (size_t v = 0; v < order.size(); ++v)
+    start[v + 1] += start[v];
+  std::vector<uint32_t> sorted(t.size());
+  for (size_t f = 0; f < nt; ++f) {
+    const uint32_t at = start[smallest(f)]++;
+    std::copy_n(t.begin() + 3 * long(f), 3, sorted.begin() + 3 * long(at));
+    tick(poll, f, 1);
+  }
+  fine.mesh.triangles.swap(sorted);
   for (uint64_t& e : fine.constrained)
     e = edge_key(index[uint32_t(e >> 32)], index[uint32_t(e & 0xffffffffu)]);
   std::sort(fine.constrained.begin(), fine.constrained.end());
