@@ -189,14 +189,28 @@ delone_hit SurfaceOracle::first_hit(const double o[3], const double d[3], double
   return hit;
 }
 
-delone_closest SurfaceOracle::closest_point(const double p[3]) const {
+delone_closest SurfaceOracle::closest_point(const double p[3], uint32_t hint) const {
   RTCPointQuery query;
   query.x = float(p[0]), query.y = float(p[1]), query.z = float(p[2]);
-  uint32_t nearest = 0;
-  double nearest2 = 0;
-  vertex_index().tree->knnSearch(p, 1, &nearest, &nearest2);
-  // The nearest vertex lies on the surface: its distance bounds the answer (padded for float).
-  query.radius = static_cast<float>(std::sqrt(nearest2) * (1 + 1e-5) + float_pad_);
+  double bound2 = 0;
+  if (hint < triangles_.size() / 3) {
+    // The last query's triangle, for a batch of nearby points (samples of one surface in
+    // order): a point of the surface, so its distance bounds the answer, and near the next
+    // point far more tightly than the nearest vertex (a third of the report's Hausdorff time
+    // went to the vertex search and to the triangles its looser radius let in).
+    const uint32_t* t = &triangles_[3 * size_t(hint)];
+    auto vtx = [&](uint32_t i) {
+      return Vec3{positions_[3 * size_t(i)], positions_[3 * size_t(i) + 1], positions_[3 * size_t(i) + 2]};
+    };
+    const Vec3 x{p[0], p[1], p[2]};
+    const Vec3 d = sub(closest_point_on_triangle(x, vtx(t[0]), vtx(t[1]), vtx(t[2])), x);
+    bound2 = dot(d, d);
+  } else {
+    uint32_t nearest = 0;
+    vertex_index().tree->knnSearch(p, 1, &nearest, &bound2);
+  }
+  // A point of the surface: its distance bounds the answer (padded for float).
+  query.radius = static_cast<float>(std::sqrt(bound2) * (1 + 1e-5) + float_pad_);
   query.time = 0;
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);
@@ -301,8 +315,11 @@ void SurfaceOracle::closest(const double* p, size_t n, delone_closest* out) cons
     return;
   }
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i != r.end(); ++i)
-      out[i] = closest_point(p + 3 * i);
+    uint32_t hint = UINT32_MAX;
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      out[i] = closest_point(p + 3 * i, hint);
+      hint = out[i].triangle;
+    }
   });
 }
 

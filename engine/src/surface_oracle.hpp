@@ -27,7 +27,8 @@ public:
   void inside(const double* points, size_t n, uint8_t* inside) const;
 
   delone_hit first_hit(const double origin[3], const double direction[3], double t_min, double t_max) const;
-  delone_closest closest_point(const double p[3]) const;
+  // hint: a triangle near p (the previous point's), or UINT32_MAX.
+  delone_closest closest_point(const double p[3], uint32_t hint = UINT32_MAX) const;
   bool is_inside(const double p[3]) const;
   double diagonal() const { return diagonal_; }
 

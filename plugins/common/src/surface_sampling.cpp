@@ -2,6 +2,7 @@
 #include <delone_common/triangle_quality.hpp>
 
 #include <algorithm>
+#include <array>
 #include <random>
 
 namespace delone {
@@ -34,12 +35,22 @@ std::vector<double> sample_surface(const SurfaceMesh& mesh, size_t random_sample
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   out.reserve(out.size() + 3 * random_samples);
+  // Drawn, then put in the order of their triangles (the same points): queries for nearby
+  // points in turn reuse each other's answers (the surface oracle's hint) and caches.
+  std::vector<std::array<double, 3>> draws(random_samples);
   for (size_t i = 0; i < random_samples; ++i) {
     if (poll && (i & 0xFFFF) == 0xFFFF) poll();
     const double r = uni(rng) * total;
+    const double u = uni(rng), v = uni(rng);
+    draws[i] = {r, u, v};
+  }
+  std::sort(draws.begin(), draws.end());
+  for (size_t i = 0; i < random_samples; ++i) {
+    if (poll && (i & 0xFFFF) == 0xFFFF) poll();
+    const double r = draws[i][0];
     const size_t f = std::min<size_t>(nf - 1, std::lower_bound(cumulative.begin(), cumulative.end(), r) -
                                                   cumulative.begin());
-    double u = uni(rng), v = uni(rng);
+    double u = draws[i][1], v = draws[i][2];
     if (u + v > 1) u = 1 - u, v = 1 - v;
     const auto t = mesh.triangle(f);
     const Vec3 a = mesh.vertex(t[0]), b = mesh.vertex(t[1]), c = mesh.vertex(t[2]);
