@@ -296,6 +296,7 @@ TEST(FarthestPointSampling, GreedyNetCoversAndPacksAtItsRadius) {
   EXPECT_GE(packing, last - 1e-12);
   const std::vector<double> nearest = nearest_site_distances(g, s.sites());
   EXPECT_NEAR(*std::min_element(nearest.begin(), nearest.end()), packing, 1e-12);
+  EXPECT_NEAR(packing_distance(g, s.sites(), s.owner(), s.distance()), packing, 1e-12);
 }
 
 TEST(FarthestPointSampling, ResetIsOneMultiSourceDijkstra) {

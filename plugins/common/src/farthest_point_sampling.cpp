@@ -340,4 +340,26 @@ std::vector<double> nearest_site_distances(const MetricGraph& g, const std::vect
   return result;
 }
 
+double packing_distance(const MetricGraph& g, const std::vector<uint32_t>& sites,
+                        const std::vector<uint32_t>& owner, const std::vector<double>& distance,
+                        const ProgressFn& poll) {
+  if (std::any_of(g.vertex_constrained.begin(), g.vertex_constrained.end(),
+                  [](uint8_t c) { return c != 0; })) {
+    const std::vector<double> nearest = nearest_site_distances(g, sites, poll);
+    return nearest.empty() ? kInf : *std::min_element(nearest.begin(), nearest.end());
+  }
+  const size_t n = g.vertex_count();
+  double best = kInf;
+  for (uint32_t u = 0; u < n; ++u) {
+    tick(poll, u, 0);
+    if (owner[u] >= sites.size()) continue;
+    for (uint32_t e = g.offset[u]; e < g.offset[u + 1]; ++e) {
+      const uint32_t w = g.target[e];
+      if (w > u && owner[w] < sites.size() && owner[w] != owner[u])
+        best = std::min(best, distance[u] + g.weight[e] + distance[w]);
+    }
+  }
+  return best;
+}
+
 } // namespace delone

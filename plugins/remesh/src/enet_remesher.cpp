@@ -475,9 +475,9 @@ void measure_radii(EnetResult& r, const StageFn& stage) {
     e = std::max(e, float(r.distance[v]));
   }
   stage("packing", 0);
-  const std::vector<double> nearest =
-      nearest_site_distances(r.graph, r.sites, [&](double) { stage("packing", 0); });
-  r.packing_radius = nearest.empty() ? 0 : *std::min_element(nearest.begin(), nearest.end());
+  const double packing =
+      packing_distance(r.graph, r.sites, r.owner, r.distance, [&](double) { stage("packing", 0); });
+  r.packing_radius = r.sites.empty() ? 0 : packing;
 }
 
 // Per output vertex: whether it lies on a kept curve (corners, creases, boundaries).
@@ -510,7 +510,10 @@ EnetResult build_enet(FineSurface fine, const EnetOptions& o, double estimated_e
   }
   const std::vector<uint32_t> net_sites = r.sites, net_owner = r.owner; // the repair changes both
   if (o.min_angle > 0) repair_angles_keeping_topology(r, o, fixed, stage);
-  if (r.angle_repair.moves > 0 || r.angle_repair.collapses > 0) update_changed_cells(r, net_sites, net_owner);
+  // The exact cells again (splits too: their cells were given by euclidean distance), which
+  // the covering and packing radii are read from.
+  if (r.angle_repair.moves > 0 || r.angle_repair.collapses > 0 || r.angle_repair.splits > 0)
+    update_changed_cells(r, net_sites, net_owner);
   if (o.fit) {
     stage("fit", 0);
     VertexFitOptions fo;

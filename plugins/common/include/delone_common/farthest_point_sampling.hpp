@@ -90,4 +90,13 @@ void update_cells(const MetricGraph& graph, const std::vector<uint32_t>& sites,
 std::vector<double> nearest_site_distances(const MetricGraph& graph, const std::vector<uint32_t>& sites,
                                            const ProgressFn& poll = {});
 
+// The smallest distance between two sites, from their exact Voronoi cells (owner, distance):
+// the shortest path of the closest pair runs through their two cells only, so it is the least
+// distance[u] + |uw| + distance[w] over the edges between cells, one pass over the edges. Kept
+// curves make paths one-way (a curve vertex is entered only along its curve) and the sum then
+// need not be a path: there, and only there, the minimum of nearest_site_distances.
+double packing_distance(const MetricGraph& graph, const std::vector<uint32_t>& sites,
+                        const std::vector<uint32_t>& owner, const std::vector<double>& distance,
+                        const ProgressFn& poll = {});
+
 } // namespace delone
