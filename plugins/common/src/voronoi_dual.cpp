@@ -62,8 +62,12 @@ private:
           pieces_.unite(a, b);
           --euler_[owner_[a]];
         } else if (owner_[a] < ns_ && owner_[b] < ns_) {
-          adjacent_.push_back(edge_key(owner_[a], owner_[b]));
-          if (graph_.edge_boundary[e]) boundary_dual_.push_back(edge_key(owner_[a], owner_[b]));
+          // A Voronoi edge is crossed by many fine edges in a row: repeats of the last two
+          // keys are left out before the sort.
+          const uint64_t k = edge_key(owner_[a], owner_[b]);
+          const size_t m = adjacent_.size();
+          if (!(m > 0 && adjacent_[m - 1] == k) && !(m > 1 && adjacent_[m - 2] == k)) adjacent_.push_back(k);
+          if (graph_.edge_boundary[e]) boundary_dual_.push_back(k);
         }
       }
     for (std::vector<uint64_t>* keys : {&boundary_dual_, &adjacent_}) {
@@ -155,6 +159,8 @@ private:
   // Boundary loops met by fewer than three cells: the dual cannot keep such a hole (two sites
   // on it make one dual edge, one site none), so its vertex farthest from its site is added.
   void thin_boundary_loops() {
+    if (std::find(graph_.edge_boundary.begin(), graph_.edge_boundary.end(), 1) == graph_.edge_boundary.end())
+      return; // a closed surface
     UnionFind loops(n_);
     std::vector<uint8_t> on_boundary(n_, 0);
     for (uint32_t a = 0; a < n_; ++a)
