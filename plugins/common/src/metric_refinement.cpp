@@ -207,6 +207,7 @@ private:
     const size_t nt = tri_.size() / 3;
     // Per touched triangle: its old vertices and corners' edges (rewritten in place below).
     old_.resize(3 * touched_.size());
+    old_ring_.resize(3 * touched_.size());
     old_constrained_.resize(3 * touched_.size());
     slot_.resize(nt, kNone);
     for (size_t i = 0; i < touched_.size(); ++i) {
@@ -214,6 +215,7 @@ private:
       slot_[t] = uint32_t(i);
       for (uint32_t j = 0; j < 3; ++j) {
         old_[3 * i + j] = tri_[3 * t + j];
+        old_ring_[3 * i + j] = ring_[3 * t + j];
         old_constrained_[3 * i + j] = constrained_corner_[3 * t + j];
       }
     }
@@ -289,16 +291,31 @@ private:
       const uint32_t k = 3 * s + c % 3;
       return old_vertex(c) == v ? first_half_[k] : second_half_[k];
     };
+    auto old_ring = [&](uint32_t c) {
+      const uint32_t s = slot_[c / 3];
+      return s == kNone ? ring_[c] : old_ring_[3 * s + c % 3];
+    };
+    ring_.resize(nc);
+    // An edge of one or two triangles (all but non-manifold ones): written at once, each
+    // corner's halves from its own walk, and an untouched partner (its edge not split) from the
+    // touched one's, whose old rings are read from the copy above. Larger rings are walked from
+    // each touched corner and written after all reads.
     updates_.clear();
-    updates_.reserve(12 * touched_.size());
     for (size_t i = 0; i < touched_.size(); ++i)
       for (uint32_t c = 3 * touched_[i]; c < 3 * touched_[i] + 3; ++c) {
+        const uint32_t y = old_ring(c), a = old_vertex(c), b = old_end(c);
+        if (y == c || old_ring(y) == c) {
+          ring_[at_vertex(c, a)] = at_vertex(y, a);
+          ring_[at_vertex(c, b)] = at_vertex(y, b);
+          if (slot_[y / 3] == kNone && y != c) ring_[y] = at_vertex(c, a);
+          continue;
+        }
         uint32_t x = c;
         do {
-          const uint32_t y = ring_[x], a = old_vertex(x), b = old_end(x);
-          updates_.push_back({at_vertex(x, a), at_vertex(y, a)});
-          updates_.push_back({at_vertex(x, b), at_vertex(y, b)});
-          x = y;
+          const uint32_t z = old_ring(x), xa = old_vertex(x), xb = old_end(x);
+          updates_.push_back({at_vertex(x, xa), at_vertex(z, xa)});
+          updates_.push_back({at_vertex(x, xb), at_vertex(z, xb)});
+          x = z;
         } while (x != c);
       }
     // The new corners' constrained flags: the halves of a constrained edge are constrained.
@@ -309,7 +326,6 @@ private:
       for (uint32_t j = 0; j < 3; ++j)
         if (old_constrained_[3 * i + j])
           constrained_corner_[first_half_[3 * i + j]] = constrained_corner_[second_half_[3 * i + j]] = 1;
-    ring_.resize(nc);
     for (const auto& [from, to] : updates_)
       ring_[from] = to;
     for (const auto& [a, b] : inner_)
@@ -350,7 +366,7 @@ private:
   std::vector<uint8_t> longest_, touched_mark_;     // per triangle
   std::vector<uint32_t> slot_;                      // per triangle: its place in touched_
   std::vector<uint32_t> fresh_, work_, touched_;    // triangles
-  std::vector<uint32_t> old_, first_half_, second_half_;
+  std::vector<uint32_t> old_, old_ring_, first_half_, second_half_;
   std::vector<uint8_t> old_constrained_;
   std::vector<std::pair<uint32_t, uint32_t>> inner_, updates_;
 };
