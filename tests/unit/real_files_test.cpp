@@ -190,10 +190,16 @@ TEST(RealFiles, ACadAssemblyIsRepairedOrRefusedWithWhatIsWrong) {
   EXPECT_TRUE(rep["topology"]["consistently_oriented"].get<bool>());
   EXPECT_EQ(r.output.triangle_count(), rep["output"]["triangles"].get<size_t>());
   // Remeshed with the topology of its 96 parts: 962 boundary loops (holes smaller than a cell
-  // get three sites each) and genus 157.
+  // get three sites each) and genus 157. The small-angle repair changed the topology of parts
+  // thinner than a cell and was undone: the report says the angle bound does not hold.
   r = engine().run("remesh.enet", "{}", {&engine_glb});
   ASSERT_EQ(r.status, DELONE_OK) << r.message;
   const nlohmann::json remeshed = report_of(r)["remesh"];
+  EXPECT_TRUE(remeshed["angle_repair"]["reverted"].get<bool>());
+  EXPECT_GT(remeshed["angle_repair"]["remaining"].get<size_t>(), 0u);
+  EXPECT_EQ(remeshed["angle_bound"]["holds"].get<std::string>(),
+            "no: " + std::to_string(remeshed["angle_repair"]["remaining"].get<size_t>()) +
+                " triangles stay under min_angle (angle_repair.remaining)");
   EXPECT_EQ(remeshed["topology_after"]["components"], 96);
   EXPECT_EQ(remeshed["topology_after"]["boundary_loops"], 962);
   EXPECT_EQ(remeshed["topology_after"]["genus"], remeshed["topology_before"]["genus"]);

@@ -197,6 +197,10 @@ nlohmann::json enet_report(const nlohmann::json& p, const EnetResult& r, const E
                             {"holds", "none in space: the dual of the metric's Voronoi diagram, its "
                                       "triangles stretched up to max_anisotropy; min_angle and flip_angle "
                                       "were not applied"}}
+       : r.angle_repair.remaining > 0
+           ? nlohmann::json{{"euclidean", o.min_angle},
+                            {"holds", "no: " + std::to_string(r.angle_repair.remaining) +
+                                          " triangles stay under min_angle (angle_repair.remaining)"}}
            : nlohmann::json{{"euclidean", o.min_angle},
                             {"holds", "every angle at least min_angle but at the input's own sharper "
                                       "corners (angle_repair.corner_exempt)"}}},
@@ -270,6 +274,11 @@ delone_status run(delone_context* ctx, const char* params_json, const delone_mes
                "remesh.enet: the small-angle repair was undone (it changed the topology, on parts "
                "thinner than a cell); " +
                    std::to_string(r.angle_repair.remaining) + " triangles stay under min_angle");
+    // The bound is the repair's aim, not a certificate: where triangles stay under it, a warning
+    // and the report's angle_bound say how many (the output is still written).
+    if (!r.angle_repair.reverted && r.angle_repair.remaining > 0)
+      host.log(DELONE_LOG_WARNING, "remesh.enet: " + std::to_string(r.angle_repair.remaining) +
+                                       " triangles stay under min_angle after the repair");
 
     // The input's UVs, colours and custom attributes, seams split (the Embree oracle finds
     // each vertex's closest input point).

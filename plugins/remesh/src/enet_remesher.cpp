@@ -204,31 +204,33 @@ private:
     // One Dijkstra from them all (armadillo x16's 16 corners: 0.35 s inserted one by one).
     if (!corners.empty())
       sampler_->reset(corners);
-    else if (r_.fine.constrained.empty() && r_.fine.coarse.mesh.vertex_count() > 0)
-      return seed_from_coarse();
+    else if (r_.fine.constrained.empty() && coarse_seeding())
+      return sites_from_coarse(o_.epsilon > 0 ? m_.vertex_count() : std::max<size_t>(1, o_.vertices / 4));
     else if (m_.vertex_count() > 0)
       insert(uint32_t(splitmix(o_.seed) % m_.vertex_count()));
     return sampler_->sites().size();
   }
 
-  // The greedy net's first sites, down to four times the net's radius, found on the coarse
-  // stage of the fine sampling (edges up to epsilon, a ninth of the vertices) and then taken
-  // on by one Dijkstra from them all: the first insertions each sweep a large part of the
-  // surface, and on the fine graph the first sixteenth of the sites cost as much as the rest
-  // (armadillo at 20k: 8.2M vertices settled for 907k fine vertices). Their spacing is measured
-  // on the coarse graph, a few percent longer than the fine one's, and far above the net's
-  // radius, so the net's packing radius is still set by the fine greedy sites that follow (and
-  // it is measured, not assumed). Returns the sites inserted at infinite distance (one per
-  // component).
-  size_t seed_from_coarse() {
+  // The greedy net's sites down to four times the net's radius, found on the coarse stage of
+  // the fine sampling (edges up to epsilon, about a ninth of the vertices) and then taken on by
+  // one Dijkstra from them all: the first insertions each sweep a large part of the surface,
+  // and on the fine graph the first sixteenth of the sites cost as much as the rest (armadillo
+  // at 20k: 8.2M vertices settled for 907k fine vertices). Their spacing is measured on the coarse graph, a
+  // few percent longer than the fine one's and far above the net's radius, so the net's packing radius is
+  // still set by the fine greedy sites that follow (and it is measured, not assumed). Returns the sites
+  // inserted at infinite distance (one per component). Not where curves are kept: started from the curves'
+  // sites, with the coarse graph's paths across them, the nets came out worse (elephant at 5k: 0.32 against
+  // 0.19 percent; at 20k a triangle under the angle bound the repair could not mend).
+  size_t sites_from_coarse(size_t limit) {
     constexpr double inf = std::numeric_limits<double>::infinity();
     const CoarseSurface& c = r_.fine.coarse;
+    const size_t nc = c.fine_vertex.size();
     const MetricGraph graph = build_metric_graph(c.mesh, c.metric, {});
     FarthestPointSampler coarse(graph);
     coarse.set_poll([this] { poll_(0); });
-    coarse.insert(uint32_t(splitmix(o_.seed) % c.mesh.vertex_count()));
+    coarse.insert(uint32_t(splitmix(o_.seed) % nc));
     size_t seeds = 1;
-    const size_t limit = o_.epsilon > 0 ? m_.vertex_count() : std::max<size_t>(1, o_.vertices / 4);
+    std::vector<uint32_t> sites;
     while (coarse.sites().size() < limit) {
       const uint32_t v = coarse.farthest();
       const double d = coarse.distance()[v];
@@ -239,7 +241,6 @@ private:
         ++r_.greedy_sites, r_.greedy_radius = d;
       coarse.insert(v);
     }
-    std::vector<uint32_t> sites;
     for (uint32_t v : coarse.sites()) {
       sites.push_back(c.fine_vertex[v]);
       is_site_[sites.back()] = 1;
@@ -247,6 +248,8 @@ private:
     sampler_->reset(sites);
     return seeds;
   }
+
+  bool coarse_seeding() const { return r_.fine.coarse.mesh.vertex_count() > 0; }
 
   // Greedy insertion until `target` sites or the farthest candidate is within `radius`.
   void greedy(size_t target, double radius) {
