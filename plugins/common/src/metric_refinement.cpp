@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 
 namespace delone {
 namespace {
@@ -32,6 +33,7 @@ public:
         coarse_vertices_(coarse_vertices) {}
 
   MetricRefinement run() {
+    reserve_for_result();
     build_rings();
     fresh_.resize(tri_.size() / 3);
     for (uint32_t t = 0; t < fresh_.size(); ++t)
@@ -74,6 +76,33 @@ private:
   }
   // Serial loops poll with the pass's fraction so far.
   double at(double part) const { return std::min(1.0, (double(pass_) + part) / 8); }
+
+  // Room for the result, from the metric area: the refinement ends with about 3.6 mu / h^2
+  // vertices (armadillo to 229k and to 907k vertices: 3.6 both) and twice as many triangles.
+  // Growing the arrays pass by pass copied all of them each time (a third of the refinement's
+  // own time at 229k vertices); reserved pages that are never used are never touched.
+  void reserve_for_result() {
+    double mu = 0;
+    for (size_t t = 0; t < tri_.size() / 3; ++t) {
+      const uint32_t* v = &tri_[3 * t];
+      const Vec3 n = cross(sub(vertex(v[1]), vertex(v[0])), sub(vertex(v[2]), vertex(v[0])));
+      const double area = 0.5 * norm(n);
+      if (area > 0)
+        for (int k = 0; k < 3; ++k)
+          mu += area * metric_area_density(metric_[v[k]], n) / 3;
+    }
+    const double wanted = double(mesh_.vertex_count()) + 4 * mu / (max_length_ * max_length_);
+    if (!std::isfinite(wanted)) return;
+    const size_t n = size_t(std::min(wanted, double(max_vertices_)));
+    if (n <= mesh_.vertex_count()) return;
+    mesh_.positions.reserve(3 * n);
+    metric_.reserve(n);
+    tri_.reserve(6 * n);
+    for (auto* v : {&ring_, &mid_})
+      v->reserve(6 * n);
+    split_.reserve(6 * n), constrained_corner_.reserve(6 * n), length_.reserve(6 * n);
+    longest_.reserve(2 * n), touched_mark_.reserve(2 * n), slot_.reserve(2 * n);
+  }
 
   // The rings of the input's edges, from a sorted edge table (once), and the constrained corners.
   void build_rings() {
