@@ -4,6 +4,8 @@
 #include "test_paths.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include <array>
@@ -228,8 +230,10 @@ TEST(RealFiles, AResultMissingItsGuaranteesFailsUnlessABestEffortIsAsked) {
   ASSERT_EQ(r.status, DELONE_OK) << r.message;
   EXPECT_TRUE(r.has_output);
   EXPECT_FALSE(report_of(r)["remesh"]["guarantees_hold"].get<bool>());
-  ASSERT_FALSE(warnings.empty());
-  EXPECT_NE(warnings.back().find("allow_partial: the output is written anyway"), std::string::npos);
+  // One of the warnings says so (others may follow: triangles left under min_angle).
+  EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+    return w.find("allow_partial: the output is written anyway") != std::string::npos;
+  }));
 }
 
 } // namespace
