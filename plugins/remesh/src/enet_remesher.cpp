@@ -212,15 +212,16 @@ private:
   }
 
   // The greedy net's sites down to four times the net's radius, found on the coarse stage of
-  // the fine sampling (edges up to epsilon, about a ninth of the vertices) and then taken on by
-  // one Dijkstra from them all: the first insertions each sweep a large part of the surface,
-  // and on the fine graph the first sixteenth of the sites cost as much as the rest (armadillo
-  // at 20k: 8.2M vertices settled for 907k fine vertices). Their spacing is measured on the coarse graph, a
-  // few percent longer than the fine one's and far above the net's radius, so the net's packing radius is
-  // still set by the fine greedy sites that follow (and it is measured, not assumed). Returns the sites
-  // inserted at infinite distance (one per component). Not where curves are kept: started from the curves'
-  // sites, with the coarse graph's paths across them, the nets came out worse (elephant at 5k: 0.32 against
-  // 0.19 percent; at 20k a triangle under the angle bound the repair could not mend).
+  // the fine sampling (the refinement's last stage with at most six vertices per site) and then
+  // taken on by one Dijkstra from them all: the first insertions each sweep a large part of the
+  // surface, and on the fine graph the first sixteenth of the sites cost as much as the rest
+  // (armadillo at 20k: 8.2M vertices settled for 907k fine vertices). Their spacing is measured
+  // on the coarse graph, longer than the fine one's and far above the net's radius, so the
+  // net's packing radius is still set by the fine greedy sites that follow (and it is
+  // measured, not assumed). Returns the sites inserted at infinite distance (one per
+  // component). Not where curves are kept: started from the curves' sites, with the coarse
+  // graph's paths across them, the nets came out worse (elephant at 5k: 0.32 against 0.19
+  // percent; at 20k a triangle under the angle bound the repair could not mend).
   size_t sites_from_coarse(size_t limit) {
     constexpr double inf = std::numeric_limits<double>::infinity();
     const CoarseSurface& c = r_.fine.coarse;
@@ -246,6 +247,7 @@ private:
       is_site_[sites.back()] = 1;
     }
     sampler_->reset(sites);
+    r_.fine.coarse = CoarseSurface{}; // not needed again
     return seeds;
   }
 
