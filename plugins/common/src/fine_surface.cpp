@@ -45,26 +45,6 @@ double mean_edge_length(const SurfaceMesh& m) {
   return m.triangle_count() ? sum / double(3 * m.triangle_count()) : 0;
 }
 
-} // namespace
-
-double metric_area(const SurfaceMesh& mesh, const std::vector<MetricTensor>& metric) {
-  double mu = 0;
-  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
-    const auto v = mesh.triangle(t);
-    const Vec3 n =
-        cross(sub(mesh.vertex(v[1]), mesh.vertex(v[0])), sub(mesh.vertex(v[2]), mesh.vertex(v[0])));
-    const double area = 0.5 * norm(n);
-    if (area == 0) continue;
-    double density = 0;
-    for (uint32_t i : v)
-      density += metric_area_density(metric[i], n) / 3;
-    mu += area * density;
-  }
-  return mu;
-}
-
-namespace {
-
 // Renumbers the fine vertices in Morton order: the refinement appends midpoints far (in
 // memory) from their neighbours, and the graph walks that follow (Dijkstra, cells, the dual)
 // then miss the cache on most steps (1M-triangle inputs: a quarter faster in this order).

@@ -82,15 +82,7 @@ private:
   // Growing the arrays pass by pass copied all of them each time (a third of the refinement's
   // own time at 229k vertices); reserved pages that are never used are never touched.
   void reserve_for_result() {
-    double mu = 0;
-    for (size_t t = 0; t < tri_.size() / 3; ++t) {
-      const uint32_t* v = &tri_[3 * t];
-      const Vec3 n = cross(sub(vertex(v[1]), vertex(v[0])), sub(vertex(v[2]), vertex(v[0])));
-      const double area = 0.5 * norm(n);
-      if (area > 0)
-        for (int k = 0; k < 3; ++k)
-          mu += area * metric_area_density(metric_[v[k]], n) / 3;
-    }
+    const double mu = metric_area(mesh_, metric_);
     const double wanted = double(mesh_.vertex_count()) + 4 * mu / (max_length_ * max_length_);
     if (!std::isfinite(wanted)) return;
     const size_t n = size_t(std::min(wanted, double(max_vertices_)));

@@ -85,6 +85,22 @@ double metric_area_density(const MetricTensor& m, const Vec3& normal) {
   return std::sqrt(std::max(0.0, q / nn));
 }
 
+double metric_area(const SurfaceMesh& mesh, const std::vector<MetricTensor>& metric) {
+  double mu = 0;
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const auto v = mesh.triangle(t);
+    const Vec3 n =
+        cross(sub(mesh.vertex(v[1]), mesh.vertex(v[0])), sub(mesh.vertex(v[2]), mesh.vertex(v[0])));
+    const double area = 0.5 * norm(n);
+    if (area == 0) continue;
+    double density = 0;
+    for (uint32_t i : v)
+      density += metric_area_density(metric[i], n) / 3;
+    mu += area * density;
+  }
+  return mu;
+}
+
 std::vector<double> lipschitz_feature_size(const SurfaceMesh& mesh, const std::vector<CurvatureFrame>& frames,
                                            double min_size, double max_size) {
   const size_t n = mesh.vertex_count();

@@ -66,9 +66,6 @@ FineSurface limit_fine_surface(const SurfaceMesh& cage, SubdivisionScheme scheme
                                const FineSurfaceOptions& options, const StageFn& stage,
                                double* estimated_epsilon);
 
-// Measures the metric area (integral of sqrt det of the tangent tensor) of a mesh.
-double metric_area(const SurfaceMesh& mesh, const std::vector<MetricTensor>& metric);
-
 // The covering radius of a greedy net of n sites on a surface of metric area mu: about
 // sqrt(mu / n) (paper 001 Lemma 3.1).
 double net_epsilon(double mu, size_t n);

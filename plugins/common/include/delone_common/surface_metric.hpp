@@ -38,6 +38,9 @@ double metric_length(const MetricTensor& a, const MetricTensor& b, const Vec3& e
 // sqrt(det) of the tensor restricted to the tangent plane of `normal`: the area element.
 double metric_area_density(const MetricTensor& m, const Vec3& normal);
 
+// The metric area (integral of sqrt det of the tangent tensor) of a mesh.
+double metric_area(const SurfaceMesh& mesh, const std::vector<MetricTensor>& metric);
+
 // A 1-Lipschitz local feature size estimate: F0 = 1 / max(|k1|, |k2|) (clamped to
 // [min_size, max_size]), then F(x) = min_y F0(y) + |x - y| along the mesh's edges, the largest
 // 1-Lipschitz function below F0 (computed by Dijkstra over the edge graph).
