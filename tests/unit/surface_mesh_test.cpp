@@ -177,6 +177,38 @@ void add_box(std::vector<double>& xyz, std::vector<uint32_t>& tris, const double
     tris.insert(tris.end(), {base + q[0], base + q[1], base + q[2], base + q[0], base + q[2], base + q[3]});
 }
 
+// CGAL's tet-shuffled: faces x = 0, z = 0 and x = y, a 45-degree wedge along the z axis.
+// Aligned with the axes, the manifold phase gave up with 11,587 boundary edges on the x = y
+// face; the rerun in the turned frame converges. Every output vertex lies on one of the four
+// planes, within the tetrahedron.
+TEST(MeshDomain, AnAxisAlignedWedgeConvergesInTheTurnedFrame) {
+  Mesh tet;
+  tet.set_positions({0, 0, 0, 0, 1, 0, 1, 1, 0, 0, 0, 1});
+  tet.set_triangles({0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2});
+  const Meshed m = mesh_surface(R"({"angle": 30, "size": 0.01, "distance": 0.001})", {&tet});
+  expect_closed_manifold(m, 0);
+  EXPECT_EQ(m.report["guarantees_hold"], true);
+  EXPECT_EQ(m.report["frame"], "turned");
+  EXPECT_GE(m.quality["quality"]["min_angle"].get<double>(), 30.0 - 1e-9);
+  const std::vector<double> p = m.mesh.positions();
+  for (size_t i = 0; i < p.size(); i += 3) {
+    const double x = p[i], y = p[i + 1], z = p[i + 2];
+    const double plane = std::min(
+        {std::abs(x), std::abs(z), std::abs(x - y) / std::sqrt(2.0), std::abs(y + z - 1) / std::sqrt(2.0)});
+    ASSERT_LE(plane, 1e-9) << x << " " << y << " " << z;
+    ASSERT_TRUE(x >= -1e-9 && z >= -1e-9 && y >= x - 1e-9 && y + z <= 1 + 1e-9);
+  }
+  // A box stays in the aligned frame (its flat faces are cheaper there).
+  std::vector<double> xyz;
+  std::vector<uint32_t> tris;
+  const double lo[3] = {0, 0, 0}, hi[3] = {1, 2, 3};
+  add_box(xyz, tris, lo, hi);
+  Mesh box;
+  box.set_positions(xyz);
+  box.set_triangles(tris);
+  EXPECT_EQ(mesh_surface(R"({"size": 0.02, "distance": 0.002})", {&box}).report["frame"], "aligned");
+}
+
 // Two boxes pushed into each other (a CAD export's touching parts, an animal's leg in its
 // body): the input intersects itself. Its solid is the union, a box with a bar sticking out
 // (volume 8 + 1); the inside test's winding number finds it where the parity of crossings

@@ -224,3 +224,43 @@ TEST_F(Oracle, RaysWithinTheirRange) {
 }
 
 } // namespace
+
+namespace {
+
+// CGAL's tet-shuffled: a tetrahedron with the face x = y, which holds the inside test's first
+// ray direction (1, 1, 1) and the edge x = y = 0 of a 45-degree wedge.
+TEST_F(Oracle, InsideOfATetrahedronWithAFaceAlongTheFirstRay) {
+  const MeshData m{{0, 0, 0, 0, 1, 0, 1, 1, 0, 0, 0, 1}, {0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2}, {}, {}};
+  SurfaceOracle oracle(device, m);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-0.2, 1.2);
+  // Inside: x > 0, z > 0, y > x, y + z < 1.
+  auto margin = [](double x, double y, double z) {
+    return std::min({x, z, (y - x) / std::sqrt(2.0), (1 - y - z) / std::sqrt(2.0)});
+  };
+  size_t wrong = 0, n = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double p[3] = {u(rng), u(rng), u(rng)};
+    const double s = margin(p[0], p[1], p[2]);
+    if (std::abs(s) < 1e-6) continue;
+    ++n;
+    wrong += oracle.is_inside(p) != (s > 0);
+  }
+  EXPECT_EQ(wrong, 0u) << n;
+  Brute brute{m};
+  size_t missed = 0;
+  std::vector<double> segs;
+  for (int i = 0; i < 20000; ++i)
+    for (int k = 0; k < 6; ++k)
+      segs.push_back(u(rng));
+  std::vector<delone_hit> hits(20000);
+  oracle.segments(segs.data(), 20000, hits.data());
+  for (int i = 0; i < 20000; ++i) {
+    const double* a = &segs[6 * size_t(i)];
+    missed += std::isfinite(brute.first_hit({a[0], a[1], a[2]}, {a[3], a[4], a[5]})) !=
+              (hits[size_t(i)].triangle != UINT32_MAX);
+  }
+  EXPECT_LE(missed, 2u);
+}
+
+} // namespace

@@ -268,6 +268,9 @@ nlohmann::json refinement_report(const RefinementResult& r, const RefinementCrit
       {"refinement_steps", r.steps},
       {"manifold_steps", r.manifold_steps},
       {"converged", r.converged},
+      // "turned": the aligned run's manifold phase gave up and a generically rotated frame
+      // converged (or did not) instead.
+      {"frame", r.turned ? "turned" : "aligned"},
       {"min_angle", q.min_angle},
       {"angle_bound", c.angle_degrees},
       {"bad_facets", r.bad_facets},

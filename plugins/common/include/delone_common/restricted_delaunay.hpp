@@ -81,6 +81,7 @@ struct RefinementResult {
   size_t bad_facets = 0;     // output facets that miss a bound (then not converged)
   bool flat = false;         // the initial points lie in one plane (no 3D triangulation)
   size_t curve_samples = 0, curve_splits = 0; // protected curve samples (splits included)
+  bool turned = false; // rerun in a generically rotated frame after the aligned run failed
 };
 
 RefinementResult refine_restricted_delaunay(const SurfaceDomain& domain, const RefinementCriteria& criteria,
