@@ -7,6 +7,7 @@ add_library(delone_formats STATIC
   src/gltf_look.cpp
   src/obj_io.cpp
   src/off_io.cpp
+  src/polygon_triangulation.cpp
   src/ply_io.cpp
   src/stl_io.cpp
   src/xyz_io.cpp)

@@ -212,7 +212,7 @@ set_tests_properties(sweep.real_files PROPERTIES TIMEOUT 2400 RUN_SERIAL TRUE)
 # surface.mesh on every closed CGAL demo mesh at angle 30, size 0.01, distance 0.001: each
 # certified and checked independently, or refused (issue 18).
 add_test(NAME sweep.surface_closed
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/surface_closed_sweep.sh $<TARGET_FILE:delone_cli> ${DELONE_TEST_DATA}/data 86)
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/surface_closed_sweep.sh $<TARGET_FILE:delone_cli> ${DELONE_TEST_DATA}/data 88)
 set_tests_properties(sweep.surface_closed PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
 
 # Install into a scratch prefix; a third-party CMake project and a pkg-config build use it.

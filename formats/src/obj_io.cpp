@@ -2,6 +2,7 @@
 // with v/vt/vn corners. A position used with two texture coordinates or normals (a seam)
 // becomes two vertices, as glTF stores it; mesh.repair welds them by position.
 #include "polygon_soup.hpp"
+#include "polygon_triangulation.hpp"
 #include "text_lines.hpp"
 
 #include <delone_formats/mesh_io.hpp>
@@ -179,7 +180,7 @@ MeshData read_obj(const std::string& path, std::vector<std::string>& warnings) {
     polygon.clear();
     for (size_t i = f.first; i < f.first + f.count; ++i)
       polygon.push_back(vertex_of(corners[i]));
-    append_fan(m.triangles, polygon);
+    append_polygon(m.triangles, polygon, m.positions);
   }
   if (any_colour) m.set(float_attribute("COLOR_0", DELONE_DOMAIN_VERTEX, 3, std::move(out_colours)));
   if (any_vt) m.set(float_attribute("TEXCOORD_0", DELONE_DOMAIN_VERTEX, 2, std::move(out_vt)));

@@ -2,6 +2,7 @@
 // integer 0..255) and texture coordinates, polygonal faces with optional colours. Comments
 // ('#') may stand anywhere, also before the header.
 #include "polygon_soup.hpp"
+#include "polygon_triangulation.hpp"
 #include "text_lines.hpp"
 
 #include <delone_formats/mesh_io.hpp>
@@ -132,7 +133,7 @@ MeshData read_off(const std::string& path, std::vector<std::string>& warnings) {
       if (!parse_number(lines.token(), value)) break;
       c.push_back(value);
     }
-    const size_t added = append_fan(m.triangles, polygon);
+    const size_t added = append_polygon(m.triangles, polygon, m.positions);
     if (!added) ++short_faces;
     all_faces_coloured &= c.size() >= 3;
     if (c.size() >= 3)

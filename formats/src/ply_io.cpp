@@ -3,6 +3,7 @@
 // custom `_` attribute) are kept; so are the faces' scalar properties. Other elements (edges,
 // materials) are skipped.
 #include "polygon_soup.hpp"
+#include "polygon_triangulation.hpp"
 #include "text_lines.hpp"
 
 #include <delone_formats/mesh_io.hpp>
@@ -391,7 +392,7 @@ MeshData read_ply(const std::string& path, std::vector<std::string>& warnings) {
       }
       size_t copies = 1;
       if (is_face) {
-        copies = append_fan(m.triangles, polygon);
+        copies = append_polygon(m.triangles, polygon, m.positions);
         if (!copies) ++short_faces;
       }
       if (is_vertex || is_face)

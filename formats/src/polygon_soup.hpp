@@ -11,15 +11,6 @@
 
 namespace delone {
 
-// Appends a fan over `polygon` (a triangle as it is); returns how many triangles it added
-// (0 for fewer than three corners).
-inline size_t append_fan(std::vector<uint32_t>& triangles, const std::vector<uint32_t>& polygon) {
-  if (polygon.size() < 3) return 0;
-  for (size_t i = 1; i + 1 < polygon.size(); ++i)
-    triangles.insert(triangles.end(), {polygon[0], polygon[i], polygon[i + 1]});
-  return polygon.size() - 2;
-}
-
 // A float attribute of `components` per element, from values laid out one element after another.
 inline Attribute float_attribute(std::string name, delone_domain domain, uint32_t components,
                                  std::vector<float> values) {

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -224,6 +225,58 @@ TEST(Formats, FormatOverrideBeatsTheExtension) {
   EXPECT_EQ(std::string(delone_last_error()),
             "'" + f + "': unknown format 'dat' (known: gltf, glb, obj, ply, off, stl, xyz)");
   EXPECT_EQ(out, nullptr);
+}
+
+// Signed area vector sum and total area of a mesh's triangles.
+double total_area(const Mesh& m) {
+  const std::vector<double> p = m.positions();
+  const std::vector<uint32_t> t = m.triangles();
+  double area = 0;
+  for (size_t f = 0; f < t.size(); f += 3) {
+    const double* a = &p[3 * t[f]];
+    const double* b = &p[3 * t[f + 1]];
+    const double* c = &p[3 * t[f + 2]];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+                 v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    area += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  }
+  return area;
+}
+
+// Non-convex polygons are cut into ears, not fanned: CGAL's corner_poly.off (an L-shaped
+// prism, 2 x 2 minus a unit corner, 2 high: area 6 + 16) and mpi.off against its own
+// triangulated copy mpi_triang.off. A fan of the L-shaped hexagons overlaps itself (the area
+// comes out 1 too large per hexagon: 24) and the surface mesher could not close it.
+TEST(Formats, NonConvexPolygonsAreTriangulatedInsideThemselves) {
+  const Mesh corner = Mesh::read(test::mesh_path("corner_poly.off"));
+  EXPECT_EQ(corner.triangle_count(), 20u);
+  EXPECT_NEAR(total_area(corner), 22.0, 1e-12);
+  const Mesh mpi = Mesh::read(test::mesh_path("mpi.off")),
+             triangulated = Mesh::read(test::mesh_path("mpi_triang.off"));
+  EXPECT_NEAR(total_area(mpi), total_area(triangulated), 1e-9 * total_area(triangulated));
+  // The same in OBJ and PLY: a four-pointed star from a tip (area 8 x 0.125 = 1, 6 triangles; fanned: 2).
+  const std::string obj = test::scratch("star.obj"), ply = test::scratch("star.ply");
+  const char* corners =
+      "1 0 0\n0.25 0.25 0\n0 1 0\n-0.25 0.25 0\n-1 0 0\n-0.25 -0.25 0\n0 -1 0\n0.25 -0.25 0\n";
+  {
+    std::ofstream o(obj);
+    for (const char* c = corners; *c;) {
+      const char* e = std::strchr(c, '\n');
+      o << "v " << std::string(c, e) << "\n";
+      c = e + 1;
+    }
+    o << "f 1 2 3 4 5 6 7 8\n";
+    std::ofstream y(ply);
+    y << "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      << corners << "8 0 1 2 3 4 5 6 7\n";
+  }
+  for (const std::string& f : {obj, ply}) {
+    const Mesh star = Mesh::read(f);
+    EXPECT_EQ(star.triangle_count(), 6u) << f;
+    EXPECT_NEAR(total_area(star), 1.0, 1e-6) << f;
+  }
 }
 
 } // namespace
