@@ -26,6 +26,9 @@ for mesh in "$build"/testdata/data/meshes/*.off; do
   if timeout -k 5 "$limit" "$cli" run surface.mesh -i "$mesh" -o "$tmp/d.off" --set angle=30 --set size=0.01 --set distance=0.001 \
       --set hausdorff_samples=0 --set allow_partial=true --report "$tmp/d.json" --progress none >/dev/null 2>&1; then
     read -r dt dv dc < <(py "import json; j=json.load(open('$tmp/d.json')); print(round(j['timings']['total'], 3), j['surface']['vertices'], j['surface']['guarantees_hold'])")
+    # Mesh_3 gets Delone's own bounds in model units: its diagonal is the surface's, without
+    # unused vertices (prim.off lists three that no face uses, doubling the file's diagonal).
+    read -r size dist < <(py "import json; s=json.load(open('$tmp/d.json'))['surface']; print(s['size_bound'], s['distance_bound'])")
   else dt="timeout" dv="-" dc="False"; fi
   peer_row() { # mode -> "seconds | vertices | closed manifold"
     local out

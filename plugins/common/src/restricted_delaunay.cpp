@@ -491,6 +491,12 @@ public:
     }
     const Vh v = dt_.insert_in_hole(q, conflicts_.begin(), conflicts_.end(), boundary_.front().first,
                                     boundary_.front().second);
+    if (touched_) {
+      touched_->push_back(v);
+      for (const auto& [out, j] : outside_)
+        for (int k = 1; k <= 3; ++k)
+          if (!dt_.is_infinite(out->vertex((j + k) & 3))) touched_->push_back(out->vertex((j + k) & 3));
+    }
     for (const auto& [out, j] : outside_) {
       const Ch created = out->neighbor(j);
       created->mark = stamp_;
@@ -716,13 +722,30 @@ public:
   bool refine_to_manifold(RefinementResult& r, std::vector<uint32_t>& facets) {
     const size_t before_manifold = dt_.number_of_vertices();
     bool manifold_done = !criteria_.manifold, facets_current = false;
-    for (int round = 0; criteria_.manifold && r.converged && round < 200; ++round) {
+    // After a round, only edges and vertices of the cells its insertions made can have changed:
+    // the next round looks at the restricted facets around those vertices alone (cheese.off
+    // took 175 rounds of about ten insertions each, every one sorting all 180k facets' edges:
+    // 35 s). The phase ends only after a round over every facet finds nothing to do.
+    std::vector<Vh> touched;
+    std::vector<const void*> near_vertices;
+    bool local = false;
+    // At most 200 rounds over every facet; the local ones between them each insert a point at
+    // least, and the safety stop above bounds them.
+    for (int rounds = 0; criteria_.manifold && r.converged && (local || rounds < 200);) {
+      rounds += !local;
       poll();
       if (r.manifold_steps > before_manifold) {
         r.converged = false;
         break;
       }
-      facets = restricted_facets();
+      std::sort(touched.begin(), touched.end());
+      touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+      near_vertices.clear();
+      for (const Vh& v : touched)
+        near_vertices.push_back(&*v);
+      std::sort(near_vertices.begin(), near_vertices.end());
+      const std::vector<const void*>* near = local ? &near_vertices : nullptr;
+      facets = local ? restricted_facets_around(touched) : restricted_facets();
       // Sorted: an edge is bad unless it occurs twice.
       std::vector<Edge> edges;
       edges.reserve(3 * facets.size());
@@ -730,10 +753,16 @@ public:
         for (int k = 0; k < 3; ++k)
           edges.push_back(facet_edge(facet(id), k));
       std::sort(edges.begin(), edges.end());
-      std::vector<size_t> chosen = bad_edge_facets(facets, edges);
+      std::vector<size_t> chosen = bad_edge_facets(facets, edges, near);
       // Every edge manifold: pinched vertices (a link of several cycles) next; per such vertex
       // its facet with the largest ball.
-      if (chosen.empty()) chosen = pinched_vertex_facets(facets);
+      if (chosen.empty()) chosen = pinched_vertex_facets(facets, near);
+      touched.clear();
+      touched_ = &touched;
+      if (chosen.empty() && local) {
+        local = false; // nothing left near the last insertions: a round over every facet
+        continue;
+      }
       if (chosen.empty()) {
         // A closed 2-manifold: last, protected segments the restricted surface went around
         // (where a crease's two sheets leave the segment's Voronoi face through one Voronoi
@@ -746,16 +775,19 @@ public:
         r.manifold_steps += splits;
         evaluate_created();
         refine_queue(r);
+        local = true;
         continue;
       }
       const size_t added = insert_centres(facets, chosen);
-      if (!added) {
+      if (!added && !local) {
         facets_current = true;
         break;
       }
       r.manifold_steps += added;
       refine_queue(r);
+      local = added > 0;
     }
+    touched_ = nullptr;
     // Out of rounds, or every bad facet's centre was a vertex already: not a closed 2-manifold.
     if (!manifold_done) r.converged = false;
     return facets_current;
@@ -765,8 +797,10 @@ public:
   // every facet's centre at once crowded points around non-manifold spots and the manifold
   // phase cascaded (armadillo at size 0.0032). On an open surface its protected boundary
   // segments are the edges allowed one facet.
-  std::vector<size_t> bad_edge_facets(const std::vector<uint32_t>& facets,
-                                      const std::vector<Edge>& edges) const {
+  // With `near` (sorted vertex addresses), only edges with an end among them: `facets` are
+  // then those around these vertices, complete for such edges only.
+  std::vector<size_t> bad_edge_facets(const std::vector<uint32_t>& facets, const std::vector<Edge>& edges,
+                                      const std::vector<const void*>* near) const {
     auto count = [&](const Edge& e) {
       const auto range = std::equal_range(edges.begin(), edges.end(), e);
       return range.second - range.first;
@@ -776,6 +810,7 @@ public:
     for (size_t n = 0; n < facets.size(); ++n)
       for (int k = 0; k < 3; ++k) {
         const Edge e = facet_edge(facet(facets[n]), k);
+        if (near && !is_near(*near, e.first) && !is_near(*near, e.second)) continue;
         const auto c = count(e);
         if (c != 2 && !(c == 1 && std::binary_search(allowed.begin(), allowed.end(), e)))
           largest.emplace_back(e, n);
@@ -951,7 +986,13 @@ public:
 
   // Indices into `facets` (restricted, every edge in two of them) of the facet with the largest
   // ball at each vertex whose facets form more than one cycle around it (a pinched vertex).
-  std::vector<size_t> pinched_vertex_facets(const std::vector<uint32_t>& facets) const {
+  static bool is_near(const std::vector<const void*>& near, const void* v) {
+    return std::binary_search(near.begin(), near.end(), v);
+  }
+
+  // With `near`, only at those vertices (whose facets are all in `facets`).
+  std::vector<size_t> pinched_vertex_facets(const std::vector<uint32_t>& facets,
+                                            const std::vector<const void*>* near) const {
     std::vector<std::pair<const void*, uint32_t>> incident; // vertex, facet index
     incident.reserve(3 * facets.size());
     for (size_t n = 0; n < facets.size(); ++n) {
@@ -967,6 +1008,7 @@ public:
       hi = lo;
       while (hi < incident.size() && incident[hi].first == incident[lo].first)
         ++hi;
+      if (near && !is_near(*near, incident[lo].first)) continue;
       const size_t m = hi - lo;
       parent.resize(m);
       for (size_t j = 0; j < m; ++j)
@@ -1010,6 +1052,22 @@ public:
     return out;
   }
 
+  // The restricted facets with a vertex among `vertices`, each once.
+  std::vector<uint32_t> restricted_facets_around(const std::vector<Vh>& vertices) const {
+    std::vector<uint32_t> out;
+    std::vector<Ch> cells;
+    for (const Vh& v : vertices) {
+      cells.clear();
+      dt_.finite_incident_cells(v, std::back_inserter(cells));
+      for (const Ch& c : cells)
+        for (int i = 0; i < 4; ++i)
+          if (c->vertex(i) != v && c->facet_eval[i] != kNoFacetEval) out.push_back(c->facet_eval[i]);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
   Dt::Facet facet(uint32_t eval) const { return Dt::Facet(evals_[eval].cell, evals_[eval].index); }
 
 private:
@@ -1027,6 +1085,7 @@ private:
   std::vector<Ch> created_, cells_, conflicts_;
   std::vector<Dt::Facet> boundary_, facets_, canon_;
   std::vector<std::pair<Ch, int>> outside_;
+  std::vector<Vh>* touched_ = nullptr; // in the manifold phase: vertices of the new cells
   std::vector<Vec3> ends_, hits_;
   std::vector<uint8_t> flags_, crosses_;
   std::vector<Ch> end_cells_, side_cells_;
