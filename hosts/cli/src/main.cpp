@@ -65,6 +65,10 @@ int main(int argc, char** argv) {
   // their own allocator settings; this is the CLI's choice only.
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, INT_MAX);
+  // The heap grown 64 MB at a time: extents that large are backed by huge pages (above), where
+  // glibc's default 128 KB steps were faulted in 4 KB at a time (surface.mesh on bunny00:
+  // 10,000 page faults, 1,700 with it; the initialisation 0.09 -> 0.04 s).
+  mallopt(M_TOP_PAD, 64 << 20);
   CLI::App app{"delone - mesh processing with certified guarantees (epsilon-nets, restricted Delaunay, "
                "Voronoi diagrams, normals)"};
   app.require_subcommand(1);

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <thread>
 
 namespace delone::surface {
 namespace {
@@ -121,7 +122,17 @@ void open_mesh_domain(Host& host, const nlohmann::json& params, const SurfacePar
   if (input_count < 1 || services->mesh_triangle_count(inputs[0]) == 0)
     throw PluginError(DELONE_ERROR_INVALID_ARGUMENT,
                       "surface.mesh with domain 'mesh' needs a triangle mesh as input");
-  d.prepared = prepare_surface(host, inputs[0], params, "surface.mesh");
+  // The oracle of the input as given is built while the input is checked and repaired: most
+  // inputs need no change, and the domain then takes it from the input's cache (the build
+  // was a third to a half of the initialisation: bunny00 0.048 of 0.1 s). A failed build is
+  // ignored here; the repaired input's own build reports its error.
+  {
+    std::jthread speculative([&] {
+      delone_oracle* o = nullptr;
+      if (services->oracle_acquire(host.context(), inputs[0], &o) == DELONE_OK) services->oracle_release(o);
+    });
+    d.prepared = prepare_surface(host, inputs[0], params, "surface.mesh");
+  }
   d.input = d.prepared.mesh;
   if (d.prepared.counts.changed()) {
     // The oracle and a size attribute work on the repaired mesh.
