@@ -1,6 +1,7 @@
 #include <delone_common/consistent_orientation.hpp>
 #include <delone_common/mesh_topology.hpp>
 #include <delone_common/restricted_delaunay.hpp>
+#include <delone_common/union_find.hpp>
 #include <delone_geometry/triangle_measures.hpp>
 
 #include "refinement_cell.hpp"
@@ -746,17 +747,25 @@ public:
       std::sort(near_vertices.begin(), near_vertices.end());
       const std::vector<const void*>* near = local ? &near_vertices : nullptr;
       facets = local ? restricted_facets_around(touched) : restricted_facets();
-      // Sorted: an edge is bad unless it occurs twice.
-      std::vector<Edge> edges;
-      edges.reserve(3 * facets.size());
-      for (const uint32_t id : facets)
-        for (int k = 0; k < 3; ++k)
-          edges.push_back(facet_edge(facet(id), k));
-      std::sort(edges.begin(), edges.end());
-      std::vector<size_t> chosen = bad_edge_facets(facets, edges, near);
-      // Every edge manifold: pinched vertices (a link of several cycles) next; per such vertex
-      // its facet with the largest ball.
-      if (chosen.empty()) chosen = pinched_vertex_facets(facets, near);
+      std::vector<size_t> chosen;
+      FacetIndex index;
+      if (local) {
+        // Sorted: an edge is bad unless it occurs twice.
+        std::vector<Edge> edges;
+        edges.reserve(3 * facets.size());
+        for (const uint32_t id : facets)
+          for (int k = 0; k < 3; ++k)
+            edges.push_back(facet_edge(facet(id), k));
+        std::sort(edges.begin(), edges.end());
+        chosen = bad_edge_facets(facets, edges, near);
+        // Every edge manifold: pinched vertices (a link of several cycles) next; per such
+        // vertex its facet with the largest ball.
+        if (chosen.empty()) chosen = pinched_vertex_facets(facets, near);
+      } else {
+        index = index_facets(facets);
+        chosen = bad_edge_facets(facets, index);
+        if (chosen.empty()) chosen = pinched_vertex_facets(facets, index);
+      }
       touched.clear();
       touched_ = &touched;
       if (chosen.empty() && local) {
@@ -767,7 +776,7 @@ public:
         // A closed 2-manifold: last, protected segments the restricted surface went around
         // (where a crease's two sheets leave the segment's Voronoi face through one Voronoi
         // edge) are split, their halves' faces narrower, and the rounds go on.
-        const size_t splits = split_missing_segments(edges);
+        const size_t splits = split_missing_segments(index);
         if (splits == 0) {
           facets_current = manifold_done = true;
           break;
@@ -791,6 +800,111 @@ public:
     // Out of rounds, or every bad facet's centre was a vertex already: not a closed 2-manifold.
     if (!manifold_done) r.converged = false;
     return facets_current;
+  }
+
+  // The restricted facets of a round over all of them, by compact vertex numbers (held in the
+  // vertices' info() until the output numbers them): each corner's vertex, and the edges as
+  // (key, corner) sorted by key (corner 3n + k: facet n's edge from its vertex k to k + 1).
+  // Sorting 64-bit keys once replaced a sort of address pairs and a binary search per facet
+  // edge, and the pinched vertices' per-vertex link sorts (a third of fandisk's time with
+  // features).
+  struct FacetIndex {
+    std::vector<Vh> vertices;
+    std::vector<uint32_t> corner_vertex;
+    std::vector<std::pair<uint64_t, uint32_t>> edges;
+    static uint64_t key(uint32_t a, uint32_t b) {
+      return a < b ? uint64_t(a) << 32 | b : uint64_t(b) << 32 | a;
+    }
+    uint32_t number(const Vh& v) const {
+      const uint32_t id = v->info();
+      return id < vertices.size() && vertices[id] == v ? id : UINT32_MAX;
+    }
+    bool has_edge(const Vh& a, const Vh& b) const {
+      const uint32_t x = number(a), y = number(b);
+      if (x == UINT32_MAX || y == UINT32_MAX) return false;
+      const auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(key(x, y), uint32_t(0)));
+      return it != edges.end() && it->first == key(x, y);
+    }
+  };
+
+  FacetIndex index_facets(const std::vector<uint32_t>& facets) const {
+    FacetIndex x;
+    x.corner_vertex.resize(3 * facets.size());
+    for (const uint32_t id : facets) {
+      const Dt::Facet f = facet(id);
+      for (int k = 1; k <= 3; ++k)
+        f.first->vertex((f.second + k) & 3)->info() = UINT32_MAX;
+    }
+    for (size_t n = 0; n < facets.size(); ++n) {
+      const Dt::Facet f = facet(facets[n]);
+      for (int k = 0; k < 3; ++k) {
+        const Vh v = f.first->vertex((f.second + 1 + k) & 3);
+        if (v->info() == UINT32_MAX) {
+          v->info() = uint32_t(x.vertices.size());
+          x.vertices.push_back(v);
+        }
+        x.corner_vertex[3 * n + size_t(k)] = v->info();
+      }
+    }
+    x.edges.resize(3 * facets.size());
+    for (size_t c = 0; c < x.edges.size(); ++c)
+      x.edges[c] = {FacetIndex::key(x.corner_vertex[c], x.corner_vertex[c - c % 3 + (c + 1) % 3]),
+                    uint32_t(c)};
+    std::sort(x.edges.begin(), x.edges.end());
+    return x;
+  }
+
+  // bad_edge_facets over every facet, by the index.
+  std::vector<size_t> bad_edge_facets(const std::vector<uint32_t>& facets, const FacetIndex& x) const {
+    const std::vector<Edge> allowed = boundary_segments();
+    std::vector<size_t> chosen;
+    for (size_t lo = 0, hi; lo < x.edges.size(); lo = hi) {
+      size_t best = x.edges[lo].second / 3;
+      for (hi = lo + 1; hi < x.edges.size() && x.edges[hi].first == x.edges[lo].first; ++hi) {
+        const size_t n = x.edges[hi].second / 3;
+        const double rn = evals_[facets[n]].radius, rb = evals_[facets[best]].radius;
+        if (rn > rb || (rn == rb && n < best)) best = n;
+      }
+      const size_t count = hi - lo;
+      if (count == 2) continue;
+      if (count == 1 && !allowed.empty()) {
+        const uint32_t c = x.edges[lo].second;
+        const Edge e = facet_edge(facet(facets[c / 3]), int(c % 3));
+        if (std::binary_search(allowed.begin(), allowed.end(), e)) continue;
+      }
+      chosen.push_back(best);
+    }
+    return chosen;
+  }
+
+  // pinched_vertex_facets over every facet (each edge in two of them, or one on a protected
+  // boundary): a vertex's corners joined across the edges at it form its fans.
+  std::vector<size_t> pinched_vertex_facets(const std::vector<uint32_t>& facets, const FacetIndex& x) const {
+    UnionFind fans(x.corner_vertex.size());
+    for (size_t lo = 0, hi; lo < x.edges.size(); lo = hi) {
+      for (hi = lo + 1; hi < x.edges.size() && x.edges[hi].first == x.edges[lo].first;)
+        ++hi;
+      if (hi - lo != 2) continue;
+      const uint32_t c1 = x.edges[lo].second, c2 = x.edges[lo + 1].second;
+      const uint32_t base1 = c1 - c1 % 3, base2 = c2 - c2 % 3;
+      // Each end of the edge: its corner in one facet joined to its corner in the other.
+      for (const uint32_t slot : {c1, base1 + (c1 + 1) % 3}) {
+        const uint32_t v = x.corner_vertex[slot];
+        const uint32_t other = x.corner_vertex[c2] == v ? c2 : base2 + (c2 + 1) % 3;
+        fans.unite(slot, other);
+      }
+    }
+    std::vector<uint32_t> count(x.vertices.size(), 0), best(x.vertices.size(), UINT32_MAX);
+    for (uint32_t c = 0; c < x.corner_vertex.size(); ++c) {
+      const uint32_t v = x.corner_vertex[c];
+      count[v] += fans.find(c) == c;
+      const uint32_t n = c / 3;
+      if (best[v] == UINT32_MAX || evals_[facets[n]].radius > evals_[facets[best[v]]].radius) best[v] = n;
+    }
+    std::vector<size_t> out;
+    for (size_t v = 0; v < x.vertices.size(); ++v)
+      if (count[v] >= 2) out.push_back(best[v]);
+    return out;
   }
 
   // Per bad edge, only its facet with the largest ball (as indices into facets): inserting
@@ -959,7 +1073,7 @@ public:
   // Splits every protected segment longer than min_split_ that is not an edge of the
   // restricted facets (`edges`: theirs, by vertex addresses, sorted); returns how many. Starts
   // a batch the caller evaluates.
-  size_t split_missing_segments(const std::vector<Edge>& edges) {
+  size_t split_missing_segments(const FacetIndex& index) {
     std::vector<std::tuple<uint32_t, double, double>> missing;
     for (uint32_t c = 0; c < samples_.size(); ++c) {
       const auto& samples = samples_[c];
@@ -967,9 +1081,7 @@ public:
       const double L = criteria_.curves[c].length();
       auto check = [&](const std::pair<const double, Vh>& a, const std::pair<const double, Vh>& b,
                        double sb) {
-        const void *x = &*a.second, *y = &*b.second;
-        const auto e = x < y ? std::make_pair(x, y) : std::make_pair(y, x);
-        if (x == y || std::binary_search(edges.begin(), edges.end(), e)) return;
+        if (a.second == b.second || index.has_edge(a.second, b.second)) return;
         if (norm(sub(v3(a.second->point()), v3(b.second->point()))) < min_split_) return;
         missing.emplace_back(c, a.first, sb);
       };
