@@ -227,18 +227,13 @@ TEST(Formats, FormatOverrideBeatsTheExtension) {
   EXPECT_EQ(out, nullptr);
 }
 
-// Signed area vector sum and total area of a mesh's triangles.
+// The total area of a mesh's triangles.
 double total_area(const Mesh& m) {
   const std::vector<double> p = m.positions();
   const std::vector<uint32_t> t = m.triangles();
   double area = 0;
-  for (size_t f = 0; f < t.size(); f += 3) {
-    const double* a = &p[3 * t[f]];
-    const double* b = &p[3 * t[f + 1]];
-    const double* c = &p[3 * t[f + 2]];
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
-                 v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  for (size_t f = 0; f < t.size() / 3; ++f) {
+    const auto n = test::triangle_normal(p, t, f);
     area += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   }
   return area;

@@ -66,15 +66,10 @@ TEST_F(Measure, HausdorffOfRealMeshOffsetAlongVertexNormals) {
   const auto t = m.triangles();
   std::vector<double> n(p.size(), 0.0);
   for (size_t f = 0; f < t.size(); f += 3) {
-    const double* a = &p[3 * t[f]];
-    const double* b = &p[3 * t[f + 1]];
-    const double* c = &p[3 * t[f + 2]];
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
-                 v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    const double fn[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const auto fn = test::triangle_normal(p, t, f / 3);
     for (int k = 0; k < 3; ++k)
       for (int j = 0; j < 3; ++j)
-        n[3 * t[f + k] + j] += fn[j];
+        n[3 * t[f + k] + j] += fn[size_t(j)];
   }
   const double d = 1e-3; // the elephant's bounding box diagonal is about 1.3
   auto q = p;
