@@ -1220,7 +1220,13 @@ private:
 
 RefinementResult refine_restricted_delaunay(const SurfaceDomain& domain, const RefinementCriteria& criteria,
                                             const ProgressFn& progress) {
-  RefinementResult r = Refiner(domain, criteria).run(progress);
+  // Progress only goes forward: a rerun reports from where the first run stopped.
+  double last = 0;
+  const ProgressFn forward = [&](double f) {
+    last = std::max(last, f);
+    if (progress) progress(last);
+  };
+  RefinementResult r = Refiner(domain, criteria).run(progress ? forward : ProgressFn());
   // Not converged below the point limit: the manifold phase gave up. Where that came from an
   // input aligned with the axes, the turned frame converges; it is not the first choice
   // because there flat faces' samples are nearly (not exactly) coplanar, and CGAL's filtered
@@ -1232,13 +1238,7 @@ RefinementResult refine_restricted_delaunay(const SurfaceDomain& domain, const R
   for (FeatureCurve& curve : c.curves)
     for (Vec3& x : curve.points)
       x = RotatedDomain::to_frame(x);
-  // Progress only goes forward: the second run reports from where the first stopped.
-  double last = 0;
-  const ProgressFn rerun = [&](double f) {
-    last = std::max(last, f);
-    if (progress) progress(last);
-  };
-  RefinementResult t = Refiner(turned, c).run(rerun);
+  RefinementResult t = Refiner(turned, c).run(progress ? forward : ProgressFn());
   for (size_t i = 0; i < t.mesh.vertex_count(); ++i) {
     const Vec3 x = RotatedDomain::from_frame(t.mesh.vertex(i));
     std::copy(x.begin(), x.end(), t.mesh.positions.begin() + std::ptrdiff_t(3 * i));
